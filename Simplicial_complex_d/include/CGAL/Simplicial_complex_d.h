@@ -1,0 +1,25 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Umbrella header of the Simplicial_complex_d package.
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_H
+
+#include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
+#include <CGAL/Simplicial_complex_d/Coface_index.h>
+#include <CGAL/Simplicial_complex_d/Connected_components.h>
+#include <CGAL/Simplicial_complex_d/Filtration.h>
+#include <CGAL/Simplicial_complex_d/Homology.h>
+#include <CGAL/Simplicial_complex_d/Manifold_checks.h>
+#include <CGAL/Simplicial_complex_d/Manifold_report.h>
+#include <CGAL/Simplicial_complex_d/Manifold_samples.h>
+#include <CGAL/Simplicial_complex_d/Orientability.h>
+#include <CGAL/Simplicial_complex_d/Persistence.h>
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/Triangulation_generators.h>
+#include <CGAL/Simplicial_complex_d/IO/Complex_text_format.h>
+#include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+#include <CGAL/Simplicial_complex_d/IO/write_surface.h>
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_H

@@ -1,0 +1,168 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_IO_READ_PLY_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_IO_READ_PLY_H
+
+#include <CGAL/Simplicial_complex_d/IO/Point_file_content.h>
+#include <CGAL/Simplicial_complex_d/IO/internal/Line_reader.h>
+#include <CGAL/Simplicial_complex_d/IO/internal/open_file.h>
+
+#include <CGAL/IO/PLY.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <istream>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Simplicial_complex_d {
+namespace IO {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Byte size of a PLY scalar type, 0 when the type is unknown.
+inline std::size_t ply_type_size(const std::string& type)
+{
+  static const std::map<std::string, std::size_t> sizes = {
+    {"char", 1}, {"int8", 1}, {"uchar", 1}, {"uint8", 1}, {"short", 2}, {"int16", 2}, {"ushort", 2},
+    {"uint16", 2}, {"int", 4}, {"int32", 4}, {"uint", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4},
+    {"double", 8}, {"float64", 8}};
+  auto it = sizes.find(type);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+struct Ply_element_header
+{
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<std::string> properties;
+  std::uint64_t min_binary_bytes = 0;  // of one item
+};
+
+// Checks the header thoroughly (CGAL's reader skips unknown types silently,
+// which misaligns the data) and that the announced items can fit in the file.
+inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const std::string& name,
+                                                        std::uint64_t file_size)
+{
+  Line_reader r(in, name);
+  if(!r.next()) r.fail_file("the file is empty");
+  if(r.tokens()[0] != "ply" || r.line_number() != 1 || r.tokens().size() != 1)
+    r.fail("expected 'ply' alone on the first line");
+  if(!r.next() || r.tokens()[0] != "format" || r.tokens().size() != 3)
+    r.fail("expected 'format ascii 1.0' (or binary_little_endian, binary_big_endian)");
+  std::string format(r.tokens()[1]);
+  if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    r.fail("unknown PLY format " + quote_token(format));
+  std::vector<Ply_element_header> elements;
+  for(;;) {
+    if(!r.next()) r.fail("the file ends before 'end_header'");
+    const auto& t = r.tokens();
+    if(t[0] == "end_header") break;
+    if(t[0] == "comment" || t[0] == "obj_info") continue;
+    if(t[0] == "element") {
+      if(t.size() != 3) r.fail("expected 'element NAME COUNT'");
+      elements.push_back({std::string(t[1]), r.count(2, "the element count", (std::numeric_limits<Vertex_id>::max)()), {}, 0});
+    } else if(t[0] == "property") {
+      if(elements.empty()) r.fail("a property comes before any element");
+      bool list = t.size() == 5 && t[1] == "list";
+      if(!list && t.size() != 3) r.fail("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+      for(std::size_t k = 1; k + 1 < t.size(); ++k)
+        if(t[k] != "list" && ply_type_size(std::string(t[k])) == 0) r.fail("unknown PLY type " + quote_token(t[k]));
+      elements.back().properties.push_back(std::string(t.back()));
+      elements.back().min_binary_bytes += ply_type_size(std::string(t[list ? 2 : 1]));
+    } else {
+      r.fail("unexpected header line starting with " + quote_token(t[0]));
+    }
+  }
+  auto vertex = std::find_if(elements.begin(), elements.end(),
+                             [](const Ply_element_header& e) { return e.name == "vertex"; });
+  if(vertex == elements.end()) r.fail_file("the header declares no 'vertex' element");
+  for(const char* p : {"x", "y", "z"})
+    if(std::find(vertex->properties.begin(), vertex->properties.end(), p) == vertex->properties.end())
+      r.fail_file(std::string("the vertex element has no property '") + p + "'");
+  if(vertex->count == 0) r.fail_file("the header announces no vertices");
+  // No allocation on the header's word alone: the items must fit in the bytes left.
+  std::uint64_t header_bytes = std::uint64_t(in.tellg()), needed = 0;
+  for(const auto& e : elements)
+    needed += e.count * (format == "ascii" ? 2 * e.properties.size() : e.min_binary_bytes);
+  if(header_bytes + needed > file_size + 1)
+    r.fail_file("the header announces " + std::to_string(vertex->count) + " vertices, more than the " +
+                std::to_string(file_size - header_bytes) + " bytes after the header can hold");
+  return elements;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgSimplicialComplexDIO
+
+Reads a 3D PLY file, ASCII or binary, with CGAL's PLY reader: the `vertex`
+element's `x`, `y`, `z` properties and, if present, the `face` element's vertex
+indices. The header is checked first, so that unknown types, missing
+properties and counts the file cannot hold are reported precisely.
+
+\throws Read_error on malformed input, naming the file, line and problem.
+*/
+inline Point_file_content read_PLY(const std::string& path)
+{
+  std::ifstream in = internal::open_file(path);
+  in.seekg(0, std::ios::end);
+  std::uint64_t size = std::uint64_t(in.tellg());
+  in.seekg(0);
+  std::vector<internal::Ply_element_header> elements = internal::check_ply_header(in, path, size);
+  in.clear();
+  in.seekg(0);
+
+  using Point_3 = CGAL::Simple_cartesian<double>::Point_3;
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(false));
+  } catch(const std::exception& e) {
+    throw Read_error(path, 0, std::string("the PLY data cannot be read: ") + e.what());
+  }
+  std::uint64_t expected = 0;
+  for(const auto& e : elements)
+    if(e.name == "vertex") expected = e.count;
+  if(!ok || points.size() != expected)
+    throw Read_error(path, 0, "the PLY data do not match the header: read " + std::to_string(points.size()) +
+                                  " of the " + std::to_string(expected) + " vertices it announces" +
+                                  (ok ? "" : ", then the data stopped making sense"));
+
+  Point_file_content result;
+  result.format = "PLY";
+  result.points.set_dimension(3);
+  result.points.reserve(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    double p[3] = {points[i].x(), points[i].y(), points[i].z()};
+    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Read_error(path, 0, "vertex " + std::to_string(i) + " has a coordinate that is not finite");
+    result.points.push_back(p);
+  }
+  for(const auto& polygon : polygons) {
+    std::vector<Vertex_id> face;
+    for(std::size_t v : polygon) {
+      if(v >= points.size())
+        throw Read_error(path, 0, "a face uses vertex index " + std::to_string(v) + ", out of range: the file has " +
+                                      std::to_string(points.size()) + " vertices");
+      face.push_back(Vertex_id(v));
+    }
+    result.faces.push_back(std::move(face));
+  }
+  return result;
+}
+
+} // namespace IO
+} // namespace Simplicial_complex_d
+} // namespace CGAL
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_IO_READ_PLY_H

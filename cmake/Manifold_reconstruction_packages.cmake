@@ -1,0 +1,40 @@
+# The three header-only packages as INTERFACE targets CGAL::<Package>, and
+# their installation with a CMake package configuration.
+
+set(MR_PACKAGES Simplicial_complex_d Tangential_complex_reconstruction Witness_complex)
+
+foreach(package IN LISTS MR_PACKAGES)
+  add_library(${package} INTERFACE)
+  add_library(CGAL::${package} ALIAS ${package})
+  target_include_directories(${package} INTERFACE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/${package}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${package} INTERFACE cxx_std_17)
+  install(DIRECTORY ${package}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+
+target_link_libraries(Simplicial_complex_d INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+foreach(package Tangential_complex_reconstruction Witness_complex)
+  target_link_libraries(${package} INTERFACE Simplicial_complex_d)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(${package} INTERFACE CGAL::TBB_support)
+  endif()
+endforeach()
+
+set(MR_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Manifold_reconstruction)
+install(TARGETS ${MR_PACKAGES} EXPORT Manifold_reconstruction_targets)
+install(EXPORT Manifold_reconstruction_targets NAMESPACE CGAL::
+        FILE Manifold_reconstructionTargets.cmake DESTINATION ${MR_CONFIG_DIR})
+
+include(CMakePackageConfigHelpers)
+set(MR_WITH_TBB OFF)
+if(TARGET CGAL::TBB_support)
+  set(MR_WITH_TBB ON)
+endif()
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/Manifold_reconstructionConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/Manifold_reconstructionConfig.cmake INSTALL_DESTINATION ${MR_CONFIG_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/Manifold_reconstructionConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/Manifold_reconstructionConfig.cmake
+              ${PROJECT_BINARY_DIR}/Manifold_reconstructionConfigVersion.cmake
+        DESTINATION ${MR_CONFIG_DIR})

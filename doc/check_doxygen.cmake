@@ -1,0 +1,11 @@
+# Runs Doxygen and fails when it wrote any warning.
+file(REMOVE ${LOG})
+execute_process(COMMAND ${DOXYGEN} ${DOXYFILE} RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "doxygen failed (${code}): ${err}")
+endif()
+file(READ ${LOG} warnings)
+if(NOT warnings STREQUAL "")
+  message(FATAL_ERROR "Doxygen warnings:\n${warnings}")
+endif()
+message(STATUS "Doxygen ran without warnings")

@@ -1,0 +1,8 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(analyze_complex Simplicial_complex_d/analyze_complex.cpp)
+target_link_libraries(analyze_complex PRIVATE CGAL::Simplicial_complex_d Boost::program_options nlohmann_json::nlohmann_json)
+
+add_executable(homology_of_standard_triangulations Simplicial_complex_d/homology_of_standard_triangulations.cpp)
+target_link_libraries(homology_of_standard_triangulations PRIVATE CGAL::Simplicial_complex_d)

@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area keeps the number of translation units small.
+function(mr_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL::Simplicial_complex_d GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fast)
+endfunction()
+
+add_subdirectory(Simplicial_complex_d)
