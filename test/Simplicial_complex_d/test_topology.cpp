@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <random>
+#include <tuple>
 
 namespace SC = CGAL::Simplicial_complex_d;
 using Complex = SC::Abstract_simplicial_complex;
@@ -202,6 +205,78 @@ TEST(Persistence, EssentialClassesAreTheBettiNumbers)
   }
   EXPECT_EQ(essential, (Betti{1, 2, 1}));
   EXPECT_EQ(finite, 0u);  // the sweep by rows only creates classes that never die early
+}
+
+namespace {
+
+// Textbook reduction (no clearing, no union-find) as the reference.
+std::vector<std::tuple<int, double, double>> naive_barcode(const SC::Filtration& f)
+{
+  const Complex& c = f.complex();
+  std::vector<SC::Simplex_handle> order = f.ordered_simplices();
+  std::map<std::pair<int, std::uint32_t>, std::size_t> position;
+  for(std::size_t j = 0; j < order.size(); ++j) position[{order[j].dimension, order[j].index}] = j;
+  std::vector<std::vector<std::size_t>> columns(order.size());
+  std::vector<long> low_owner(order.size(), -1);
+  std::vector<std::tuple<int, double, double>> bars;
+  std::vector<bool> paired(order.size(), false);
+  for(std::size_t j = 0; j < order.size(); ++j) {
+    std::vector<SC::Simplex_handle> facets;
+    c.facets(order[j], std::back_inserter(facets));
+    for(auto g : facets) columns[j].push_back(position[{g.dimension, g.index}]);
+    std::sort(columns[j].begin(), columns[j].end());
+    while(!columns[j].empty() && low_owner[columns[j].back()] >= 0) {
+      std::vector<std::size_t> sum;
+      const auto& other = columns[low_owner[columns[j].back()]];
+      std::set_symmetric_difference(columns[j].begin(), columns[j].end(), other.begin(), other.end(),
+                                    std::back_inserter(sum));
+      columns[j] = sum;
+    }
+    if(!columns[j].empty()) {
+      std::size_t i = columns[j].back();
+      low_owner[i] = long(j);
+      paired[i] = paired[j] = true;
+      bars.emplace_back(order[i].dimension, f.value(order[i]), f.value(order[j]));
+    }
+  }
+  for(std::size_t j = 0; j < order.size(); ++j)
+    if(!paired[j]) bars.emplace_back(order[j].dimension, f.value(order[j]), std::numeric_limits<double>::infinity());
+  std::sort(bars.begin(), bars.end());
+  return bars;
+}
+
+SC::Filtration random_filtration(const Complex& c, unsigned seed)
+{
+  std::mt19937 random(seed);
+  SC::Filtration f;
+  for(int d = 0; d <= c.dimension(); ++d)
+    for(SC::Simplex_handle s : c.simplices(d)) f.insert(c.vertices(s), double(random() % 7));
+  return f;
+}
+
+} // namespace
+
+TEST(Persistence, AgreesWithTheTextbookReduction)
+{
+  // Pseudo-manifolds (the top pairs come from the dual union-find), with and
+  // without boundary, and complexes where it does not apply.
+  Complex disk;
+  for(SC::Vertex_id i = 0; i < 6; ++i) disk.insert({6, i, (i + 1) % 6});
+  Complex book = from_triangles({{0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {2, 3, 4}});
+  Complex mixed = circle(5);
+  mixed.insert({10, 11, 12, 13});
+  std::vector<Complex> complexes = {SC::triangulated_torus(5, 4), projective_plane_6_vertices(), disk, book,
+                                    SC::boundary_of_simplex(4), pinched_torus(), mixed,
+                                    SC::triangulated_klein_bottle(3, 4)};
+  for(std::size_t i = 0; i < complexes.size(); ++i)
+    for(unsigned seed = 0; seed < 5; ++seed) {
+      SCOPED_TRACE("complex " + std::to_string(i) + ", seed " + std::to_string(seed));
+      SC::Filtration f = random_filtration(complexes[i], seed);
+      std::vector<std::tuple<int, double, double>> ours;
+      for(const auto& bar : SC::persistence_barcode(f, -1.)) ours.emplace_back(bar.dimension, bar.birth, bar.death);
+      std::sort(ours.begin(), ours.end());
+      EXPECT_EQ(ours, naive_barcode(f));
+    }
 }
 
 TEST(ManifoldChecks, ClosedManifolds)
