@@ -11,3 +11,10 @@ function(mr_add_gtest name)
 endfunction()
 
 add_subdirectory(Simplicial_complex_d)
+
+# cmake --install, then find_package(Manifold_reconstruction) from a user's project.
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
+set_tests_properties(install_and_find_package PROPERTIES LABELS install)
