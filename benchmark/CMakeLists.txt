@@ -1,0 +1,18 @@
+# Benchmarks, side by side with GUDHI when its headers are found (Debian
+# libgudhi-dev). Not built by default: scripts/run_benchmarks.sh builds and runs them.
+find_path(GUDHI_INCLUDE_DIR gudhi/Simplex_tree.h)
+
+function(mr_add_benchmark name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  if(GUDHI_INCLUDE_DIR)
+    target_include_directories(${name} PRIVATE ${GUDHI_INCLUDE_DIR})
+    # Without GUDHI_USE_TBB GUDHI runs sequentially even with Parallel_tag.
+    target_compile_definitions(${name} PRIVATE MR_WITH_GUDHI GUDHI_USE_TBB)
+    if(TARGET CGAL::TBB_support)
+      target_link_libraries(${name} PRIVATE CGAL::TBB_support)
+    endif()
+  endif()
+endfunction()
+
+mr_add_benchmark(benchmark_homology Simplicial_complex_d/benchmark_homology.cpp CGAL::Simplicial_complex_d)
