@@ -1,6 +1,7 @@
 // Command-line tool: reads a complex (OFF or PLY mesh, or the plain dD complex
 // format) and reports its f-vector, Euler characteristic, Z/2 Betti numbers
-// and manifold checks, on stdout and optionally as JSON.
+// and manifold checks, on stdout and optionally as JSON. Exit 0 on success,
+// 2 with one line `analyze_complex: error: ...` on stderr otherwise.
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 
@@ -34,7 +35,7 @@ int main(int argc, char** argv)
     if(input.empty()) throw po::error("the option '--input' is required");
     if(vm.count("intrinsic-dimension") && k < 0) throw po::error("--intrinsic-dimension must be at least 0");
   } catch(const po::error& e) {
-    std::cerr << tool << ": " << e.what() << " (see --help)\n";
+    std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
     return 2;
   }
 
@@ -60,7 +61,7 @@ int main(int argc, char** argv)
     }
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << '\n';
-    return 1;
+    return 2;
   }
   return 0;
 }
