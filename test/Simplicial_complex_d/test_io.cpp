@@ -311,3 +311,46 @@ TEST(Samples, IsometricEmbeddingAndNoise)
   EXPECT_NEAR(sum / n, 0., 0.003);
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.1, 0.003);
 }
+
+namespace {
+
+std::vector<SC::Neighbor> brute_force_neighbors(const SC::Point_cloud_d& c, std::size_t i)
+{
+  std::vector<SC::Neighbor> all;
+  for(std::size_t j = 0; j < c.size(); ++j)
+    if(j != i) {
+      double d2 = 0;
+      for(std::size_t k = 0; k < c.dimension(); ++k) d2 += (c.coordinate(i, k) - c.coordinate(j, k)) * (c.coordinate(i, k) - c.coordinate(j, k));
+      all.push_back({std::uint32_t(j), d2});
+    }
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+} // namespace
+
+TEST(NeighborSearch, ExactInHighDimensionThroughAProjection)
+{
+  // A flat torus of R^4 rotated into R^64: the tree searches 4 projected coordinates.
+  SC::Point_cloud_d torus = SC::random_isometric_embedding(SC::sample_flat_torus(600, 2, 1., 1), 64, 2);
+  SC::Point_cloud_d noisy = SC::add_gaussian_noise(torus, 0.01, 3);  // no exact low-dimensional subspace
+  for(const SC::Point_cloud_d* cloud : {&torus, &noisy}) {
+    SC::Neighbor_search_d search(*cloud);
+    EXPECT_EQ(search.projection_dimension(), cloud == &torus ? 4u : 10u);
+    for(std::size_t i : {0u, 17u, 599u}) {
+      std::vector<SC::Neighbor> expected = brute_force_neighbors(*cloud, i);
+      std::vector<SC::Neighbor> knn = search.nearest_neighbors(i, 25);
+      ASSERT_EQ(knn.size(), 25u);
+      for(std::size_t r = 0; r < 25; ++r) {
+        EXPECT_EQ(knn[r].index, expected[r].index);
+        EXPECT_NEAR(knn[r].squared_distance, expected[r].squared_distance, 1e-12);
+      }
+      std::vector<SC::Neighbor> ball = search.neighbors_within_squared_radius(i, expected[40].squared_distance);
+      EXPECT_EQ(ball.size(), 41u);
+      EXPECT_EQ(ball.back().index, expected[40].index);
+    }
+  }
+  SC::Neighbor_search_d low(SC::sample_sphere(50, 2, 1., 4));
+  EXPECT_EQ(low.projection_dimension(), 3u);
+  EXPECT_EQ(low.nearest_neighbors(3, 100).size(), 49u);  // all the others
+}

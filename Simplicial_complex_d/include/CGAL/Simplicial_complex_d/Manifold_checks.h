@@ -72,8 +72,9 @@ inline Check_result check_pure(const Abstract_simplicial_complex& complex, int k
 \ingroup PkgSimplicialComplexDRef
 Checks that `complex` is a `k`-pseudo-manifold, possibly with boundary: pure
 of dimension `k`, with each `(k-1)`-simplex a face of one (boundary) or two
-`k`-simplices. The failing simplices are the `(k-1)`-simplices with more
-cofaces, or the maximal simplices of the wrong dimension when it is not pure.
+`k`-simplices. Strong connectivity is not required. The failing simplices are
+the `(k-1)`-simplices with more cofaces, or the maximal simplices of the
+wrong dimension when it is not pure.
 */
 inline Check_result check_pseudomanifold(const Abstract_simplicial_complex& complex, int k)
 {

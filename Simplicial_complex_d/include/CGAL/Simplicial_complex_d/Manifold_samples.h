@@ -15,7 +15,9 @@
 
 /// \file Manifold_samples.h
 /// Seeded random samples of standard manifolds: the same seed gives the same
-/// points on every platform.
+/// random variates on every platform; the coordinates, computed through
+/// `std::log`, `std::sin` and `std::cos`, may differ in the last bits between
+/// math libraries.
 
 namespace CGAL {
 namespace Simplicial_complex_d {
@@ -135,7 +137,8 @@ inline Point_cloud_d sample_SO3(std::size_t n, std::uint64_t seed)
 
 /// \ingroup PkgSimplicialComplexDSamples
 /// The image of `points` (in R^d) under a random isometric embedding into
-/// R^`D`: a random rotation of R^D applied to the points padded with zeros.
+/// R^`D`: a random orthogonal transformation of R^D (Haar distributed)
+/// applied to the points padded with zeros.
 /// \pre `D >= points.dimension()`.
 inline Point_cloud_d random_isometric_embedding(const Point_cloud_d& points, std::size_t D, std::uint64_t seed)
 {

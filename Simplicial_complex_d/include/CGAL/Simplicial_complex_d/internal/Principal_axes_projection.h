@@ -5,6 +5,7 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_PROJECTION_H
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
 
 #include <Eigen/Dense>
 
@@ -16,8 +17,7 @@ namespace internal {
 
 // The points expressed in R^m: for D <= m their coordinates padded with
 // zeros, otherwise the coordinates of their centred projection onto the m
-// principal axes (of largest variance first). Each axis is signed so that its
-// largest entry is positive, which makes the result deterministic.
+// principal axes (of largest variance first, computed on all points).
 inline Point_cloud_d principal_axes_projection(const Point_cloud_d& points, std::size_t m)
 {
   const std::size_t D = points.dimension(), n = points.size();
@@ -31,21 +31,14 @@ inline Point_cloud_d principal_axes_projection(const Point_cloud_d& points, std:
     }
     return result;
   }
-  Eigen::Map<const Eigen::MatrixXd> X(points.coordinates().data(), static_cast<Eigen::Index>(D), static_cast<Eigen::Index>(n));
-  Eigen::VectorXd mean = X.rowwise().mean();
-  Eigen::MatrixXd centred = X.colwise() - mean;
-  Eigen::MatrixXd covariance = centred * centred.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
-  Eigen::MatrixXd axes(static_cast<Eigen::Index>(D), static_cast<Eigen::Index>(m));
-  for(std::size_t a = 0; a < m; ++a) {
-    Eigen::VectorXd axis = solver.eigenvectors().col(Eigen::Index(D - 1 - a));
-    Eigen::Index largest;
-    axis.cwiseAbs().maxCoeff(&largest);
-    axes.col(static_cast<Eigen::Index>(a)) = axis(largest) < 0 ? Eigen::VectorXd(-axis) : axis;
-  }
-  Eigen::MatrixXd projected = axes.transpose() * centred;
+  Principal_axes pca = principal_axes(points, n);
+  Eigen::Map<const Eigen::MatrixXd> X(points.coordinates().data(), static_cast<Eigen::Index>(D),
+                                      static_cast<Eigen::Index>(n));
+  // Fewer points than axes: the missing axes get zero coordinates.
+  const Eigen::Index used = (std::min)(static_cast<Eigen::Index>(m), pca.axes.cols());
+  Eigen::MatrixXd projected = pca.axes.leftCols(used).transpose() * (X.colwise() - pca.mean);
   for(std::size_t i = 0; i < n; ++i) {
-    for(std::size_t a = 0; a < m; ++a) row[a] = projected(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i));
+    for(std::size_t a = 0; a < std::size_t(used); ++a) row[a] = projected(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i));
     result.push_back(row);
   }
   return result;

@@ -1,0 +1,86 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Principal axes of a point cloud, in time linear in the ambient dimension D:
+// on at most `sample_size` evenly spaced points, from the s x s Gram matrix
+// when s < D (cost s^2 D), from the D x D covariance otherwise (cost s D^2).
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_H
+
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Simplicial_complex_d {
+namespace internal {
+
+struct Principal_axes
+{
+  Eigen::VectorXd mean;       // D
+  Eigen::MatrixXd axes;       // D x r, orthonormal columns, largest variance first
+  Eigen::VectorXd variances;  // r, decreasing
+};
+
+// Orthonormal axes of the centred rows of `X` (s x D), largest variance first,
+// each signed so that its largest entry is positive (deterministic output).
+inline void principal_axes_of_rows(const Eigen::MatrixXd& X, Principal_axes& result)
+{
+  const Eigen::Index s = X.rows(), D = X.cols();
+  Eigen::MatrixXd axes;
+  Eigen::VectorXd variances;
+  if(s < D) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(X * X.transpose());
+    Eigen::Index r = s;
+    axes.resize(D, r);
+    variances.resize(r);
+    for(Eigen::Index a = 0; a < r; ++a) {
+      double lambda = (std::max)(0., solver.eigenvalues()(s - 1 - a));
+      variances(a) = lambda / double((std::max<Eigen::Index>)(s, 1));
+      Eigen::VectorXd axis = X.transpose() * solver.eigenvectors().col(s - 1 - a);
+      double norm = axis.norm();
+      axes.col(a) = norm > 0 ? Eigen::VectorXd(axis / norm) : Eigen::VectorXd(Eigen::VectorXd::Zero(D));
+    }
+  } else {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(X.transpose() * X);
+    axes.resize(D, D);
+    variances.resize(D);
+    for(Eigen::Index a = 0; a < D; ++a) {
+      variances(a) = (std::max)(0., solver.eigenvalues()(D - 1 - a)) / double(s);
+      axes.col(a) = solver.eigenvectors().col(D - 1 - a);
+    }
+  }
+  for(Eigen::Index a = 0; a < axes.cols(); ++a) {
+    Eigen::Index largest;
+    axes.col(a).cwiseAbs().maxCoeff(&largest);
+    if(axes(largest, a) < 0) axes.col(a) = -axes.col(a);
+  }
+  result.axes = std::move(axes);
+  result.variances = std::move(variances);
+}
+
+inline Principal_axes principal_axes(const Point_cloud_d& points, std::size_t sample_size = 2000)
+{
+  const std::size_t n = points.size(), D = points.dimension();
+  const std::size_t s = (std::min)(n, sample_size);
+  Eigen::MatrixXd X(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(D));
+  for(std::size_t i = 0; i < s; ++i) {
+    std::size_t p = s == n ? i : i * n / s;
+    for(std::size_t j = 0; j < D; ++j) X(Eigen::Index(i), Eigen::Index(j)) = points.coordinate(p, j);
+  }
+  Principal_axes result;
+  result.mean = X.colwise().mean().transpose();
+  X.rowwise() -= result.mean.transpose();
+  principal_axes_of_rows(X, result);
+  return result;
+}
+
+} // namespace internal
+} // namespace Simplicial_complex_d
+} // namespace CGAL
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_H
