@@ -1,8 +1,9 @@
-// Z/2 Betti numbers and persistence of a fine triangulated torus, ours and
-// GUDHI's (Simplex_tree + Persistent_cohomology over Z/2), each side in its
-// own forked child so that its peak memory is its own.
+// Z/2 Betti numbers and persistence of a fine triangulated torus and 3-torus,
+// ours and GUDHI's (Simplex_tree + Persistent_cohomology over Z/2), each side
+// in its own forked child so that its peak memory is its own.
 //
-// Usage: benchmark_homology [n m]   (a n x m grid torus has 6nm simplices; default 500 334)
+// Usage: benchmark_homology [n m l]   (the n x m grid torus has 6nm simplices,
+// the l x l x l grid 3-torus 26 l^3; default 500 334 33, about 10^6 each)
 #include <CGAL/Simplicial_complex_d.h>
 
 #ifdef MR_WITH_GUDHI
@@ -29,7 +30,7 @@ struct Measure
   double build = 0, betti = 0, persistence = 0;
   long peak_kb = 0;
   std::size_t simplices = 0;
-  int b0 = -1, b1 = -1, b2 = -1;
+  int betti_numbers[4] = {-1, -1, -1, -1};
   std::size_t bars = 0;
 };
 
@@ -38,15 +39,21 @@ double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-using Triangles = std::vector<std::array<SC::Vertex_id, 3>>;
+using Simplices = std::vector<std::vector<SC::Vertex_id>>;
 
-// The height filtration: a triangle enters at its largest grid row.
-double height(const std::array<SC::Vertex_id, 3>& t, SC::Vertex_id m)
+// The height filtration: a top simplex enters at the largest first grid
+// coordinate of its vertices (vertex id / layer).
+double height(const std::vector<SC::Vertex_id>& s, SC::Vertex_id layer)
 {
-  return double((std::max)({t[0], t[1], t[2]}) / m);
+  return double(*std::max_element(s.begin(), s.end()) / layer);
 }
 
-Measure ours(const Triangles& triangles, SC::Vertex_id m)
+void copy_betti(const std::vector<std::size_t>& b, Measure& r)
+{
+  for(std::size_t d = 0; d < b.size() && d < 4; ++d) r.betti_numbers[d] = int(b[d]);
+}
+
+Measure ours(const Simplices& triangles, SC::Vertex_id m)
 {
   Measure r;
   auto t = std::chrono::steady_clock::now();
@@ -55,9 +62,8 @@ Measure ours(const Triangles& triangles, SC::Vertex_id m)
   r.build = seconds_since(t);
   r.simplices = c.number_of_simplices();
   t = std::chrono::steady_clock::now();
-  std::vector<std::size_t> b = SC::betti_numbers(c);
+  copy_betti(SC::betti_numbers(c), r);
   r.betti = seconds_since(t);
-  r.b0 = int(b[0]); r.b1 = int(b[1]); r.b2 = int(b[2]);
   t = std::chrono::steady_clock::now();
   SC::Filtration f;
   for(const auto& tri : triangles) f.insert(tri, height(tri, m));
@@ -67,7 +73,7 @@ Measure ours(const Triangles& triangles, SC::Vertex_id m)
 }
 
 #ifdef MR_WITH_GUDHI
-Measure gudhi(const Triangles& triangles, SC::Vertex_id m)
+Measure gudhi(const Simplices& triangles, SC::Vertex_id m)
 {
   using ST = Gudhi::Simplex_tree<>;
   using Field = Gudhi::persistent_cohomology::Field_Zp;
@@ -84,7 +90,7 @@ Measure gudhi(const Triangles& triangles, SC::Vertex_id m)
     pcoh.init_coefficients(2);
     pcoh.compute_persistent_cohomology();
     std::vector<int> b = pcoh.betti_numbers();
-    r.b0 = b[0]; r.b1 = b[1]; r.b2 = b[2];
+    copy_betti(std::vector<std::size_t>(b.begin(), b.end()), r);
   }
   r.betti = seconds_since(t);
   t = std::chrono::steady_clock::now();
@@ -122,32 +128,36 @@ Measure in_child(const std::function<Measure()>& side)
 
 void print(const char* name, const Measure& r)
 {
-  std::printf("%-8s simplices %zu  build %.3f s  betti %.3f s (%d %d %d)  persistence %.3f s (%zu bars)  peak %.0f MB\n",
-              name, r.simplices, r.build, r.betti, r.b0, r.b1, r.b2, r.persistence, r.bars, r.peak_kb / 1024.);
+  std::printf("%-8s simplices %zu  build %.3f s  betti %.3f s (%d %d %d %d)  persistence %.3f s (%zu bars)  peak %.0f MB\n",
+              name, r.simplices, r.build, r.betti, r.betti_numbers[0], r.betti_numbers[1], r.betti_numbers[2], r.betti_numbers[3], r.persistence, r.bars,
+              r.peak_kb / 1024.);
 }
 
 } // namespace
 
-int main(int argc, char** argv)
+void compare(const char* name, const SC::Abstract_simplicial_complex& complex, SC::Vertex_id layer)
 {
-  SC::Vertex_id n = argc > 2 ? SC::Vertex_id(std::atoi(argv[1])) : 500;
-  SC::Vertex_id m = argc > 2 ? SC::Vertex_id(std::atoi(argv[2])) : 334;
-  Triangles triangles;
-  SC::Abstract_simplicial_complex torus = SC::triangulated_torus(n, m);
-  for(SC::Simplex_handle s : torus.simplices(2)) {
-    SC::Vertex_range v = torus.vertices(s);
-    triangles.push_back({v[0], v[1], v[2]});
-  }
-  std::printf("torus %u x %u grid: %zu triangles\n", n, m, triangles.size());
-  Measure a = in_child([&] { return ours(triangles, m); });
+  Simplices top;
+  for(SC::Simplex_handle s : complex.simplices(complex.dimension())) top.push_back(complex.simplex(s));
+  std::printf("%s: %zu top simplices, %zu simplices\n", name, top.size(), complex.number_of_simplices());
+  Measure a = in_child([&] { return ours(top, layer); });
   print("ours", a);
 #ifdef MR_WITH_GUDHI
-  Measure g = in_child([&] { return gudhi(triangles, m); });
+  Measure g = in_child([&] { return gudhi(top, layer); });
   print("GUDHI", g);
   std::printf("ratios GUDHI / ours: build %.2f  betti %.2f  persistence %.2f  peak memory %.2f\n", g.build / a.build,
               g.betti / a.betti, g.persistence / a.persistence, double(g.peak_kb) / double(a.peak_kb));
 #else
   std::printf("GUDHI not found: no side-by-side numbers\n");
 #endif
+}
+
+int main(int argc, char** argv)
+{
+  SC::Vertex_id n = argc > 3 ? SC::Vertex_id(std::atoi(argv[1])) : 500;
+  SC::Vertex_id m = argc > 3 ? SC::Vertex_id(std::atoi(argv[2])) : 334;
+  SC::Vertex_id l = argc > 3 ? SC::Vertex_id(std::atoi(argv[3])) : 33;
+  compare(("torus, " + std::to_string(n) + " x " + std::to_string(m) + " grid").c_str(), SC::triangulated_torus(n, m), m);
+  compare(("3-torus, " + std::to_string(l) + "^3 grid").c_str(), SC::triangulated_3_torus(l), l * l);
   return 0;
 }

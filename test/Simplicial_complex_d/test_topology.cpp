@@ -151,6 +151,16 @@ TEST(Homology, DisjointPiecesAndFullSimplex)
   EXPECT_TRUE(SC::betti_numbers(Complex()).empty());
 }
 
+TEST(Homology, ThreeTorus)
+{
+  Complex c = SC::triangulated_3_torus(4);
+  EXPECT_EQ(c.f_vector(), (std::vector<std::size_t>{64, 7 * 64, 12 * 64, 6 * 64}));
+  EXPECT_EQ(SC::betti_numbers(c), (Betti{1, 3, 3, 1}));
+  SC::Manifold_report r = SC::manifold_report(c, 3);
+  EXPECT_TRUE(r.is_manifold()) << r.combinatorial_manifold.reason;
+  EXPECT_TRUE(r.orientable.passed);
+}
+
 TEST(Homology, FineTorusOfAMillionSimplices)
 {
   Complex c = SC::triangulated_torus(500, 334);

@@ -48,6 +48,32 @@ inline Abstract_simplicial_complex triangulated_klein_bottle(Vertex_id n, Vertex
 { return internal::glued_grid(n, m, true); }
 
 /// \ingroup PkgSimplicialComplexDRef
+/// A triangulated 3-torus: the periodic `n` x `n` x `n` grid of cubes (n >= 3),
+/// each cut into 6 tetrahedra around its main diagonal (Freudenthal's
+/// triangulation); 6n^3 tetrahedra, 26n^3 simplices, Betti numbers 1 3 3 1.
+inline Abstract_simplicial_complex triangulated_3_torus(Vertex_id n)
+{
+  CGAL_precondition_msg(n >= 3, "a periodic grid needs at least 3 vertices a side");
+  auto id = [n](Vertex_id x, Vertex_id y, Vertex_id z) { return ((x % n) * n + (y % n)) * n + (z % n); };
+  const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  Abstract_simplicial_complex c;
+  c.reserve(3, 6 * std::size_t(n) * n * n);
+  for(Vertex_id x = 0; x < n; ++x)
+    for(Vertex_id y = 0; y < n; ++y)
+      for(Vertex_id z = 0; z < n; ++z)
+        for(const auto& order : orders) {
+          Vertex_id p[3] = {x, y, z};
+          std::vector<Vertex_id> tetrahedron{id(p[0], p[1], p[2])};
+          for(int axis : order) {
+            ++p[axis];
+            tetrahedron.push_back(id(p[0], p[1], p[2]));
+          }
+          c.insert(tetrahedron);
+        }
+  return c;
+}
+
+/// \ingroup PkgSimplicialComplexDRef
 /// The boundary of the `d`-simplex on vertices 0..d: a triangulated `(d-1)`-sphere. \pre `d >= 1`.
 inline Abstract_simplicial_complex boundary_of_simplex(int d)
 {
