@@ -216,6 +216,19 @@ TEST(Writers, OffOfAComplexInR5IsProjectedAndSaysSo)
   EXPECT_FALSE(fs::exists(temporary_path("bad.ply.part")));
 }
 
+TEST(Writers, TextAndCsvPointsRoundTripsAreExact)
+{
+  SC::Point_cloud_d points = SC::add_gaussian_noise(SC::sample_klein_bottle(100, 3., 1., 1), 1e-3, 2);
+  for(const char* name : {"points.xyz", "points.csv"}) {
+    std::string path = temporary_path(name);
+    SC::IO::write_text_points(path, points, std::string(name).find("csv") != std::string::npos ? ',' : ' ');
+    auto back = SC::IO::read_point_file(path);
+    EXPECT_EQ(back.format, "text");
+    EXPECT_TRUE(back.warnings.empty());
+    EXPECT_EQ(back.points.coordinates(), points.coordinates());
+  }
+}
+
 TEST(Writers, ComplexTextRoundTripIsExact)
 {
   SC::Point_cloud_d points = SC::sample_SO3(20, 5);

@@ -22,5 +22,6 @@
 #include <CGAL/Simplicial_complex_d/IO/Complex_text_format.h>
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 #include <CGAL/Simplicial_complex_d/IO/write_surface.h>
+#include <CGAL/Simplicial_complex_d/IO/write_text_points.h>
 
 #endif // CGAL_SIMPLICIAL_COMPLEX_D_H
