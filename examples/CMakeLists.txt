@@ -6,3 +6,10 @@ target_link_libraries(analyze_complex PRIVATE CGAL::Simplicial_complex_d Boost::
 
 add_executable(homology_of_standard_triangulations Simplicial_complex_d/homology_of_standard_triangulations.cpp)
 target_link_libraries(homology_of_standard_triangulations PRIVATE CGAL::Simplicial_complex_d)
+
+add_executable(reconstruct_with_tangential_complex Tangential_complex_reconstruction/reconstruct_with_tangential_complex.cpp)
+target_link_libraries(reconstruct_with_tangential_complex PRIVATE CGAL::Tangential_complex_reconstruction
+                      Boost::program_options nlohmann_json::nlohmann_json)
+
+add_executable(tangential_complex_of_a_torus Tangential_complex_reconstruction/tangential_complex_of_a_torus.cpp)
+target_link_libraries(tangential_complex_of_a_torus PRIVATE CGAL::Tangential_complex_reconstruction)

@@ -10,11 +10,11 @@
 #include <CGAL/Euclidean_distance.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_incremental_neighbor_search.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits.h>
 
 #include <algorithm>
 #include <cstdint>
-#include <queue>
 #include <vector>
 
 namespace CGAL {
@@ -72,6 +72,7 @@ class Neighbor_search_d
   using Distance = CGAL::Euclidean_distance<Traits>;
   using Search = CGAL::Orthogonal_incremental_neighbor_search<Traits, Distance>;
   using Tree = typename Search::Tree;
+  using K_search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance, CGAL::Sliding_midpoint<Traits>, Tree>;
 
 public:
   /// Prepares the search over `points`, which must outlive this object.
@@ -113,21 +114,29 @@ public:
   std::vector<Neighbor> nearest_neighbors(std::size_t i, std::size_t k) const
   {
     std::vector<Neighbor> result;
+    k = (std::min)(k, points_.size() - 1);
     if(k == 0) return result;
-    std::priority_queue<Neighbor> best;  // the k best so far, the worst on top
+    // The k' nearest in the projection (i among them), ranked by exact
+    // distance, hold the k nearest, ties at the k-th distance included, when
+    // the k'-th projected distance exceeds the k-th exact one (no point left
+    // out can be as close); otherwise try again with twice as many. With ties
+    // all included, the answer (by distance, then index) does not depend on
+    // the tree: a longer query's answer starts with a shorter one's.
     Tree_point q = tree_point(i);
-    Search search(tree_, q);
-    for(auto it = search.begin(); it != search.end(); ++it) {
-      if(best.size() == k && it->second > slack * best.top().squared_distance) break;
-      if(it->first.index == i) continue;
-      Neighbor candidate{it->first.index, squared_distance(i, it->first.index)};
-      if(best.size() < k) best.push(candidate);
-      else if(candidate < best.top()) { best.pop(); best.push(candidate); }
+    for(std::size_t wanted = (std::min)(k + 2, points_.size());; wanted = (std::min)(2 * wanted, points_.size())) {
+      K_search search(tree_, q, unsigned(wanted));
+      result.clear();
+      double farthest_projected = 0;
+      for(auto it = search.begin(); it != search.end(); ++it) {
+        farthest_projected = (std::max)(farthest_projected, it->second);
+        if(it->first.index != i) result.push_back({it->first.index, squared_distance(i, it->first.index)});
+      }
+      std::sort(result.begin(), result.end());
+      if(wanted == points_.size() || farthest_projected > slack * result[k - 1].squared_distance) {
+        result.resize(k);
+        return result;
+      }
     }
-    result.reserve(best.size());
-    for(; !best.empty(); best.pop()) result.push_back(best.top());
-    std::reverse(result.begin(), result.end());
-    return result;
   }
 
   /// The points at squared distance at most `r2` from point `i` (`i` excluded), by increasing distance then index.

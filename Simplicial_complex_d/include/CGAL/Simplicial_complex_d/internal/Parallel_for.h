@@ -1,0 +1,48 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One loop over [0, n) that runs sequentially or with TBB by concurrency tag.
+// Each index must write only to its own slot, so that the result does not
+// depend on the scheduling.
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H
+
+#include <CGAL/tags.h>
+
+#include <cstddef>
+#include <type_traits>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Simplicial_complex_d {
+namespace internal {
+
+// Calls f(i) for every i in [0, n); with Parallel_tag in parallel, in chunks of `grain`.
+template <class ConcurrencyTag, class F>
+void parallel_for(std::size_t n, F&& f, std::size_t grain = 64)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+    return;
+  }
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
+#endif
+  (void)grain;
+  for(std::size_t i = 0; i < n; ++i) f(i);
+}
+
+} // namespace internal
+} // namespace Simplicial_complex_d
+} // namespace CGAL
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H

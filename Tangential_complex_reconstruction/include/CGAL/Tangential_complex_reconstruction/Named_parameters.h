@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_NAMED_PARAMETERS_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_NAMED_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal_np {
+enum number_of_neighbors_for_pca_t { number_of_neighbors_for_pca };
+enum tangent_space_map_t { tangent_space_map };
+enum concurrency_tag_t { concurrency_tag };
+} // namespace internal_np
+
+// CGAL's Named_function_parameters, with chaining members for this
+// package's parameters (CGAL's own list cannot be extended out of tree).
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  using CGAL::Named_function_parameters<T, Tag, Base>::Named_function_parameters;
+
+#define CGAL_TCR_NAMED_PARAMETER(TAG, NAME)                                      \
+  template <typename K>                                                          \
+  Named_parameters<K, TAG, Named_parameters> NAME(const K& k) const              \
+  {                                                                              \
+    return Named_parameters<K, TAG, Named_parameters>(k, *this);                 \
+  }
+  CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
+  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
+#undef CGAL_TCR_NAMED_PARAMETER
+};
+/// \endcond
+
+/*!
+\ingroup PkgTangentialComplexReconstructionRef
+Named parameters of the package, chainable as in %CGAL:
+`parameters::number_of_neighbors_for_pca(30).concurrency_tag(CGAL::Parallel_tag())`.
+*/
+namespace parameters {
+
+using CGAL::parameters::default_values;
+
+#define CGAL_TCR_NAMED_PARAMETER(TAG, NAME)                                      \
+  template <typename K>                                                          \
+  Named_parameters<K, TAG> NAME(const K& k)                                      \
+  {                                                                              \
+    return Named_parameters<K, TAG>(k);                                          \
+  }
+/// Number of nearest neighbours whose principal component analysis gives a tangent space.
+CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
+/// A property map from point index to the tangent space at the point, given by `k` spanning vectors.
+CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
+/// `CGAL::Sequential_tag()` or `CGAL::Parallel_tag()` (with TBB).
+CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
+/// A `Simplicial_complex_d::Progress_callback`, for progress and cancellation.
+CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
+#undef CGAL_TCR_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_NAMED_PARAMETERS_H

@@ -1,0 +1,47 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_STATISTICS_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_STATISTICS_H
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+
+/*!
+\ingroup PkgTangentialComplexReconstructionRef
+Timings (wall-clock seconds) and counts of a tangential complex computation.
+Neighbour queries, tangent spaces and stars are computed in one pass over the
+points; its wall time is split between them in proportion to the CPU time of
+each step.
+*/
+struct Statistics
+{
+  /// Building the neighbour search structure and all neighbour queries.
+  double neighbors_seconds = 0;
+  /// Estimating the tangent spaces (0 when given).
+  double tangent_spaces_seconds = 0;
+  /// Computing and certifying the stars.
+  double stars_seconds = 0;
+  /// Detecting the inconsistent simplices.
+  double inconsistencies_seconds = 0;
+  /// Coordinates the neighbour search works in (see `Simplicial_complex_d::Neighbor_search_d`).
+  std::size_t neighbor_search_dimension = 0;
+  /// Times a star's neighbourhood had to grow before it was certified.
+  std::size_t neighborhood_enlargements = 0;
+  /// Mean number of neighbours a certified star used.
+  double mean_star_neighbors = 0;
+  /// Largest number of neighbours a certified star used.
+  std::size_t max_star_neighbors = 0;
+  /// Stars that stay unbounded, or do not span the tangent space, even with all points:
+  /// points on a boundary of the sample, or degenerate input.
+  std::size_t incomplete_stars = 0;
+  /// Stars without any `k`-simplex.
+  std::size_t empty_stars = 0;
+};
+
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_STATISTICS_H

@@ -1,0 +1,319 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TANGENTIAL_COMPLEX_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TANGENTIAL_COMPLEX_H
+
+#include <CGAL/Tangential_complex_reconstruction/Named_parameters.h>
+#include <CGAL/Tangential_complex_reconstruction/Statistics.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
+
+#include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/Progress.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
+
+#include <CGAL/Epick_d.h>
+#include <CGAL/tags.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+
+/*!
+\ingroup PkgTangentialComplexReconstructionRef
+
+The tangential Delaunay complex of Boissonnat and Ghosh of a point cloud
+sampled from a `k`-manifold of R^D.
+
+For every point `p`, the tangent space `T_p` is estimated by local principal
+component analysis (or given), the neighbours of `p` are projected onto `T_p`
+with weights that make the `k`-dimensional regular triangulation of the
+projections the restriction to `T_p` of the Voronoi diagram of R^D, and the
+star of `p` in that triangulation is kept. No D-dimensional triangulation is
+built: the cost is linear in D. Each star is certified against all points:
+its neighbourhood grows until no point outside it can change the star.
+
+The tangential complex is the union of the stars; a simplex is inconsistent
+when it is in the star of some of its vertices but not of all.
+
+\tparam Traits a model of `TangentialComplexTraits`, such as
+`CGAL::Epick_d<CGAL::Dynamic_dimension_tag>`; its points are the input.
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
+TBB); both give the same result.
+*/
+template <class Traits = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, class ConcurrencyTag = CGAL::Sequential_tag>
+class Tangential_complex
+{
+public:
+  /// The traits.
+  using Geom_traits = Traits;
+  /// Input point type.
+  using Point_d = typename Traits::Point_d;
+  /// A simplex as its sorted vertex ids (indices of the input points).
+  using Simplex = std::vector<Simplicial_complex_d::Vertex_id>;
+
+  /*!
+  Takes the points of `points` (a range of `Point_d`) and the intrinsic dimension `k`.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{number_of_neighbors_for_pca}
+      \cgalParamDescription{neighbours whose principal components give each tangent space}
+      \cgalParamType{`std::size_t`}
+      \cgalParamDefault{10 for `k = 1`, 25 for `k = 2`, 100 above (at most the number of points minus 1)}
+    \cgalParamNEnd
+    \cgalParamNBegin{tangent_space_map}
+      \cgalParamDescription{the tangent spaces, given instead of estimated: a property map from the point
+        index (`std::size_t`) to a range of `k` vectors of type `Traits::Vector_d` that span the tangent space}
+      \cgalParamType{a model of `ReadablePropertyMap`}
+      \cgalParamDefault{estimated by PCA}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{progress report and cancellation}
+      \cgalParamType{`Simplicial_complex_d::Progress_callback`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws std::invalid_argument when `k < 1`, `k >= D`, there are fewer than
+  `k + 2` points, points have different dimensions or non-finite coordinates,
+  or the given tangent spaces do not span `k` dimensions.
+  */
+  template <class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Tangential_complex(const PointRange& points, int k, const NamedParameters& np = CGAL::parameters::default_values())
+    : Tangential_complex(to_cloud(points), k, np)
+  {}
+
+  /// Takes the points of a `Simplicial_complex_d::Point_cloud_d`; as the constructor above.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Tangential_complex(Simplicial_complex_d::Point_cloud_d points, int k,
+                     const NamedParameters& np = CGAL::parameters::default_values())
+    : points_(std::move(points)), k_(k)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    const std::size_t n = points_.size(), D = points_.dimension();
+    if(k < 1) throw std::invalid_argument("the intrinsic dimension must be at least 1, got " + std::to_string(k));
+    if(std::size_t(k) >= D)
+      throw std::invalid_argument("the intrinsic dimension k = " + std::to_string(k) +
+                                  " must be smaller than the ambient dimension D = " + std::to_string(D));
+    if(n < std::size_t(k) + 2)
+      throw std::invalid_argument("a tangential complex of dimension " + std::to_string(k) + " needs at least " +
+                                  std::to_string(k + 2) + " points, got " + std::to_string(n));
+    if(n > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+      throw std::invalid_argument("too many points for 32-bit vertex ids");
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t j = 0; j < D; ++j)
+        if(!std::isfinite(points_.coordinate(i, j)))
+          throw std::invalid_argument("point " + std::to_string(i) + " has a coordinate that is not finite");
+    std::size_t default_pca = k == 1 ? 10 : k == 2 ? 25 : 100;
+    pca_neighbors_ = choose_parameter(get_parameter(np, internal_np::number_of_neighbors_for_pca), default_pca);
+    if(pca_neighbors_ < std::size_t(k))
+      throw std::invalid_argument("number_of_neighbors_for_pca must be at least k = " + std::to_string(k));
+    pca_neighbors_ = (std::min)(pca_neighbors_, n - 1);
+    callback_ = choose_parameter(get_parameter(np, CGAL::internal_np::callback), Simplicial_complex_d::Progress_callback());
+    read_tangent_spaces(get_parameter(np, internal_np::tangent_space_map));
+  }
+
+  /// Intrinsic dimension `k`.
+  int intrinsic_dimension() const { return k_; }
+  /// Ambient dimension D.
+  std::size_t ambient_dimension() const { return points_.dimension(); }
+  /// Number of points.
+  std::size_t number_of_points() const { return points_.size(); }
+  /// The points.
+  const Simplicial_complex_d::Point_cloud_d& points() const { return points_; }
+
+  /*!
+  Computes the tangent spaces (unless given), the stars and their
+  inconsistencies. On cancellation by the callback it throws
+  `Simplicial_complex_d::Cancelled` and leaves the object as it was.
+  \throws std::invalid_argument when two points are identical.
+  */
+  void compute_tangential_complex()
+  {
+    using Clock = std::chrono::steady_clock;
+    auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    Statistics statistics;
+    auto t = Clock::now();
+    Simplicial_complex_d::Neighbor_search_d search(points_);
+    statistics.neighbor_search_dimension = search.projection_dimension();
+
+    std::vector<double> bases = given_bases_;
+    if(bases.empty()) bases.assign(points_.size() * points_.dimension() * std::size_t(k_), 0.);
+    std::vector<std::vector<std::uint32_t>> stars(points_.size());
+    star_pass(search, bases, stars, statistics, seconds(t));
+
+    t = Clock::now();
+    std::vector<std::uint32_t> inconsistent = internal::inconsistent_simplices(stars, std::size_t(k_) + 1);
+    statistics.inconsistencies_seconds = seconds(t);
+
+    bases_.swap(bases);
+    stars_.swap(stars);
+    inconsistent_.swap(inconsistent);
+    statistics_ = statistics;
+    computed_ = true;
+  }
+
+  /// Whether `compute_tangential_complex()` has completed.
+  bool is_computed() const { return computed_; }
+
+  /// The `k`-simplices of the star of point `i`, sorted. \pre `is_computed()`.
+  std::vector<Simplex> star(std::size_t i) const
+  {
+    CGAL_precondition(computed_ && i < stars_.size());
+    return unflatten(stars_[i]);
+  }
+
+  /// Number of inconsistent `k`-simplices. \pre `is_computed()`.
+  std::size_t number_of_inconsistent_simplices() const { return inconsistent_.size() / (std::size_t(k_) + 1); }
+
+  /// The inconsistent `k`-simplices, sorted. \pre `is_computed()`.
+  std::vector<Simplex> inconsistent_simplices() const { return unflatten(inconsistent_); }
+
+  /// The tangent space at point `i`: a D x `k` matrix with orthonormal columns. \pre `is_computed()`.
+  Eigen::Map<const Eigen::MatrixXd> tangent_space(std::size_t i) const
+  {
+    CGAL_precondition(computed_);
+    const Eigen::Index D = Eigen::Index(points_.dimension());
+    return Eigen::Map<const Eigen::MatrixXd>(bases_.data() + i * D * k_, D, k_);
+  }
+
+  /// The tangential complex: the union of the stars, over the point indices. \pre `is_computed()`.
+  Simplicial_complex_d::Abstract_simplicial_complex complex() const
+  {
+    CGAL_precondition(computed_);
+    Simplicial_complex_d::Abstract_simplicial_complex c;
+    const std::size_t w = std::size_t(k_) + 1;
+    std::vector<Simplicial_complex_d::Vertex_id> s(w);
+    for(const auto& star : stars_)
+      for(std::size_t i = 0; i < star.size(); i += w) {
+        std::copy(star.begin() + i, star.begin() + i + w, s.begin());
+        c.insert(s);
+      }
+    return c;
+  }
+
+  /// Timings and counts of the last computation.
+  const Statistics& statistics() const { return statistics_; }
+
+private:
+  template <class PointRange>
+  static Simplicial_complex_d::Point_cloud_d to_cloud(const PointRange& points)
+  {
+    Traits traits;
+    auto coordinates = traits.construct_cartesian_const_iterator_d_object();
+    Simplicial_complex_d::Point_cloud_d cloud;
+    std::vector<double> row;
+    std::size_t i = 0;
+    for(const Point_d& p : points) {
+      row.assign(coordinates(p), coordinates(p, 0));
+      if(i == 0) cloud.set_dimension(row.size());
+      else if(row.size() != cloud.dimension())
+        throw std::invalid_argument("point " + std::to_string(i) + " has dimension " + std::to_string(row.size()) +
+                                    ", point 0 has dimension " + std::to_string(cloud.dimension()));
+      cloud.push_back(row);
+      ++i;
+    }
+    return cloud;
+  }
+
+  void read_tangent_spaces(CGAL::internal_np::Param_not_found) {}
+
+  template <class TangentMap>
+  void read_tangent_spaces(const TangentMap& map)
+  {
+    Traits traits;
+    auto coordinates = traits.construct_cartesian_const_iterator_d_object();
+    const std::size_t n = points_.size(), D = points_.dimension();
+    given_bases_.assign(n * D * std::size_t(k_), 0.);
+    Eigen::MatrixXd spanning(Eigen::Index(D), k_);
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto& vectors = get(map, i);
+      int c = 0;
+      for(const auto& v : vectors) {
+        if(c == k_) throw std::invalid_argument("the tangent space of point " + std::to_string(i) + " has more than k vectors");
+        std::vector<double> x(coordinates(v), coordinates(v, 0));
+        if(x.size() != D) throw std::invalid_argument("a tangent vector of point " + std::to_string(i) + " has the wrong dimension");
+        spanning.col(c++) = Eigen::Map<const Eigen::VectorXd>(x.data(), Eigen::Index(D));
+      }
+      Eigen::Map<Eigen::MatrixXd> basis(given_bases_.data() + i * D * k_, Eigen::Index(D), k_);
+      if(c != k_ || !internal::orthonormalize(spanning, basis))
+        throw std::invalid_argument("the tangent space given at point " + std::to_string(i) + " does not span " +
+                                    std::to_string(k_) + " dimensions");
+    }
+  }
+
+  // Neighbours, tangent spaces and certified stars, in one pass over the
+  // points; the pass's wall time is split between the phases in proportion
+  // to the CPU time of each step.
+  void star_pass(const Simplicial_complex_d::Neighbor_search_d& search, std::vector<double>& bases,
+                 std::vector<std::vector<std::uint32_t>>& stars, Statistics& statistics, double tree_seconds) const
+  {
+    using Clock = std::chrono::steady_clock;
+    const std::size_t n = points_.size();
+    const std::size_t initial = (std::min)(n - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 14 : k_ == 3 ? 36 : 12 * k_));
+    internal::Star_pass_input in{points_, search, k_, given_bases_.empty() ? pca_neighbors_ : 0, initial};
+    std::vector<internal::Star_pass_output> out(n);
+    auto t = Clock::now();
+    {
+      Simplicial_complex_d::internal::Progress_reporter progress(callback_, "stars", n);
+      internal::star_pass<ConcurrencyTag>(in, bases, out, progress);
+      progress.finish();
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t).count();
+    for(std::size_t i = 0; i < n; ++i)  // the first duplicate, whatever the thread schedule
+      if(out[i].duplicate_of != std::uint32_t(-1))
+        throw std::invalid_argument("points " + std::to_string(i) + " and " + std::to_string(out[i].duplicate_of) +
+                                    " are identical: remove duplicate points first");
+    double neighbor = 0, tangent = 0, star = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      neighbor += out[i].neighbor_seconds;
+      tangent += out[i].tangent_seconds;
+      star += out[i].star_seconds;
+      statistics.incomplete_stars += !out[i].star.complete;
+      statistics.neighborhood_enlargements += out[i].enlargements;
+      statistics.mean_star_neighbors += double(out[i].neighbors_used) / double(n);
+      statistics.max_star_neighbors = (std::max)(statistics.max_star_neighbors, std::size_t(out[i].neighbors_used));
+      statistics.empty_stars += out[i].star.simplices.empty();
+      stars[i] = std::move(out[i].star.simplices);
+    }
+    const double scale = neighbor + tangent + star > 0 ? wall / (neighbor + tangent + star) : 0.;
+    statistics.neighbors_seconds = tree_seconds + scale * neighbor;
+    statistics.tangent_spaces_seconds = scale * tangent;
+    statistics.stars_seconds = scale * star;
+  }
+
+  std::vector<Simplex> unflatten(const std::vector<std::uint32_t>& flat) const
+  {
+    const std::size_t w = std::size_t(k_) + 1;
+    std::vector<Simplex> out;
+    for(std::size_t i = 0; i < flat.size(); i += w) out.emplace_back(flat.begin() + i, flat.begin() + i + w);
+    return out;
+  }
+
+  Simplicial_complex_d::Point_cloud_d points_;
+  int k_;
+  std::size_t pca_neighbors_ = 0;
+  Simplicial_complex_d::Progress_callback callback_;
+  std::vector<double> given_bases_, bases_;
+  std::vector<std::vector<std::uint32_t>> stars_;
+  std::vector<std::uint32_t> inconsistent_;
+  Statistics statistics_;
+  bool computed_ = false;
+};
+
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TANGENTIAL_COMPLEX_H

@@ -1,0 +1,50 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Lists of k-simplices stored flat: `width` = k + 1 sorted vertex ids a
+// simplex, one simplex after the other, the list sorted lexicographically.
+// Stars are kept this way: no allocation per simplex.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_FLAT_SIMPLEX_LIST_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_FLAT_SIMPLEX_LIST_H
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+inline void sort_flat_simplices(std::vector<std::uint32_t>& flat, std::size_t width)
+{
+  const std::size_t n = flat.size() / width;
+  std::vector<std::size_t> order(n);
+  for(std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::lexicographical_compare(flat.begin() + a * width, flat.begin() + (a + 1) * width,
+                                        flat.begin() + b * width, flat.begin() + (b + 1) * width);
+  });
+  std::vector<std::uint32_t> sorted;
+  sorted.reserve(flat.size());
+  for(std::size_t i : order) sorted.insert(sorted.end(), flat.begin() + i * width, flat.begin() + (i + 1) * width);
+  flat.swap(sorted);
+}
+
+inline bool flat_contains(const std::vector<std::uint32_t>& flat, const std::uint32_t* simplex, std::size_t width)
+{
+  std::size_t lo = 0, hi = flat.size() / width;
+  while(lo < hi) {
+    std::size_t mid = (lo + hi) / 2;
+    const std::uint32_t* s = flat.data() + mid * width;
+    if(std::lexicographical_compare(s, s + width, simplex, simplex + width)) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < flat.size() / width && std::equal(simplex, simplex + width, flat.data() + lo * width);
+}
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_FLAT_SIMPLEX_LIST_H

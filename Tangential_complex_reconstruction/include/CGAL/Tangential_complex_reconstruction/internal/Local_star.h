@@ -1,0 +1,178 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The star of one point p in the k-dimensional regular triangulation of its
+// neighbours projected onto the tangent space T_p. A neighbour q lands at
+// q' (coordinates in an orthonormal basis of T_p, p at the origin) with the
+// weight w(q) - |q - p - q'|^2, where w is the point's own squared weight:
+// the power distance from a point x of T_p to it is |x - q|^2 - w(q), so the
+// regular triangulation is the weighted Voronoi diagram of R^D restricted to T_p.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_H
+
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+
+#include <CGAL/Regular_triangulation.h>
+#include <CGAL/Regular_triangulation_traits_adapter.h>
+#include <CGAL/Triangulation_data_structure.h>
+#include <CGAL/Triangulation_full_cell.h>
+#include <CGAL/Triangulation_vertex.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+// What one star computation found.
+struct Local_star_result
+{
+  // The k-simplices of the star, (k+1) sorted vertex ids each, sorted.
+  std::vector<std::uint32_t> simplices;
+  // The neighbours used span T_p and the star is bounded.
+  bool complete = false;
+  // Distance from p within which every point must have been used for the
+  // star to be the one of all points (valid when complete).
+  double certified_radius = 0;
+};
+
+template <class LocalKernel>
+class Local_star
+{
+  using Adapter = CGAL::Regular_triangulation_traits_adapter<LocalKernel>;
+  using Vertex = CGAL::Triangulation_vertex<Adapter, std::uint32_t>;
+  using Cell = CGAL::Triangulation_full_cell<Adapter>;
+  using TDS = CGAL::Triangulation_data_structure<typename Adapter::Dimension, Vertex, Cell>;
+  using RT = CGAL::Regular_triangulation<LocalKernel, TDS>;
+  using Point = typename LocalKernel::Point_d;
+  using Weighted_point = typename LocalKernel::Weighted_point_d;
+  using Neighbor = Simplicial_complex_d::Neighbor;
+
+public:
+  explicit Local_star(int k) : k_(k), rt_(k) {}
+
+  // Starts the star of p: `basis` (D x k orthonormal columns) spans T_p;
+  // `squared_weight(i)` is point i's own weight w(i), 0 without weights.
+  template <class Squared_weight>
+  void reset(const Simplicial_complex_d::Point_cloud_d& points, std::uint32_t p,
+             const Eigen::Ref<const Eigen::MatrixXd>& basis, const Squared_weight& squared_weight)
+  {
+    points_ = &points;
+    basis_ = basis;
+    p_ = p;
+    rt_.clear();
+    local_.clear();
+    weights_.clear();
+    ids_.clear();
+    append(p, std::vector<double>(std::size_t(k_), 0.), squared_weight(p));
+    vp_ = rt_.insert(weighted(0));
+    vp_->data() = 0;  // vertex data: the row in local_, weights_ and ids_
+  }
+
+  // Inserts neighbors[from, to) (increasing distance from p).
+  template <class Squared_weight>
+  void add(const std::vector<Neighbor>& neighbors, std::size_t from, std::size_t to, const Squared_weight& squared_weight)
+  {
+    const Eigen::Index D = Eigen::Index(points_->dimension());
+    Eigen::Map<const Eigen::VectorXd> origin(points_->point(p_), D);
+    Eigen::VectorXd y(k_);
+    auto hint = vp_;
+    for(std::size_t r = from; r < to; ++r) {
+      const Neighbor& q = neighbors[r];
+      y.noalias() = basis_.transpose() * (Eigen::Map<const Eigen::VectorXd>(points_->point(q.index), D) - origin);
+      // The weight loses the squared distance from q to T_p.
+      append(q.index, std::vector<double>(y.data(), y.data() + k_),
+             squared_weight(q.index) - (std::max)(0., q.squared_distance - y.squaredNorm()));
+      auto v = rt_.insert(weighted(ids_.size() - 1), hint);
+      if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
+      v->data() = std::uint32_t(ids_.size() - 1);
+      hint = v;
+    }
+  }
+
+  // The star of p among the points inserted so far; `max_squared_weight`
+  // bounds the weights of all points, inserted or not.
+  Local_star_result star(double max_squared_weight)
+  {
+    Local_star_result result;
+    if(rt_.current_dimension() < k_) return result;  // the neighbours do not span T_p
+    cells_.clear();
+    rt_.incident_full_cells(vp_, std::back_inserter(cells_));
+    result.complete = true;
+    std::vector<std::uint32_t> simplex(std::size_t(k_) + 1);
+    Eigen::MatrixXd A(k_, k_);
+    Eigen::VectorXd b(k_);
+    double radius = 0;
+    for(auto c : cells_) {
+      if(rt_.is_infinite(c)) { result.complete = false; continue; }
+      for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = std::uint32_t(c->vertex(i)->data());
+      // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
+      const std::vector<double>& x0 = local_[simplex[0]];
+      double n0 = squared_norm(x0) - weights_[simplex[0]];
+      for(int i = 1; i <= k_; ++i) {
+        const std::vector<double>& xi = local_[simplex[std::size_t(i)]];
+        for(int j = 0; j < k_; ++j) A(i - 1, j) = 2 * (xi[std::size_t(j)] - x0[std::size_t(j)]);
+        b(i - 1) = squared_norm(xi) - weights_[simplex[std::size_t(i)]] - n0;
+      }
+      Eigen::VectorXd centre = A.partialPivLu().solve(b);
+      // Squared power radius: |c - x_0|^2 - w_0, which is |c~ - q|^2 - w(q) in R^D
+      // for every vertex q, with c~ the centre lifted into R^D.
+      double r2 = -weights_[simplex[0]];
+      for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[std::size_t(j)]) * (centre(j) - x0[std::size_t(j)]);
+      // A point q can enter only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w).
+      double needed = std::sqrt((std::max)(0., r2 + weights_[0])) + std::sqrt((std::max)(0., r2 + max_squared_weight));
+      radius = (std::max)(radius, std::isfinite(needed) ? needed : std::numeric_limits<double>::infinity());
+      for(auto& v : simplex) v = ids_[v];
+      std::sort(simplex.begin(), simplex.end());
+      result.simplices.insert(result.simplices.end(), simplex.begin(), simplex.end());
+    }
+    result.certified_radius = radius;
+    sort_flat_simplices(result.simplices, std::size_t(k_) + 1);
+    return result;
+  }
+
+private:
+  void append(std::uint32_t id, std::vector<double> local, double weight)
+  {
+    ids_.push_back(id);
+    local_.push_back(std::move(local));
+    weights_.push_back(weight);
+  }
+
+  Weighted_point weighted(std::size_t r) const
+  {
+    return Weighted_point(Point(k_, local_[r].begin(), local_[r].end()), weights_[r]);
+  }
+
+  static double squared_norm(const std::vector<double>& x)
+  {
+    double s = 0;
+    for(double c : x) s += c * c;
+    return s;
+  }
+
+  int k_;
+  RT rt_;
+  const Simplicial_complex_d::Point_cloud_d* points_ = nullptr;
+  Eigen::MatrixXd basis_;
+  std::uint32_t p_ = 0;
+  typename RT::Vertex_handle vp_;
+  std::vector<std::vector<double>> local_;
+  std::vector<double> weights_;
+  std::vector<std::uint32_t> ids_;
+  std::vector<typename RT::Full_cell_handle> cells_;
+};
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_H

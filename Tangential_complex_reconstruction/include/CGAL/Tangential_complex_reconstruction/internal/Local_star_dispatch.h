@@ -1,0 +1,169 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One pass over the points: for each, its nearest neighbours, its tangent
+// space (unless given) and its certified star, with the local
+// triangulation's kernel chosen by the intrinsic dimension k (Epick_d with a
+// static dimension for k <= 3, much faster, a dynamic one above).
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
+
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Tangent_space_estimation.h>
+
+#include <CGAL/Simplicial_complex_d/Progress.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
+
+#include <CGAL/Epick_d.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/enumerable_thread_specific.h>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+struct Star_pass_input
+{
+  const Simplicial_complex_d::Point_cloud_d& points;
+  const Simplicial_complex_d::Neighbor_search_d& search;
+  int k;
+  std::size_t pca_neighbors;      // 0 when the tangent spaces are given
+  std::size_t initial_neighbors;  // first neighbourhood of a star
+};
+
+// What the pass found at one point.
+struct Star_pass_output
+{
+  Local_star_result star;
+  std::uint32_t enlargements = 0, neighbors_used = 0;
+  std::uint32_t duplicate_of = std::uint32_t(-1);
+  double neighbor_seconds = 0, tangent_seconds = 0, star_seconds = 0;  // CPU time of each step
+};
+
+// Grows the star of point i from `nn` (its nearest neighbours, by
+// increasing distance) until it is certified: every point that could change
+// it (closer to p than its certified radius) has been inserted.
+template <class LocalKernel>
+void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_input& in,
+                    const Eigen::Ref<const Eigen::MatrixXd>& basis, std::vector<Simplicial_complex_d::Neighbor>& nn,
+                    Star_pass_output& out)
+{
+  using Clock = std::chrono::steady_clock;
+  const std::size_t n = in.points.size();
+  auto no_weight = [](std::uint32_t) { return 0.; };
+  local.reset(in.points, std::uint32_t(i), basis, no_weight);
+  std::size_t used = (std::min)(in.initial_neighbors, nn.size());
+  local.add(nn, 0, used, no_weight);
+  for(;;) {
+    Local_star_result r = local.star(0.);
+    // Every point not inserted is at least this far from p (squared).
+    const double available = used < nn.size() ? nn[used].squared_distance
+                             : used + 1 == n  ? std::numeric_limits<double>::infinity()
+                                              : nn.back().squared_distance;
+    const double needed = r.certified_radius * r.certified_radius;
+    if(used + 1 == n || (r.complete && needed <= available)) {
+      out.star = std::move(r);
+      out.neighbors_used = std::uint32_t(used);
+      return;
+    }
+    ++out.enlargements;
+    std::size_t next;
+    auto t = Clock::now();
+    // Insert the points closer than the certified radius, but at most twice
+    // as many as now: a thin cell with a huge orthoball, which the next
+    // points usually destroy, must not pull in the whole cloud.
+    if(r.complete && needed <= nn.back().squared_distance) {
+      next = std::size_t(std::upper_bound(nn.begin(), nn.end(), needed,
+                                          [](double d, const Simplicial_complex_d::Neighbor& q) {
+                                            return d < q.squared_distance;
+                                          }) - nn.begin());
+      next = (std::min)((std::max)(next, used + 1), 2 * used);
+    } else {
+      next = (std::min)(n - 1, 2 * used);
+    }
+    if(next > nn.size()) nn = in.search.nearest_neighbors(i, next);
+    out.neighbor_seconds += std::chrono::duration<double>(Clock::now() - t).count();
+    local.add(nn, used, next, no_weight);
+    used = next;
+  }
+}
+
+template <class LocalKernel>
+void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_input& in, std::vector<double>& bases,
+               Star_pass_output& out)
+{
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const std::size_t D = in.points.dimension();
+  auto t = Clock::now();
+  std::vector<Simplicial_complex_d::Neighbor> nn =
+    in.search.nearest_neighbors(i, (std::max)(in.pca_neighbors, in.initial_neighbors));
+  out.neighbor_seconds = since(t);
+  if(nn.front().squared_distance == 0) {
+    out.duplicate_of = nn.front().index;
+    return;
+  }
+  Eigen::Map<Eigen::MatrixXd> basis(bases.data() + i * D * std::size_t(in.k), Eigen::Index(D), in.k);
+  if(in.pca_neighbors > 0) {
+    t = Clock::now();
+    std::vector<Simplicial_complex_d::Neighbor> pca(nn.begin(), nn.begin() + std::ptrdiff_t((std::min)(nn.size(), in.pca_neighbors)));
+    estimate_tangent_space(in.points, i, pca, in.k, basis);
+    out.tangent_seconds = since(t);
+  }
+  const double queries_before = out.neighbor_seconds;
+  t = Clock::now();
+  certified_star(local, i, in, basis, nn, out);
+  out.star_seconds = since(t) - (out.neighbor_seconds - queries_before);  // growth queries count as neighbours
+}
+
+template <class LocalKernel, class ConcurrencyTag>
+void star_pass_in(const Star_pass_input& in, std::vector<double>& bases, std::vector<Star_pass_output>& outputs,
+                  Simplicial_complex_d::internal::Progress_reporter& progress)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::enumerable_thread_specific<Local_star<LocalKernel>> locals(in.k);
+    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(in.points.size(), [&](std::size_t i) {
+      if(progress.cancelled()) return;
+      one_point(locals.local(), i, in, bases, outputs[i]);
+      progress.advance();
+    }, 16);
+    return;
+  }
+#endif
+  Local_star<LocalKernel> local(in.k);
+  for(std::size_t i = 0; i < in.points.size(); ++i) {
+    if(progress.cancelled()) return;
+    one_point(local, i, in, bases, outputs[i]);
+    progress.advance();
+  }
+}
+
+// Runs the pass over all points; `bases` holds the given tangent spaces, or
+// receives the estimated ones.
+template <class ConcurrencyTag>
+void star_pass(const Star_pass_input& in, std::vector<double>& bases, std::vector<Star_pass_output>& outputs,
+               Simplicial_complex_d::internal::Progress_reporter& progress)
+{
+  switch(in.k) {
+  case 1: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<1>>, ConcurrencyTag>(in, bases, outputs, progress); break;
+  case 2: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<2>>, ConcurrencyTag>(in, bases, outputs, progress); break;
+  case 3: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<3>>, ConcurrencyTag>(in, bases, outputs, progress); break;
+  default: star_pass_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, ConcurrencyTag>(in, bases, outputs, progress);
+  }
+}
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H

@@ -1,0 +1,48 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Inconsistencies between stars: a k-simplex in the star of one of its
+// vertices that is missing from the star of another.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_CONSISTENCY_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_CONSISTENCY_H
+
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+// The inconsistent simplices, each once, sorted, flattened (width ids each).
+inline std::vector<std::uint32_t> inconsistent_simplices(const std::vector<std::vector<std::uint32_t>>& stars,
+                                                         std::size_t width)
+{
+  std::vector<std::uint32_t> found;
+  for(std::uint32_t p = 0; p < stars.size(); ++p) {
+    const std::vector<std::uint32_t>& star = stars[p];
+    for(std::size_t s = 0; s < star.size(); s += width) {
+      const std::uint32_t* simplex = star.data() + s;
+      // Report each simplex from its smallest vertex that has it, once.
+      bool seen_before = false, consistent = true;
+      for(std::size_t i = 0; i < width; ++i) {
+        std::uint32_t q = simplex[i];
+        if(q == p) continue;
+        bool has = flat_contains(stars[q], simplex, width);
+        if(!has) consistent = false;
+        else if(q < p) seen_before = true;
+      }
+      if(!consistent && !seen_before) found.insert(found.end(), simplex, simplex + width);
+    }
+  }
+  sort_flat_simplices(found, width);  // already unique; sorted for a deterministic order
+  return found;
+}
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_CONSISTENCY_H

@@ -1,0 +1,55 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tangent space at a point by local principal component analysis, in time
+// linear in the ambient dimension D: the principal directions of the
+// centred neighbourhood come from its (K+1) x (K+1) Gram matrix, never from
+// the D x D covariance matrix.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TANGENT_SPACE_ESTIMATION_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TANGENT_SPACE_ESTIMATION_H
+
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+// Writes to `basis` (D x k, orthonormal columns) the k principal directions
+// of point p and its neighbours.
+inline void estimate_tangent_space(const Simplicial_complex_d::Point_cloud_d& points, std::size_t p,
+                                   const std::vector<Simplicial_complex_d::Neighbor>& neighbors, int k,
+                                   Eigen::Ref<Eigen::MatrixXd> basis)
+{
+  const Eigen::Index D = Eigen::Index(points.dimension()), s = Eigen::Index(neighbors.size() + 1);
+  Eigen::MatrixXd X(s, D);
+  X.row(0) = Eigen::Map<const Eigen::RowVectorXd>(points.point(p), D);
+  for(Eigen::Index r = 1; r < s; ++r) X.row(r) = Eigen::Map<const Eigen::RowVectorXd>(points.point(neighbors[r - 1].index), D);
+  X.rowwise() -= X.colwise().mean();
+  Simplicial_complex_d::internal::Principal_axes pca;
+  Simplicial_complex_d::internal::principal_axes_of_rows(X, pca);
+  basis = pca.axes.leftCols(k);
+}
+
+// Orthonormal basis (D x k) of the span of the k given vectors (columns of
+// `spanning`), or false when they do not span k dimensions.
+inline bool orthonormalize(const Eigen::MatrixXd& spanning, Eigen::Ref<Eigen::MatrixXd> basis)
+{
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(spanning);
+  qr.setThreshold(1e-10);
+  if(qr.rank() < spanning.cols()) return false;
+  Eigen::MatrixXd q = qr.householderQ();
+  basis = q.leftCols(spanning.cols());
+  return true;
+}
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TANGENT_SPACE_ESTIMATION_H

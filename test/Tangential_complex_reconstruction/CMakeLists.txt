@@ -1,0 +1,55 @@
+mr_add_gtest(test_tangential_complex Tangential_complex_reconstruction test_tangential_complex.cpp)
+
+# The command-line tool: results in its JSON report, outputs, errors.
+set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)
+set(tc_out ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME tangential_tool_torus_report
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool}
+    "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--quiet;--report;${tc_out}/torus.json;--output;${tc_out}/torus.off"
+    -DREPORT=${tc_out}/torus.json
+    "-DCHECKS=betti_numbers_z2=[1,2,1];is_manifold=ON;is_pseudomanifold=ON;inconsistent_simplices=0;input/points=1307;input/ambient_dimension=3;intrinsic_dimension/source=given;f_vector/0=1307"
+    -DFILES=${tc_out}/torus.off
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+add_test(NAME tangential_tool_output_reads_back
+  COMMAND analyze_complex --input ${tc_out}/torus.off)
+set_tests_properties(tangential_tool_output_reads_back PROPERTIES DEPENDS tangential_tool_torus_report
+  PASS_REGULAR_EXPRESSION "1307 points in R\\^3.*Betti numbers \\(Z/2\\): 1 2 1\n.*combinatorial manifold: yes")
+add_test(NAME tangential_tool_three_sphere_auto_dimension
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool}
+    "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;auto;--quiet;--threads;2;--report;${tc_out}/s3.json;--output;${tc_out}/s3.txt"
+    -DREPORT=${tc_out}/s3.json
+    "-DCHECKS=betti_numbers_z2=[1,0,0,1];is_manifold=ON;intrinsic_dimension/value=3;intrinsic_dimension/source=estimated;threads=2"
+    -DFILES=${tc_out}/s3.txt
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+add_test(NAME tangential_tool_summary
+  COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2)
+set_tests_properties(tangential_tool_summary PROPERTIES
+  PASS_REGULAR_EXPRESSION "intrinsic dimension: 2 \\(given\\)\ninconsistent simplices: 0\n.*Betti numbers \\(Z/2\\): 1 2 1\n.*manifold: yes")
+
+function(tc_tool_error name expected)
+  add_test(NAME tangential_tool_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool} "-DARGS=${ARGN}" -DEXPECTED_EXIT=2
+            "-DEXPECTED_STDERR=reconstruct_with_tangential_complex: error: ${expected}\n"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+  set_tests_properties(tangential_tool_error_${name} PROPERTIES LABELS fast)
+endfunction()
+tc_tool_error(k_not_below_D "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 3)
+tc_tool_error(k_zero "--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '0' (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 0)
+tc_tool_error(missing_dimension "the option '--intrinsic-dimension' is required (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off)
+tc_tool_error(bad_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off:4: coordinate 'nan' is not finite"
+              --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off -k 2)
+tc_tool_error(too_few_points "a tangential complex of dimension 2 needs at least 4 points, got 3"
+              --input ${CMAKE_CURRENT_SOURCE_DIR}/data/three_points.xyz -k 2)
+tc_tool_error(output_extension "unknown output format '.obj' for ${tc_out}/x.obj: use .off or .ply (complexes of dimension 2 at most) or .txt (any dimension) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --output ${tc_out}/x.obj)
+tc_tool_error(off_for_3_manifold "--output ${tc_out}/s3.off: OFF and PLY files hold complexes of dimension at most 2, not 3: use .txt (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off -k 3 --quiet --output ${tc_out}/s3.off)
+
+add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
+set_tests_properties(tangential_complex_of_a_torus tangential_tool_torus_report tangential_tool_output_reads_back
+  tangential_tool_three_sphere_auto_dimension tangential_tool_summary PROPERTIES LABELS fast)
+set_tests_properties(tangential_complex_of_a_torus PROPERTIES
+  PASS_REGULAR_EXPRESSION "1600 points in R\\^64, inconsistent simplices: 0\nBetti numbers: 1 2 1\nmanifold: yes")

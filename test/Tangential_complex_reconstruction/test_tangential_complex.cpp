@@ -1,0 +1,250 @@
+// The tangential complex on well-spaced samples, against brute-force stars,
+// sequential against parallel, with given tangent spaces, cancellation, bad
+// arguments, and the intrinsic dimension estimate.
+#include <CGAL/Tangential_complex_reconstruction.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star.h>
+
+#include <CGAL/Simplicial_complex_d.h>
+#include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace TC = CGAL::Tangential_complex_reconstruction;
+using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
+using Betti = std::vector<std::size_t>;
+
+namespace {
+
+const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
+
+SC::Point_cloud_d read(const std::string& name) { return SC::IO::read_point_file(data_dir + name).points; }
+
+// Angles on a jittered hexagonal lattice, n columns and an even number of
+// rows: a well-spaced sample of the flat torus of R^4 without the
+// cocircular quadruples of a square grid.
+SC::Point_cloud_d jittered_flat_torus(int n, double jitter, std::uint64_t seed)
+{
+  SC::internal::Random_source random(seed);
+  const int rows = 2 * int(std::lround(n / std::sqrt(3.)));
+  SC::Point_cloud_d torus(4);
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i < n; ++i) {
+      double u = 2 * M_PI / n * (i + 0.5 * (j % 2) + random.uniform(-jitter, jitter));
+      double v = 2 * M_PI / rows * (j + random.uniform(-jitter, jitter));
+      torus.push_back(std::vector<double>{std::cos(u), std::sin(u), std::cos(v), std::sin(v)});
+    }
+  return torus;
+}
+
+SC::Point_cloud_d jittered_circle(int n, double jitter, std::uint64_t seed)
+{
+  SC::internal::Random_source random(seed);
+  SC::Point_cloud_d circle(2);
+  for(int i = 0; i < n; ++i) {
+    double a = 2 * M_PI / n * (i + random.uniform(-jitter, jitter));
+    circle.push_back(std::vector<double>{std::cos(a), std::sin(a)});
+  }
+  return circle;
+}
+
+struct Outcome
+{
+  std::size_t inconsistent;
+  SC::Manifold_report report;
+};
+
+template <class Concurrency = CGAL::Sequential_tag>
+Outcome reconstruct(const SC::Point_cloud_d& points, int k)
+{
+  TC::Tangential_complex<Kernel, Concurrency> tc(points, k);
+  tc.compute_tangential_complex();
+  return {tc.number_of_inconsistent_simplices(), SC::manifold_report(tc.complex(), k)};
+}
+
+void expect_manifold(const Outcome& o, const Betti& betti)
+{
+  EXPECT_EQ(o.inconsistent, 0u);
+  EXPECT_TRUE(o.report.is_manifold()) << o.report.combinatorial_manifold.reason << o.report.pseudomanifold.reason;
+  EXPECT_EQ(o.report.betti_numbers, betti);
+}
+
+} // namespace
+
+TEST(TangentialComplex, CircleInR2AndRotatedIntoR100)
+{
+  SC::Point_cloud_d circle = jittered_circle(300, 0.3, 1);
+  expect_manifold(reconstruct(circle, 1), Betti{1, 1});
+  expect_manifold(reconstruct(SC::random_isometric_embedding(circle, 100, 2), 1), Betti{1, 1});
+}
+
+TEST(TangentialComplex, SphereAndTorusInR3)
+{
+  expect_manifold(reconstruct(SC::sample_sphere(2000, 2, 1., 3), 2), Betti{1, 0, 1});
+  expect_manifold(reconstruct(read("tore3D_1307.off"), 2), Betti{1, 2, 1});
+}
+
+TEST(TangentialComplex, FlatTorusInR4AndInR64)
+{
+  SC::Point_cloud_d torus = jittered_flat_torus(50, 0.05, 4);
+  Outcome o = reconstruct(torus, 2);
+  expect_manifold(o, Betti{1, 2, 1});
+  EXPECT_EQ(o.report.f_vector[0], torus.size());
+  expect_manifold(reconstruct(SC::random_isometric_embedding(torus, 64, 5), 2), Betti{1, 2, 1});
+}
+
+TEST(TangentialComplex, ThreeSphereInR4)
+{
+  expect_manifold(reconstruct(read("S3_in_R4_2k_uniform.off"), 3), Betti{1, 0, 0, 1});
+}
+
+TEST(TangentialComplex, ParallelEqualsSequential)
+{
+  SC::Point_cloud_d so3 = read("SO3_10000.off");
+  TC::Tangential_complex<Kernel, CGAL::Sequential_tag> sequential(so3, 3);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> parallel(so3, 3);
+  sequential.compute_tangential_complex();
+  parallel.compute_tangential_complex();
+  for(std::size_t i = 0; i < so3.size(); ++i) ASSERT_EQ(sequential.star(i), parallel.star(i)) << "star " << i;
+  EXPECT_EQ(sequential.inconsistent_simplices(), parallel.inconsistent_simplices());
+  EXPECT_GT(sequential.number_of_inconsistent_simplices(), 0u);  // removing them is the next step
+}
+
+TEST(TangentialComplex, StarsEqualBruteForceStars)
+{
+  // Every star, certified from a few neighbours, equals the star computed
+  // from all points projected onto the same tangent space.
+  for(const SC::Point_cloud_d& points :
+      {SC::add_gaussian_noise(SC::sample_torus_of_revolution(400, 2., 0.8, 6), 0.01, 7),
+       SC::random_isometric_embedding(SC::sample_sphere(300, 2, 1., 8), 6, 9)}) {
+    TC::Tangential_complex<> tc(points, 2);
+    tc.compute_tangential_complex();
+    SC::Neighbor_search_d search(points);
+    TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<2>>> local(2);
+    auto no_weight = [](std::uint32_t) { return 0.; };
+    for(std::uint32_t i = 0; i < points.size(); ++i) {
+      std::vector<SC::Neighbor> all = search.nearest_neighbors(i, points.size() - 1);
+      local.reset(points, i, tc.tangent_space(i), no_weight);
+      local.add(all, 0, all.size(), no_weight);
+      TC::internal::Local_star_result brute = local.star(0.);
+      std::vector<TC::Tangential_complex<>::Simplex> expected;
+      for(std::size_t s = 0; s < brute.simplices.size(); s += 3)
+        expected.push_back({brute.simplices[s], brute.simplices[s + 1], brute.simplices[s + 2]});
+      ASSERT_EQ(tc.star(i), expected) << "star " << i;
+    }
+    EXPECT_GT(tc.statistics().neighborhood_enlargements, 0u);  // the certificate did make stars grow
+  }
+}
+
+TEST(TangentialComplex, GivenTangentSpaces)
+{
+  // The exact tangent of the unit circle at (cos a, sin a) is (-sin a, cos a).
+  SC::Point_cloud_d circle = jittered_circle(200, 0.3, 10);
+  std::vector<std::vector<Kernel::Vector_d>> tangents;
+  for(std::size_t i = 0; i < circle.size(); ++i) {
+    double t[2] = {-circle.coordinate(i, 1) * 3, circle.coordinate(i, 0) * 3};  // any length
+    tangents.push_back({Kernel::Vector_d(t, t + 2)});
+  }
+  auto map = CGAL::make_property_map(tangents);
+  TC::Tangential_complex<> tc(circle, 1, TC::parameters::tangent_space_map(map));
+  tc.compute_tangential_complex();
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), 0u);
+  EXPECT_NEAR(std::abs(tc.tangent_space(0)(0, 0)), std::abs(circle.coordinate(0, 1)), 1e-12);
+  EXPECT_EQ(SC::betti_numbers(tc.complex()), (Betti{1, 1}));
+  EXPECT_EQ(tc.statistics().tangent_spaces_seconds, 0.);
+
+  const double zero[2] = {0., 0.};
+  tangents[5] = {Kernel::Vector_d(zero, zero + 2)};
+  try {
+    TC::Tangential_complex<> bad(circle, 1, TC::parameters::tangent_space_map(CGAL::make_property_map(tangents)));
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the tangent space given at point 5 does not span 1 dimensions");
+  }
+}
+
+TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
+{
+  std::vector<Kernel::Point_d> points;
+  SC::Point_cloud_d sphere = SC::sample_sphere(1000, 2, 2., 11);
+  for(std::size_t i = 0; i < sphere.size(); ++i) points.emplace_back(3, sphere.point(i), sphere.point(i) + 3);
+  SC::Abstract_simplicial_complex c = TC::reconstruct_with_tangential_complex(
+    points, 2, TC::parameters::concurrency_tag(CGAL::Parallel_tag()).number_of_neighbors_for_pca(20));
+  EXPECT_EQ(SC::betti_numbers(c), (Betti{1, 0, 1}));
+  EXPECT_EQ(c.number_of_vertices(), 1000u);
+}
+
+TEST(TangentialComplex, CancellationLeavesTheObjectValid)
+{
+  SC::Point_cloud_d torus = jittered_flat_torus(30, 0.2, 12);
+  std::vector<std::string> phases;
+  SC::Progress_callback stop_halfway = [&](const SC::Progress& p) {
+    phases.push_back(p.phase);
+    return p.fraction() < 0.5;
+  };
+  TC::Tangential_complex<> tc(torus, 2, TC::parameters::callback(stop_halfway));
+  try {
+    tc.compute_tangential_complex();
+    FAIL() << "not cancelled";
+  } catch(const SC::Cancelled& e) {
+    EXPECT_STREQ(e.what(), "cancelled during the stars phase");
+  }
+  EXPECT_FALSE(tc.is_computed());
+  EXPECT_EQ(phases.front(), "stars");
+  EXPECT_LT(phases.size(), 60u);  // about one call a percent, not one a point
+}
+
+TEST(TangentialComplex, BadArguments)
+{
+  auto message = [](auto&& make) -> std::string {
+    try {
+      make();
+    } catch(const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  SC::Point_cloud_d sphere = SC::sample_sphere(50, 2, 1., 13);
+  EXPECT_EQ(message([&] { TC::Tangential_complex<> tc(sphere, 3); }),
+            "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3");
+  EXPECT_EQ(message([&] { TC::Tangential_complex<> tc(sphere, 0); }), "the intrinsic dimension must be at least 1, got 0");
+  SC::Point_cloud_d three(3);
+  for(int i = 0; i < 3; ++i) three.push_back(sphere.point(i));
+  EXPECT_EQ(message([&] { TC::Tangential_complex<> tc(three, 2); }),
+            "a tangential complex of dimension 2 needs at least 4 points, got 3");
+  SC::Point_cloud_d with_nan(3);
+  for(std::size_t i = 0; i < sphere.size(); ++i) {
+    std::vector<double> p(sphere.point(i), sphere.point(i) + 3);
+    if(i == 7) p[1] = std::nan("");
+    with_nan.push_back(p);
+  }
+  EXPECT_EQ(message([&] { TC::Tangential_complex<> tc(with_nan, 2); }), "point 7 has a coordinate that is not finite");
+  SC::Point_cloud_d duplicated = sphere;
+  duplicated.push_back(sphere.point(9));
+  EXPECT_EQ(message([&] {
+              TC::Tangential_complex<> tc(duplicated, 2);
+              tc.compute_tangential_complex();
+            }),
+            "points 9 and 50 are identical: remove duplicate points first");
+}
+
+TEST(IntrinsicDimension, EstimatedOnTheSampleManifolds)
+{
+  struct Case { const char* name; SC::Point_cloud_d points; int k; };
+  std::vector<Case> cases = {{"circle in R^10", SC::random_isometric_embedding(SC::sample_circle(2000, 1., 1), 10, 2), 1},
+                             {"sphere", SC::sample_sphere(4000, 2, 1., 3), 2},
+                             {"torus", read("tore3D_1307.off"), 2},
+                             {"flat torus in R^4", SC::sample_flat_torus(5000, 2, 1., 4), 2},
+                             {"Klein bottle in R^5", read("Kl.off"), 2},
+                             {"3-sphere", read("S3_in_R4_2k_uniform.off"), 3},
+                             {"SO(3) in R^9", read("SO3_10000.off"), 3},
+                             {"noisy sphere", SC::add_gaussian_noise(SC::sample_sphere(4000, 2, 1., 5), 0.01, 6), 2}};
+  for(const Case& c : cases) {
+    SC::Neighbor_search_d search(c.points);
+    SC::Intrinsic_dimension_estimate e = SC::estimate_intrinsic_dimension(c.points, search);
+    EXPECT_EQ(e.dimension, c.k) << c.name << ": mean local dimension " << e.mean_local_dimension;
+    EXPECT_GT(e.agreement, 0.8) << c.name;
+  }
+}
