@@ -363,7 +363,8 @@ TEST(NeighborSearch, ExactInHighDimensionThroughAProjection)
       EXPECT_EQ(ball.back().index, expected[40].index);
     }
   }
-  SC::Neighbor_search_d low(SC::sample_sphere(50, 2, 1., 4));
+  SC::Point_cloud_d sphere = SC::sample_sphere(50, 2, 1., 4);
+  SC::Neighbor_search_d low(sphere);
   EXPECT_EQ(low.projection_dimension(), 3u);
   EXPECT_EQ(low.nearest_neighbors(3, 100).size(), 49u);  // all the others
 }

@@ -107,6 +107,9 @@ public:
     tree_.build();  // so that concurrent queries never trigger the lazy build
   }
 
+  /// Not from a temporary: the search keeps a reference to the points.
+  explicit Neighbor_search_d(Point_cloud_d&&, std::size_t = 10) = delete;
+
   /// Number of coordinates the tree searches in (D when no projection is used).
   std::size_t projection_dimension() const { return m_; }
 
