@@ -16,3 +16,7 @@ function(mr_add_benchmark name source)
 endfunction()
 
 mr_add_benchmark(benchmark_homology Simplicial_complex_d/benchmark_homology.cpp CGAL::Simplicial_complex_d)
+
+mr_add_benchmark(benchmark_tangential_complex Tangential_complex_reconstruction/benchmark_tangential_complex.cpp
+                 CGAL::Tangential_complex_reconstruction)
+target_compile_definitions(benchmark_tangential_complex PRIVATE MR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -5,6 +5,15 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_dependencies.sh" libgudhi-dev
 "$root/scripts/configure.sh" -DMANIFOLD_RECONSTRUCTION_BUILD_BENCHMARKS=ON
-cmake --build "$root/build" --target benchmark_homology -j "$(nproc)"
+# Usage: scripts/run_benchmarks.sh [homology|tangential] [arguments of that benchmark]
+which=${1:-all}
+[ $# -gt 0 ] && shift
 echo "== $(date -u +%F) on $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-"$root/build/bin/benchmark_homology" "$@"
+if [ "$which" = all ] || [ "$which" = homology ]; then
+  cmake --build "$root/build" --target benchmark_homology -j "$(nproc)"
+  "$root/build/bin/benchmark_homology" "$@"
+fi
+if [ "$which" = all ] || [ "$which" = tangential ]; then
+  cmake --build "$root/build" --target benchmark_tangential_complex -j "$(nproc)"
+  "$root/build/bin/benchmark_tangential_complex" "$@"
+fi

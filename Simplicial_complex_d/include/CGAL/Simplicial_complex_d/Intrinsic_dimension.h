@@ -71,7 +71,7 @@ inline Intrinsic_dimension_estimate estimate_intrinsic_dimension(const Point_clo
     for(std::size_t r = 0; r < nn.size(); ++r)
       X.row(Eigen::Index(r + 1)) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[r].index), Eigen::Index(D));
     X.rowwise() -= X.colwise().mean();
-    internal::principal_axes_of_rows(X, pca);
+    internal::principal_axes_of_rows(X, pca, 0);  // the variances suffice
     double total = pca.variances.sum(), cumulated = 0;
     std::size_t d = 0;
     while(d < std::size_t(pca.variances.size()) && cumulated < explained_variance * total) cumulated += pca.variances(Eigen::Index(d++));

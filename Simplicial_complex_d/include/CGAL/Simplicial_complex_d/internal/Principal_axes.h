@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace CGAL {
 namespace Simplicial_complex_d {
@@ -27,32 +28,33 @@ struct Principal_axes
 };
 
 // Orthonormal axes of the centred rows of `X` (s x D), largest variance first,
-// each signed so that its largest entry is positive (deterministic output).
-inline void principal_axes_of_rows(const Eigen::MatrixXd& X, Principal_axes& result)
+// each signed so that its largest entry is positive (deterministic output);
+// all the variances, but only the first `max_axes` axes.
+inline void principal_axes_of_rows(const Eigen::MatrixXd& X, Principal_axes& result,
+                                   Eigen::Index max_axes = std::numeric_limits<Eigen::Index>::max())
 {
   const Eigen::Index s = X.rows(), D = X.cols();
   Eigen::MatrixXd axes;
   Eigen::VectorXd variances;
   if(s < D) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(X * X.transpose());
-    Eigen::Index r = s;
+    Eigen::Index r = (std::min)(s, max_axes);
     axes.resize(D, r);
-    variances.resize(r);
+    variances.resize(s);
+    for(Eigen::Index a = 0; a < s; ++a)
+      variances(a) = (std::max)(0., solver.eigenvalues()(s - 1 - a)) / double((std::max<Eigen::Index>)(s, 1));
     for(Eigen::Index a = 0; a < r; ++a) {
-      double lambda = (std::max)(0., solver.eigenvalues()(s - 1 - a));
-      variances(a) = lambda / double((std::max<Eigen::Index>)(s, 1));
       Eigen::VectorXd axis = X.transpose() * solver.eigenvectors().col(s - 1 - a);
       double norm = axis.norm();
       axes.col(a) = norm > 0 ? Eigen::VectorXd(axis / norm) : Eigen::VectorXd(Eigen::VectorXd::Zero(D));
     }
   } else {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(X.transpose() * X);
-    axes.resize(D, D);
+    Eigen::Index r = (std::min)(D, max_axes);
+    axes.resize(D, r);
     variances.resize(D);
-    for(Eigen::Index a = 0; a < D; ++a) {
-      variances(a) = (std::max)(0., solver.eigenvalues()(D - 1 - a)) / double(s);
-      axes.col(a) = solver.eigenvectors().col(D - 1 - a);
-    }
+    for(Eigen::Index a = 0; a < D; ++a) variances(a) = (std::max)(0., solver.eigenvalues()(D - 1 - a)) / double(s);
+    for(Eigen::Index a = 0; a < r; ++a) axes.col(a) = solver.eigenvectors().col(D - 1 - a);
   }
   for(Eigen::Index a = 0; a < axes.cols(); ++a) {
     Eigen::Index largest;

@@ -32,7 +32,7 @@ inline void estimate_tangent_space(const Simplicial_complex_d::Point_cloud_d& po
   for(Eigen::Index r = 1; r < s; ++r) X.row(r) = Eigen::Map<const Eigen::RowVectorXd>(points.point(neighbors[r - 1].index), D);
   X.rowwise() -= X.colwise().mean();
   Simplicial_complex_d::internal::Principal_axes pca;
-  Simplicial_complex_d::internal::principal_axes_of_rows(X, pca);
+  Simplicial_complex_d::internal::principal_axes_of_rows(X, pca, k);
   basis = pca.axes.leftCols(k);
 }
 
