@@ -5,5 +5,6 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_dependencies.sh"
 "$root/scripts/configure.sh"
-cmake --build "$root/build" --target analyze_complex -j "$(nproc)"
-"$root/build/bin/analyze_complex" --input "$root/data/complexes/klein_bottle_R4.sc"
+cmake --build "$root/build" --target reconstruct_with_tangential_complex -j "$(nproc)"
+"$root/build/bin/reconstruct_with_tangential_complex" --input "$root/data/gudhi/tore3D_1307.off" \
+  --intrinsic-dimension 2 --output "$root/build/torus_reconstruction.off" --report "$root/build/torus_reconstruction.json"

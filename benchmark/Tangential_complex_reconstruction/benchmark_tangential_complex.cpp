@@ -111,10 +111,11 @@ Measure gudhi(const SC::Point_cloud_d& cloud)
 }
 #endif
 
+// Inputs are made one at a time, so that the children inherit only the current one.
 struct Case
 {
   std::string name;
-  SC::Point_cloud_d points;
+  std::function<SC::Point_cloud_d()> points;
   int k;
 };
 
@@ -140,25 +141,26 @@ int main(int argc, char** argv)
   std::vector<Case> cases;
   for(std::size_t n : {10000u, 100000u, 1000000u})
     if(!(quick && n == 1000000u))
-      cases.push_back({"flat torus, R^4, " + std::to_string(n) + " points", SC::sample_flat_torus(n, 2, 1., 1), 2});
-  SC::Point_cloud_d torus = SC::sample_flat_torus(10000, 2, 1., 1);
+      cases.push_back({"flat torus, R^4, " + std::to_string(n) + " points",
+                       [n] { return SC::sample_flat_torus(n, 2, 1., 1); }, 2});
   for(std::size_t D : {16u, 64u, 256u})
     if(!(quick && D == 256u))
       cases.push_back({"flat torus rotated into R^" + std::to_string(D) + ", 10000 points",
-                       SC::random_isometric_embedding(torus, D, 2), 2});
+                       [D] { return SC::random_isometric_embedding(SC::sample_flat_torus(10000, 2, 1., 1), D, 2); }, 2});
   for(auto [file, k] : {std::pair<const char*, int>{"SO3_10000.off", 3}, {"bunny_5000.off", 2}, {"KleinBottle5D.off", 2}}) {
     std::string path = data + "/" + file;
     if(!std::filesystem::exists(path)) {
       std::printf("(skipping %s: not found)\n", path.c_str());
       continue;
     }
-    cases.push_back({file, SC::IO::read_point_file(path).points, k});
+    cases.push_back({file, [path] { return SC::IO::read_point_file(path).points; }, k});
   }
 
   for(const Case& c : cases) {
+    const SC::Point_cloud_d points = c.points();
     std::printf("%s (k = %d)\n", c.name.c_str(), c.k);
     std::fflush(stdout);
-    Measure a = in_child([&] { return ours(c.points, c.k); });
+    Measure a = in_child([&] { return ours(points, c.k); });
     if(!a.ran) {
       std::printf("  ours   failed\n");
       continue;
@@ -166,11 +168,11 @@ int main(int argc, char** argv)
     print("ours", a);
     std::printf("         phases: neighbours %.3f s, tangent spaces %.3f s, stars %.3f s\n", a.neighbors, a.tangents, a.stars);
 #ifdef MR_WITH_GUDHI
-    if(c.points.size() > gudhi_max) {
+    if(points.size() > gudhi_max) {
       std::printf("  GUDHI  skipped (more than %zu points)\n", gudhi_max);
       continue;
     }
-    Measure g = in_child([&] { return c.k == 2 ? gudhi<2>(c.points) : gudhi<3>(c.points); });
+    Measure g = in_child([&] { return c.k == 2 ? gudhi<2>(points) : gudhi<3>(points); });
     if(!g.ran) {
       std::printf("  GUDHI  failed\n");
       continue;
