@@ -262,7 +262,7 @@ private:
   {
     using Clock = std::chrono::steady_clock;
     const std::size_t n = points_.size();
-    const std::size_t initial = (std::min)(n - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 14 : k_ == 3 ? 36 : 12 * k_));
+    const std::size_t initial = (std::min)(n - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 10 : k_ == 3 ? 36 : 12 * k_));
     internal::Star_pass_input in{points_, search, k_, given_bases_.empty() ? pca_neighbors_ : 0, initial};
     std::vector<internal::Star_pass_output> out(n);
     auto t = Clock::now();

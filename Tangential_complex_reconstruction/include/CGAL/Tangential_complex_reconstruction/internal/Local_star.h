@@ -72,7 +72,7 @@ public:
     local_.clear();
     weights_.clear();
     ids_.clear();
-    append(p, std::vector<double>(std::size_t(k_), 0.), squared_weight(p));
+    append(p, nullptr, squared_weight(p));
     vp_ = rt_.insert(weighted(0));
     vp_->data() = 0;  // vertex data: the row in local_, weights_ and ids_
   }
@@ -89,8 +89,7 @@ public:
       const Neighbor& q = neighbors[r];
       y.noalias() = basis_.transpose() * (Eigen::Map<const Eigen::VectorXd>(points_->point(q.index), D) - origin);
       // The weight loses the squared distance from q to T_p.
-      append(q.index, std::vector<double>(y.data(), y.data() + k_),
-             squared_weight(q.index) - (std::max)(0., q.squared_distance - y.squaredNorm()));
+      append(q.index, y.data(), squared_weight(q.index) - (std::max)(0., q.squared_distance - y.squaredNorm()));
       auto v = rt_.insert(weighted(ids_.size() - 1), hint);
       if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
       v->data() = std::uint32_t(ids_.size() - 1);
@@ -115,18 +114,18 @@ public:
       if(rt_.is_infinite(c)) { result.complete = false; continue; }
       for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = std::uint32_t(c->vertex(i)->data());
       // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
-      const std::vector<double>& x0 = local_[simplex[0]];
+      const double* x0 = local(simplex[0]);
       double n0 = squared_norm(x0) - weights_[simplex[0]];
       for(int i = 1; i <= k_; ++i) {
-        const std::vector<double>& xi = local_[simplex[std::size_t(i)]];
-        for(int j = 0; j < k_; ++j) A(i - 1, j) = 2 * (xi[std::size_t(j)] - x0[std::size_t(j)]);
+        const double* xi = local(simplex[std::size_t(i)]);
+        for(int j = 0; j < k_; ++j) A(i - 1, j) = 2 * (xi[j] - x0[j]);
         b(i - 1) = squared_norm(xi) - weights_[simplex[std::size_t(i)]] - n0;
       }
       Eigen::VectorXd centre = A.partialPivLu().solve(b);
       // Squared power radius: |c - x_0|^2 - w_0, which is |c~ - q|^2 - w(q) in R^D
       // for every vertex q, with c~ the centre lifted into R^D.
       double r2 = -weights_[simplex[0]];
-      for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[std::size_t(j)]) * (centre(j) - x0[std::size_t(j)]);
+      for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[j]) * (centre(j) - x0[j]);
       // A point q can enter only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w).
       double needed = std::sqrt((std::max)(0., r2 + weights_[0])) + std::sqrt((std::max)(0., r2 + max_squared_weight));
       radius = (std::max)(radius, std::isfinite(needed) ? needed : std::numeric_limits<double>::infinity());
@@ -140,22 +139,26 @@ public:
   }
 
 private:
-  void append(std::uint32_t id, std::vector<double> local, double weight)
+  // Appends a point: its id, local coordinates (the origin for nullptr) and weight.
+  void append(std::uint32_t id, const double* local, double weight)
   {
     ids_.push_back(id);
-    local_.push_back(std::move(local));
+    if(local) local_.insert(local_.end(), local, local + k_);
+    else local_.insert(local_.end(), std::size_t(k_), 0.);
     weights_.push_back(weight);
   }
 
+  const double* local(std::size_t r) const { return local_.data() + r * std::size_t(k_); }
+
   Weighted_point weighted(std::size_t r) const
   {
-    return Weighted_point(Point(k_, local_[r].begin(), local_[r].end()), weights_[r]);
+    return Weighted_point(Point(k_, local(r), local(r) + k_), weights_[r]);
   }
 
-  static double squared_norm(const std::vector<double>& x)
+  double squared_norm(const double* x) const
   {
     double s = 0;
-    for(double c : x) s += c * c;
+    for(int j = 0; j < k_; ++j) s += x[j] * x[j];
     return s;
   }
 
@@ -165,7 +168,7 @@ private:
   Eigen::MatrixXd basis_;
   std::uint32_t p_ = 0;
   typename RT::Vertex_handle vp_;
-  std::vector<std::vector<double>> local_;
+  std::vector<double> local_;  // k coordinates a point
   std::vector<double> weights_;
   std::vector<std::uint32_t> ids_;
   std::vector<typename RT::Full_cell_handle> cells_;
