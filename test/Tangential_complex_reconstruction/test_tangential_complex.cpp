@@ -176,6 +176,19 @@ TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
   EXPECT_EQ(c.number_of_vertices(), 1000u);
 }
 
+TEST(TangentialComplex, StaticDimensionKernelModel)
+{
+  using K3 = CGAL::Epick_d<CGAL::Dimension_tag<3>>;
+  std::vector<K3::Point_d> points;
+  SC::Point_cloud_d torus = read("tore3D_1307.off");
+  for(std::size_t i = 0; i < torus.size(); ++i) points.emplace_back(torus.point(i), torus.point(i) + 3);
+  TC::Tangential_complex<K3> tc(points, 2);
+  tc.compute_tangential_complex();
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), 0u);
+  EXPECT_EQ(tc.points().coordinates(), torus.coordinates());
+  EXPECT_EQ(SC::betti_numbers(tc.complex()), (Betti{1, 2, 1}));
+}
+
 TEST(TangentialComplex, CancellationLeavesTheObjectValid)
 {
   SC::Point_cloud_d torus = jittered_flat_torus(30, 0.2, 12);
