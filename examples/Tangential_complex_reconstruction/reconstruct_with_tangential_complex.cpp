@@ -38,7 +38,7 @@ const char* tool = "reconstruct_with_tangential_complex";
 struct Options
 {
   std::string input, output, report, dimension;
-  unsigned threads = 0;
+  int threads = 0;
   unsigned long long seed = 0;
   bool quiet = false;
 };
@@ -129,10 +129,10 @@ int main(int argc, char** argv)
   options.add_options()("help,h", "show this help")
     ("input,i", po::value(&o.input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
     ("intrinsic-dimension,k", po::value(&o.dimension), "dimension k of the manifold, or 'auto' to estimate it")
-    ("output,o", po::value(&o.output), "write the complex: .off or .ply (k = 2), .txt (any k)")
+    ("output,o", po::value(&o.output), "write the complex: .off or .ply (k <= 2), .txt or .sc (any k)")
     ("report,r", po::value(&o.report), "write a JSON report")
     ("threads,t", po::value(&o.threads), "worker threads (default: all cores)")
-    ("seed,s", po::value(&o.seed), "seed of the randomised steps (recorded in the report)")
+    ("seed,s", po::value(&o.seed), "seed, recorded in the report (no step is random yet)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
   int k = 0;
   try {
@@ -182,8 +182,8 @@ int main(int argc, char** argv)
 
     manifold_tools::Progress_bar bar(!o.quiet);
 #ifdef CGAL_LINKED_WITH_TBB
-    unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    int threads = o.threads ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     report["threads"] = threads;
     if(threads > 1)
       return run(o, points, k, report, bar, compute<CGAL::Parallel_tag>(points, k, bar.callback()), read_seconds, start);

@@ -176,6 +176,20 @@ TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
   EXPECT_EQ(c.number_of_vertices(), 1000u);
 }
 
+TEST(TangentialComplex, DynamicLocalKernelForK4)
+{
+  // k = 4 takes the Epick_d<Dynamic_dimension_tag> local triangulations.
+  SC::Point_cloud_d s4 = SC::sample_sphere(400, 4, 1., 14);
+  TC::Tangential_complex<> tc(s4, 4);
+  tc.compute_tangential_complex();
+  EXPECT_EQ(tc.statistics().empty_stars, 0u);
+  EXPECT_EQ(tc.statistics().incomplete_stars, 0u);
+  for(const auto& simplex : tc.star(0)) EXPECT_EQ(simplex.size(), 5u);
+  SC::Abstract_simplicial_complex c = tc.complex();
+  EXPECT_EQ(c.dimension(), 4);
+  EXPECT_EQ(c.number_of_vertices(), 400u);
+}
+
 TEST(TangentialComplex, StaticDimensionKernelModel)
 {
   using K3 = CGAL::Epick_d<CGAL::Dimension_tag<3>>;

@@ -56,6 +56,7 @@ inline Intrinsic_dimension_estimate estimate_intrinsic_dimension(const Point_clo
                                                                  std::size_t max_points = 1000)
 {
   const std::size_t n = points.size(), D = points.dimension();
+  if(neighbors < 1 || max_points < 1) throw std::invalid_argument("the dimension estimate needs neighbours and points");
   if(n < neighbors + 1)
     throw std::invalid_argument("estimating the intrinsic dimension needs at least " + std::to_string(neighbors + 1) +
                                 " points, there are " + std::to_string(n));

@@ -89,11 +89,16 @@ public:
       while(keep < m_ && keep < std::size_t(pca.variances.size()) && rest > 1e-12 * total)
         rest -= pca.variances(Eigen::Index(keep++));
       m_ = (std::max<std::size_t>)(keep, 1);
-      projection_ = pca.axes.leftCols(Eigen::Index(m_)).transpose();
+      // Orthonormal to the last bit (Householder), so that the projection
+      // never lengthens a distance by more than rounding; points centred, so
+      // that rounding is relative to the cloud's extent, not to its offset.
+      Eigen::HouseholderQR<Eigen::MatrixXd> qr(pca.axes.leftCols(Eigen::Index(m_)));
+      projection_ = (qr.householderQ() * Eigen::MatrixXd::Identity(Eigen::Index(D), Eigen::Index(m_))).transpose();
       projected_.resize(n * m_);
       Eigen::Map<const Eigen::MatrixXd> X(points.coordinates().data(), Eigen::Index(D), Eigen::Index(n));
       Eigen::Map<Eigen::MatrixXd> Y(projected_.data(), Eigen::Index(m_), Eigen::Index(n));
-      Y.noalias() = projection_ * X;
+      Y.noalias() = projection_ * (X.colwise() - pca.mean);
+      absolute_slack_ = 1e-12 * Y.colwise().squaredNorm().maxCoeff();
       base_ = projected_.data();
     } else {
       m_ = D;
@@ -135,7 +140,7 @@ public:
         if(it->first.index != i) result.push_back({it->first.index, squared_distance(i, it->first.index)});
       }
       std::sort(result.begin(), result.end());
-      if(wanted == points_.size() || farthest_projected > slack * result[k - 1].squared_distance) {
+      if(wanted == points_.size() || farthest_projected > slack * result[k - 1].squared_distance + absolute_slack_) {
         result.resize(k);
         return result;
       }
@@ -148,7 +153,7 @@ public:
     std::vector<Neighbor> result;
     Tree_point q = tree_point(i);
     Search search(tree_, q);
-    for(auto it = search.begin(); it != search.end() && it->second <= slack * r2; ++it) {
+    for(auto it = search.begin(); it != search.end() && it->second <= slack * r2 + absolute_slack_; ++it) {
       if(it->first.index == i) continue;
       double d2 = squared_distance(i, it->first.index);
       if(d2 <= r2) result.push_back({it->first.index, d2});
@@ -178,6 +183,7 @@ private:
   Eigen::MatrixXd projection_;
   std::vector<double> projected_;
   const double* base_ = nullptr;
+  double absolute_slack_ = 0;  // rounding of projected squared distances, relative to the extent
   Tree tree_;
 };
 

@@ -4,11 +4,13 @@
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_PROGRESS_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_PROGRESS_H
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <functional>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace CGAL {
 namespace Simplicial_complex_d {

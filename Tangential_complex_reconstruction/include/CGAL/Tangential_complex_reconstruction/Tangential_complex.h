@@ -41,8 +41,10 @@ component analysis (or given), the neighbours of `p` are projected onto `T_p`
 with weights that make the `k`-dimensional regular triangulation of the
 projections the restriction to `T_p` of the Voronoi diagram of R^D, and the
 star of `p` in that triangulation is kept. No D-dimensional triangulation is
-built: the cost is linear in D. Each star is certified against all points:
-its neighbourhood grows until no point outside it can change the star.
+built: the cost is linear in D. Each bounded star is certified against all
+points: its neighbourhood grows until no point outside it can change the
+star. A star that stays unbounded (a point on the boundary of the sample)
+grows to all points; such stars are counted in `Statistics::incomplete_stars`.
 
 The tangential complex is the union of the stars; a simplex is inconsistent
 when it is in the star of some of its vertices but not of all.
@@ -103,6 +105,7 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     const std::size_t n = points_.size(), D = points_.dimension();
+    if(n == 0) throw std::invalid_argument("no points");
     if(k < 1) throw std::invalid_argument("the intrinsic dimension must be at least 1, got " + std::to_string(k));
     if(std::size_t(k) >= D)
       throw std::invalid_argument("the intrinsic dimension k = " + std::to_string(k) +
@@ -176,7 +179,11 @@ public:
   }
 
   /// Number of inconsistent `k`-simplices. \pre `is_computed()`.
-  std::size_t number_of_inconsistent_simplices() const { return inconsistent_.size() / (std::size_t(k_) + 1); }
+  std::size_t number_of_inconsistent_simplices() const
+  {
+    CGAL_precondition(computed_);
+    return inconsistent_.size() / (std::size_t(k_) + 1);
+  }
 
   /// The inconsistent `k`-simplices, sorted. \pre `is_computed()`.
   std::vector<Simplex> inconsistent_simplices() const { return unflatten(inconsistent_); }
@@ -184,7 +191,7 @@ public:
   /// The tangent space at point `i`: a D x `k` matrix with orthonormal columns. \pre `is_computed()`.
   Eigen::Map<const Eigen::MatrixXd> tangent_space(std::size_t i) const
   {
-    CGAL_precondition(computed_);
+    CGAL_precondition(computed_ && i < points_.size());
     const Eigen::Index D = Eigen::Index(points_.dimension());
     return Eigen::Map<const Eigen::MatrixXd>(bases_.data() + i * D * k_, D, k_);
   }

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -57,7 +58,7 @@ class Local_star
   using Neighbor = Simplicial_complex_d::Neighbor;
 
 public:
-  explicit Local_star(int k) : k_(k), rt_(k) {}
+  explicit Local_star(int k) : k_(k) {}
 
   // Starts the star of p: `basis` (D x k orthonormal columns) spans T_p;
   // `squared_weight(i)` is point i's own weight w(i), 0 without weights.
@@ -68,12 +69,13 @@ public:
     points_ = &points;
     basis_ = basis;
     p_ = p;
-    rt_.clear();
+    // A fresh triangulation: clear() would keep the hidden points of earlier stars.
+    rt_.emplace(k_);
     local_.clear();
     weights_.clear();
     ids_.clear();
     append(p, nullptr, squared_weight(p));
-    vp_ = rt_.insert(weighted(0));
+    vp_ = rt_->insert(weighted(0));
     vp_->data() = 0;  // vertex data: the row in local_, weights_ and ids_
   }
 
@@ -90,7 +92,7 @@ public:
       y.noalias() = basis_.transpose() * (Eigen::Map<const Eigen::VectorXd>(points_->point(q.index), D) - origin);
       // The weight loses the squared distance from q to T_p.
       append(q.index, y.data(), squared_weight(q.index) - (std::max)(0., q.squared_distance - y.squaredNorm()));
-      auto v = rt_.insert(weighted(ids_.size() - 1), hint);
+      auto v = rt_->insert(weighted(ids_.size() - 1), hint);
       if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
       v->data() = std::uint32_t(ids_.size() - 1);
       hint = v;
@@ -102,16 +104,16 @@ public:
   Local_star_result star(double max_squared_weight)
   {
     Local_star_result result;
-    if(rt_.current_dimension() < k_) return result;  // the neighbours do not span T_p
+    if(rt_->current_dimension() < k_) return result;  // the neighbours do not span T_p
     cells_.clear();
-    rt_.incident_full_cells(vp_, std::back_inserter(cells_));
+    rt_->incident_full_cells(vp_, std::back_inserter(cells_));
     result.complete = true;
     std::vector<std::uint32_t> simplex(std::size_t(k_) + 1);
     Eigen::MatrixXd A(k_, k_);
     Eigen::VectorXd b(k_);
     double radius = 0;
     for(auto c : cells_) {
-      if(rt_.is_infinite(c)) { result.complete = false; continue; }
+      if(rt_->is_infinite(c)) { result.complete = false; continue; }
       for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = std::uint32_t(c->vertex(i)->data());
       // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
       const double* x0 = local(simplex[0]);
@@ -127,8 +129,11 @@ public:
       double r2 = -weights_[simplex[0]];
       for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[j]) * (centre(j) - x0[j]);
       // A point q can enter only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w).
-      double needed = std::sqrt((std::max)(0., r2 + weights_[0])) + std::sqrt((std::max)(0., r2 + max_squared_weight));
-      radius = (std::max)(radius, std::isfinite(needed) ? needed : std::numeric_limits<double>::infinity());
+      // A cell too flat for the solve gives no finite bound: the star is not certified.
+      double needed = std::isfinite(r2) ? std::sqrt((std::max)(0., r2 + weights_[0])) +
+                                            std::sqrt((std::max)(0., r2 + max_squared_weight))
+                                        : std::numeric_limits<double>::infinity();
+      radius = (std::max)(radius, needed);
       for(auto& v : simplex) v = ids_[v];
       std::sort(simplex.begin(), simplex.end());
       result.simplices.insert(result.simplices.end(), simplex.begin(), simplex.end());
@@ -163,7 +168,7 @@ private:
   }
 
   int k_;
-  RT rt_;
+  std::optional<RT> rt_;
   const Simplicial_complex_d::Point_cloud_d* points_ = nullptr;
   Eigen::MatrixXd basis_;
   std::uint32_t p_ = 0;

@@ -69,8 +69,10 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
     const double available = used < nn.size() ? nn[used].squared_distance
                              : used + 1 == n  ? std::numeric_limits<double>::infinity()
                                               : nn.back().squared_distance;
-    const double needed = r.certified_radius * r.certified_radius;
-    if(used + 1 == n || (r.complete && needed <= available)) {
+    // The margin covers rounding in the power radius, and a point exactly at
+    // the bound, which CGAL's symbolic perturbation may still let in.
+    const double needed = r.certified_radius * r.certified_radius * (1 + 1e-9);
+    if(used + 1 == n || (r.complete && needed < available)) {
       out.star = std::move(r);
       out.neighbors_used = std::uint32_t(used);
       return;
@@ -139,6 +141,10 @@ void star_pass_in(const Star_pass_input& in, std::vector<double>& bases, std::ve
     }, 16);
     return;
   }
+#endif
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
 #endif
   Local_star<LocalKernel> local(in.k);
   for(std::size_t i = 0; i < in.points.size(); ++i) {

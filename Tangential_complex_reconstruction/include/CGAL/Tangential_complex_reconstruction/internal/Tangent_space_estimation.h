@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <vector>
 
 namespace CGAL {
@@ -33,7 +34,16 @@ inline void estimate_tangent_space(const Simplicial_complex_d::Point_cloud_d& po
   X.rowwise() -= X.colwise().mean();
   Simplicial_complex_d::internal::Principal_axes pca;
   Simplicial_complex_d::internal::principal_axes_of_rows(X, pca, k);
-  basis = pca.axes.leftCols(k);
+  // Orthonormal to the last bit, and of full rank even when the neighbourhood
+  // is degenerate (fewer axes than k, or a zero axis).
+  Eigen::MatrixXd axes = Eigen::MatrixXd::Zero(D, k);
+  axes.leftCols((std::min)(Eigen::Index(k), pca.axes.cols())) = pca.axes.leftCols((std::min)(Eigen::Index(k), pca.axes.cols()));
+  for(Eigen::Index a = 0; a < k; ++a)
+    if(axes.col(a).squaredNorm() == 0) axes(a % D, a) = 1;  // any direction; QR makes it orthogonal
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(axes);
+  basis = qr.householderQ() * Eigen::MatrixXd::Identity(D, k);
+  for(Eigen::Index a = 0; a < k; ++a)  // keep the principal directions' signs
+    if(basis.col(a).dot(axes.col(a)) < 0) basis.col(a) = -basis.col(a);
 }
 
 // Orthonormal basis (D x k) of the span of the k given vectors (columns of
@@ -43,8 +53,7 @@ inline bool orthonormalize(const Eigen::MatrixXd& spanning, Eigen::Ref<Eigen::Ma
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(spanning);
   qr.setThreshold(1e-10);
   if(qr.rank() < spanning.cols()) return false;
-  Eigen::MatrixXd q = qr.householderQ();
-  basis = q.leftCols(spanning.cols());
+  basis = qr.householderQ() * Eigen::MatrixXd::Identity(spanning.rows(), spanning.cols());
   return true;
 }
 
