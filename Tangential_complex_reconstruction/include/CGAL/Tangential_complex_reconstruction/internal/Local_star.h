@@ -49,7 +49,13 @@ template <class LocalKernel>
 class Local_star
 {
   using Adapter = CGAL::Regular_triangulation_traits_adapter<LocalKernel>;
-  using Vertex = CGAL::Triangulation_vertex<Adapter, std::uint32_t>;
+  // Vertex data: the row of the point in local_, weights_ and ids_.
+  struct Row
+  {
+    static constexpr std::uint32_t none = std::uint32_t(-1);
+    std::uint32_t row = none;
+  };
+  using Vertex = CGAL::Triangulation_vertex<Adapter, Row>;
   using Cell = CGAL::Triangulation_full_cell<Adapter>;
   using TDS = CGAL::Triangulation_data_structure<typename Adapter::Dimension, Vertex, Cell>;
   using RT = CGAL::Regular_triangulation<LocalKernel, TDS>;
@@ -69,14 +75,17 @@ public:
     points_ = &points;
     basis_ = basis;
     p_ = p;
-    // A fresh triangulation: clear() would keep the hidden points of earlier stars.
+    // A fresh triangulation: clear() would keep the hidden points of earlier
+    // stars, and a new one starts its point-location walk from the same
+    // random seed (0), so a star does not depend on the stars the thread
+    // computed before: parallel runs give the sequential result.
     rt_.emplace(k_);
     local_.clear();
     weights_.clear();
     ids_.clear();
     append(p, nullptr, squared_weight(p));
     vp_ = rt_->insert(weighted(0));
-    vp_->data() = 0;  // vertex data: the row in local_, weights_ and ids_
+    vp_->data().row = 0;
   }
 
   // Inserts neighbors[from, to) (increasing distance from p).
@@ -94,7 +103,10 @@ public:
       append(q.index, y.data(), squared_weight(q.index) - (std::max)(0., q.squared_distance - y.squaredNorm()));
       auto v = rt_->insert(weighted(ids_.size() - 1), hint);
       if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
-      v->data() = std::uint32_t(ids_.size() - 1);
+      // The same weighted point as an earlier neighbour (mirror images across
+      // T_p): CGAL returns the existing vertex, which keeps the earlier one.
+      if(v->data().row != Row::none) continue;
+      v->data().row = std::uint32_t(ids_.size() - 1);
       hint = v;
     }
   }
@@ -114,7 +126,7 @@ public:
     double radius = 0;
     for(auto c : cells_) {
       if(rt_->is_infinite(c)) { result.complete = false; continue; }
-      for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = std::uint32_t(c->vertex(i)->data());
+      for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = c->vertex(i)->data().row;
       // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
       const double* x0 = local(simplex[0]);
       double n0 = squared_norm(x0) - weights_[simplex[0]];
