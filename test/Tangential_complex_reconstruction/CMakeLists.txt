@@ -53,3 +53,17 @@ set_tests_properties(tangential_complex_of_a_torus tangential_tool_torus_report 
   tangential_tool_three_sphere_auto_dimension tangential_tool_summary PROPERTIES LABELS fast)
 set_tests_properties(tangential_complex_of_a_torus PROPERTIES
   PASS_REGULAR_EXPRESSION "1600 points in R\\^64, inconsistent simplices: 0\nBetti numbers: 1 2 1\nmanifold: yes")
+
+# The same input gives byte-identical output with 1 and 2 threads.
+add_test(NAME tangential_tool_one_thread
+  COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
+          --threads 1 --output ${tc_out}/so3_1.txt)
+add_test(NAME tangential_tool_two_threads
+  COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
+          --threads 2 --output ${tc_out}/so3_2.txt)
+add_test(NAME tangential_tool_threads_give_identical_files
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${tc_out}/so3_1.txt ${tc_out}/so3_2.txt)
+set_tests_properties(tangential_tool_threads_give_identical_files PROPERTIES
+  DEPENDS "tangential_tool_one_thread;tangential_tool_two_threads")
+set_tests_properties(tangential_tool_one_thread tangential_tool_two_threads
+  tangential_tool_threads_give_identical_files PROPERTIES LABELS fast)
