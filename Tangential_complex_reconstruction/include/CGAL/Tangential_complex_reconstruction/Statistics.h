@@ -30,9 +30,9 @@ struct Statistics
   std::size_t neighbor_search_dimension = 0;
   /// Times a star's neighbourhood had to grow before it was certified.
   std::size_t neighborhood_enlargements = 0;
-  /// Mean number of neighbours a certified star used.
+  /// Mean number of neighbours a star used.
   double mean_star_neighbors = 0;
-  /// Largest number of neighbours a certified star used.
+  /// Largest number of neighbours a star used.
   std::size_t max_star_neighbors = 0;
   /// Stars that stay unbounded, or do not span the tangent space, even with all points:
   /// points on a boundary of the sample, or degenerate input.

@@ -13,7 +13,6 @@
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
-#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/tags.h>
@@ -22,7 +21,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
