@@ -16,10 +16,9 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
+
+#include "../common/run_in_child.h"
 
 namespace SC = CGAL::Simplicial_complex_d;
 
@@ -29,6 +28,7 @@ struct Measure
 {
   double build = 0, betti = 0, persistence = 0;
   long peak_kb = 0;
+  bool ran = false;
   std::size_t simplices = 0;
   int betti_numbers[4] = {-1, -1, -1, -1};
   std::size_t bars = 0;
@@ -106,26 +106,6 @@ Measure gudhi(const Simplices& triangles, SC::Vertex_id m)
 }
 #endif
 
-// Runs `side` in a child process; its peak resident memory is the child's alone.
-Measure in_child(const std::function<Measure()>& side)
-{
-  int fd[2];
-  if(pipe(fd) != 0) std::exit(1);
-  pid_t pid = fork();
-  if(pid == 0) {
-    Measure r = side();
-    rusage usage;
-    getrusage(RUSAGE_SELF, &usage);
-    r.peak_kb = usage.ru_maxrss;
-    if(write(fd[1], &r, sizeof r) != ssize_t(sizeof r)) _exit(1);
-    _exit(0);
-  }
-  Measure r;
-  if(read(fd[0], &r, sizeof r) != ssize_t(sizeof r)) std::exit(1);
-  waitpid(pid, nullptr, 0);
-  return r;
-}
-
 void print(const char* name, const Measure& r)
 {
   std::printf("%-8s simplices %zu  build %.3f s  betti %.3f s (%d %d %d %d)  persistence %.3f s (%zu bars)  peak %.0f MB\n",
@@ -140,10 +120,10 @@ void compare(const char* name, const SC::Abstract_simplicial_complex& complex, S
   Simplices top;
   for(SC::Simplex_handle s : complex.simplices(complex.dimension())) top.push_back(complex.simplex(s));
   std::printf("%s: %zu top simplices, %zu simplices\n", name, top.size(), complex.number_of_simplices());
-  Measure a = in_child([&] { return ours(top, layer); });
+  Measure a = run_in_child<Measure>([&] { return ours(top, layer); });
   print("ours", a);
 #ifdef MR_WITH_GUDHI
-  Measure g = in_child([&] { return gudhi(top, layer); });
+  Measure g = run_in_child<Measure>([&] { return gudhi(top, layer); });
   print("GUDHI", g);
   std::printf("ratios GUDHI / ours: build %.2f  betti %.2f  persistence %.2f  peak memory %.2f\n", g.build / a.build,
               g.betti / a.betti, g.persistence / a.persistence, double(g.peak_kb) / double(a.peak_kb));

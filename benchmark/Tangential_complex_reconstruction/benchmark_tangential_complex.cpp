@@ -22,10 +22,9 @@
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
+
+#include "../common/run_in_child.h"
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace TC = CGAL::Tangential_complex_reconstruction;
@@ -44,35 +43,6 @@ struct Measure
 double since(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-Measure in_child(const std::function<Measure()>& side)
-{
-  int fd[2];
-  if(pipe(fd) != 0) std::exit(1);
-  pid_t pid = fork();
-  if(pid == 0) {
-    close(fd[0]);
-    Measure r;
-    try {
-      r = side();
-    } catch(const std::exception& e) {
-      std::fprintf(stderr, "  failed: %s\n", e.what());
-      _exit(1);
-    }
-    rusage usage;
-    getrusage(RUSAGE_SELF, &usage);
-    r.peak_kb = usage.ru_maxrss;
-    r.ran = true;
-    if(write(fd[1], &r, sizeof r) != ssize_t(sizeof r)) _exit(1);
-    _exit(0);
-  }
-  close(fd[1]);  // so that read() sees the end if the child dies without writing
-  Measure r;
-  if(read(fd[0], &r, sizeof r) != ssize_t(sizeof r)) r = Measure();
-  waitpid(pid, nullptr, 0);
-  close(fd[0]);
-  return r;
 }
 
 Measure ours(const SC::Point_cloud_d& points, int k)
@@ -160,7 +130,7 @@ int main(int argc, char** argv)
     const SC::Point_cloud_d points = c.points();
     std::printf("%s (k = %d)\n", c.name.c_str(), c.k);
     std::fflush(stdout);
-    Measure a = in_child([&] { return ours(points, c.k); });
+    Measure a = run_in_child<Measure>([&] { return ours(points, c.k); });
     if(!a.ran) {
       std::printf("  ours   failed\n");
       continue;
@@ -172,7 +142,7 @@ int main(int argc, char** argv)
       std::printf("  GUDHI  skipped (more than %zu points)\n", gudhi_max);
       continue;
     }
-    Measure g = in_child([&] { return c.k == 2 ? gudhi<2>(points) : gudhi<3>(points); });
+    Measure g = run_in_child<Measure>([&] { return c.k == 2 ? gudhi<2>(points) : gudhi<3>(points); });
     if(!g.ran) {
       std::printf("  GUDHI  failed\n");
       continue;

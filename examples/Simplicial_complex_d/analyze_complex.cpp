@@ -9,7 +9,6 @@
 
 #include <boost/program_options.hpp>
 
-#include <fstream>
 #include <iostream>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -56,8 +55,7 @@ int main(int argc, char** argv)
       j["input"] = input;
       j["ambient_dimension"] = content.points.dimension();
       j["points"] = content.points.size();
-      std::ofstream out(report_path);
-      if(!(out << j.dump(2) << '\n')) throw std::runtime_error(report_path + ": cannot write the report");
+      manifold_tools::write_json_report(report_path, j);
     }
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << '\n';

@@ -22,7 +22,6 @@
 #endif
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -92,13 +91,7 @@ int run(const Options& o, const SC::Point_cloud_d& points, int k, nlohmann::json
                                {"inconsistency_removal", 0.},
                                {"homology_and_checks", homology_seconds}};
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
-  if(!o.report.empty()) {
-    std::ofstream out(o.report + ".part");
-    if(!(out << report.dump(2) << '\n')) throw std::runtime_error(o.report + ": cannot write the report");
-    out.close();
-    if(std::rename((o.report + ".part").c_str(), o.report.c_str()) != 0)
-      throw std::runtime_error(o.report + ": cannot write the report");
-  }
+  if(!o.report.empty()) manifold_tools::write_json_report(o.report, report);
   if(!o.quiet) {
     const auto& d = report["intrinsic_dimension"];
     std::cout << o.input << ": " << points.size() << " points in R^" << points.dimension() << "\n"

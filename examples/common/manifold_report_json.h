@@ -3,6 +3,7 @@
 #define MANIFOLD_RECONSTRUCTION_EXAMPLES_MANIFOLD_REPORT_JSON_H
 
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
+#include <CGAL/Simplicial_complex_d/IO/internal/write_file.h>
 
 #include <nlohmann/json.hpp>
 
@@ -35,6 +36,12 @@ inline nlohmann::json report_to_json(const CGAL::Simplicial_complex_d::Manifold_
             {"pseudomanifold", check_to_json(r.pseudomanifold)},
             {"combinatorial_manifold", check_to_json(r.combinatorial_manifold)},
             {"orientable", check_to_json(r.orientable)}}}};
+}
+
+// Writes `j` to `path` atomically (a temporary file renamed into place).
+inline void write_json_report(const std::string& path, const nlohmann::json& j)
+{
+  CGAL::Simplicial_complex_d::IO::internal::write_file(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
 }
 
 inline void print_report(std::ostream& out, const CGAL::Simplicial_complex_d::Manifold_report& r)

@@ -3,24 +3,25 @@ mr_add_gtest(test_tangential_complex Tangential_complex_reconstruction test_tang
 # The command-line tool: results in its JSON report, outputs, errors.
 set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)
 set(tc_out ${CMAKE_CURRENT_BINARY_DIR})
-add_test(NAME tangential_tool_torus_report
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool}
-    "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--quiet;--report;${tc_out}/torus.json;--output;${tc_out}/torus.off"
-    -DREPORT=${tc_out}/torus.json
-    "-DCHECKS=betti_numbers_z2=[1,2,1];is_manifold=ON;is_pseudomanifold=ON;inconsistent_simplices=0;input/points=1307;input/ambient_dimension=3;intrinsic_dimension/source=given;f_vector/0=1307"
-    -DFILES=${tc_out}/torus.off
-    -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# Runs the tool with ARGS and checks values of its JSON report (see check_json_report.cmake).
+function(tc_tool_report name args checks files)
+  add_test(NAME tangential_tool_${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool} "-DARGS=${args};--quiet;--report;${tc_out}/${name}.json"
+            -DREPORT=${tc_out}/${name}.json "-DCHECKS=${checks}" "-DFILES=${files}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+endfunction()
+tc_tool_report(torus_report
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--output;${tc_out}/torus.off"
+  "betti_numbers_z2=[1,2,1];is_manifold=ON;is_pseudomanifold=ON;inconsistent_simplices=0;input/points=1307;input/ambient_dimension=3;intrinsic_dimension/source=given;f_vector/0=1307"
+  ${tc_out}/torus.off)
 add_test(NAME tangential_tool_output_reads_back
   COMMAND analyze_complex --input ${tc_out}/torus.off)
 set_tests_properties(tangential_tool_output_reads_back PROPERTIES DEPENDS tangential_tool_torus_report
   PASS_REGULAR_EXPRESSION "1307 points in R\\^3.*Betti numbers \\(Z/2\\): 1 2 1\n.*combinatorial manifold: yes")
-add_test(NAME tangential_tool_three_sphere_auto_dimension
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool}
-    "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;auto;--quiet;--threads;2;--report;${tc_out}/s3.json;--output;${tc_out}/s3.txt"
-    -DREPORT=${tc_out}/s3.json
-    "-DCHECKS=betti_numbers_z2=[1,0,0,1];is_manifold=ON;intrinsic_dimension/value=3;intrinsic_dimension/source=estimated;threads=2"
-    -DFILES=${tc_out}/s3.txt
-    -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+tc_tool_report(three_sphere_auto_dimension
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;auto;--threads;2;--output;${tc_out}/s3.txt"
+  "betti_numbers_z2=[1,0,0,1];is_manifold=ON;intrinsic_dimension/value=3;intrinsic_dimension/source=estimated;threads=2"
+  ${tc_out}/s3.txt)
 add_test(NAME tangential_tool_summary
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2)
 set_tests_properties(tangential_tool_summary PROPERTIES
