@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
+#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
@@ -36,11 +37,26 @@ const char* tool = "reconstruct_with_tangential_complex";
 
 struct Options
 {
-  std::string input, output, report, dimension;
+  std::string input, output, report, dimension, strategy = "automatic", sparsify;
   int threads = 0;
-  unsigned long long seed = 0;
+  unsigned seed = 0;
+  double time_limit = 60;
+  std::size_t max_rounds = 1000;
   bool quiet = false;
 };
+
+// --sparsify RADIUS|auto: 'auto' is the median distance to the nearest neighbour.
+double sparsification_radius(const std::string& text, const SC::Point_cloud_d& points)
+{
+  if(text.empty()) return 0;
+  if(text == "auto") return SC::median_nearest_neighbor_distance(points);
+  std::size_t used = 0;
+  double r = -1;
+  try { r = std::stod(text, &used); } catch(const std::exception&) { used = 0; }
+  if(used != text.size() || !(r > 0) || !std::isfinite(r))
+    throw std::invalid_argument("--sparsify must be a positive radius or 'auto', got '" + text + "'");
+  return r;
+}
 
 double since(std::chrono::steady_clock::time_point t)
 {
@@ -49,27 +65,56 @@ double since(std::chrono::steady_clock::time_point t)
 
 template <class Concurrency>
 std::unique_ptr<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>
-compute(const SC::Point_cloud_d& points, int k, const SC::Progress_callback& callback)
+compute(const Options& o, const SC::Point_cloud_d& points, int k, double radius, const SC::Progress_callback& callback,
+        std::size_t& before, double& removal_seconds)
 {
   auto tc = std::make_unique<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>(
-    points, k, TC::parameters::callback(callback));
+    points, k, TC::parameters::callback(callback).sparsification_radius(radius));
   tc->compute_tangential_complex();
+  before = tc->number_of_inconsistent_simplices();
+  auto t = std::chrono::steady_clock::now();
+  tc->remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(o.strategy))
+                               .random_seed(o.seed)
+                               .maximum_running_time(o.time_limit)
+                               .number_of_iterations(o.max_rounds));
+  removal_seconds = since(t);
   return tc;
 }
 
-template <class Complex>
-int run(const Options& o, const SC::Point_cloud_d& points, int k, nlohmann::json& report, manifold_tools::Progress_bar& bar,
-        std::unique_ptr<Complex> tc, double read_seconds, std::chrono::steady_clock::time_point start)
+template <class Concurrency>
+int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, nlohmann::json& report,
+        manifold_tools::Progress_bar& bar, double read_seconds, std::chrono::steady_clock::time_point start)
 {
+  std::size_t before = 0;
+  double removal_seconds = 0;
+  auto tc = compute<Concurrency>(o, input, k, radius, bar.callback(), before, removal_seconds);
   auto t = std::chrono::steady_clock::now();
   SC::Abstract_simplicial_complex complex = tc->complex();
   SC::Manifold_report m = SC::manifold_report(complex, k);
   double homology_seconds = since(t);
+  t = std::chrono::steady_clock::now();
+  const TC::Reconstruction_quality quality = tc->quality();
+  double quality_seconds = since(t);
   bar.done();
+  const SC::Point_cloud_d& points = tc->points();  // the kept points, as the removal left them
   if(!o.output.empty()) manifold_tools::write_complex_file(o.output, points, complex);
   const TC::Statistics& s = tc->statistics();
-  report["inconsistent_simplices_before"] = tc->number_of_inconsistent_simplices();
+  report["strategy"] = o.strategy;
+  report["points_used"] = points.size();
+  report["sparsification_radius"] = radius;
+  report["inconsistent_simplices_before"] = before;
   report["inconsistent_simplices"] = tc->number_of_inconsistent_simplices();
+  report["inconsistent_configurations"] = tc->number_of_inconsistent_configurations();
+  report["removal"] = {{"rounds", s.removal_rounds},
+                       {"changed_points", s.removal_changed_points},
+                       {"recomputed_stars", s.removal_recomputed_stars},
+                       {"time_limit_reached", s.removal_time_limit_reached}};
+  report["quality"] = {{"simplices", quality.simplices},
+                       {"min_thickness", quality.min_thickness},
+                       {"mean_thickness", quality.mean_thickness},
+                       {"max_radius_edge_ratio", quality.max_radius_edge_ratio},
+                       {"mean_radius_edge_ratio", quality.mean_radius_edge_ratio},
+                       {"max_distance_to_complex", quality.max_distance_to_complex}};
   report["f_vector"] = m.f_vector;
   report["euler_characteristic"] = m.euler_characteristic;
   report["betti_numbers_z2"] = m.betti_numbers;
@@ -88,20 +133,25 @@ int run(const Options& o, const SC::Point_cloud_d& points, int k, nlohmann::json
                                {"tangent_spaces", s.tangent_spaces_seconds},
                                {"stars", s.stars_seconds},
                                {"inconsistency_detection", s.inconsistencies_seconds},
-                               {"inconsistency_removal", 0.},
-                               {"homology_and_checks", homology_seconds}};
+                               {"inconsistency_removal", removal_seconds},
+                               {"homology_and_checks", homology_seconds},
+                               {"quality", quality_seconds}};
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
   if(!o.report.empty()) manifold_tools::write_json_report(o.report, report);
   if(!o.quiet) {
     const auto& d = report["intrinsic_dimension"];
-    std::cout << o.input << ": " << points.size() << " points in R^" << points.dimension() << "\n"
+    std::cout << o.input << ": " << input.size() << " points in R^" << input.dimension();
+    if(points.size() != input.size()) std::cout << ", " << points.size() << " kept by sparsification";
+    std::cout << "\n"
               << "intrinsic dimension: " << k
               << (d["source"] == "estimated"
                     ? " (estimated: " + std::to_string(int(100 * d["agreement"].get<double>() + 0.5)) +
                         "% of the points examined agree)"
                     : " (given)")
               << "\n"
-              << "inconsistent simplices: " << tc->number_of_inconsistent_simplices() << "\n";
+              << "inconsistent simplices: " << before << " before removal, " << tc->number_of_inconsistent_simplices()
+              << " after (" << o.strategy << ", " << s.removal_rounds << " rounds"
+              << (s.removal_time_limit_reached ? ", time limit reached" : "") << ")\n";
     manifold_tools::print_report(std::cout, m);
     std::cout << "manifold: " << (m.is_manifold() ? "yes" : "no") << "\n"
               << "time: " << report["timings_seconds"]["total"].get<double>() << " s (stars "
@@ -125,7 +175,12 @@ int main(int argc, char** argv)
     ("output,o", po::value(&o.output), "write the complex: .off or .ply (k <= 2), .txt or .sc (any k)")
     ("report,r", po::value(&o.report), "write a JSON report")
     ("threads,t", po::value(&o.threads), "worker threads (default: all cores)")
-    ("seed,s", po::value(&o.seed), "seed, recorded in the report (no step is random yet)")
+    ("strategy", po::value(&o.strategy),
+     "inconsistency removal: automatic (default), skyline-weights, perturb-weights, perturb-positions")
+    ("sparsify", po::value(&o.sparsify), "first thin the points to an epsilon-net of this radius, or 'auto'")
+    ("time-limit", po::value(&o.time_limit), "seconds for the inconsistency removal (default 60, 0: none)")
+    ("max-rounds", po::value(&o.max_rounds), "rounds of the inconsistency removal at most (default 1000)")
+    ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
   int k = 0;
   try {
@@ -142,6 +197,8 @@ int main(int argc, char** argv)
         throw po::error("--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '" + o.dimension + "'");
     }
     if(vm.count("threads") && o.threads < 1) throw po::error("--threads must be at least 1");
+    if(!(o.time_limit >= 0) || !std::isfinite(o.time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
+    TC::strategy_from_name(o.strategy);
     if(!o.output.empty()) manifold_tools::check_output_extension(o.output, k > 0 ? k : -1);
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
@@ -159,6 +216,7 @@ int main(int argc, char** argv)
     report["input"] = {{"file", o.input}, {"format", content.format}, {"points", points.size()},
                        {"ambient_dimension", points.dimension()}};
     report["seed"] = o.seed;
+    const double radius = sparsification_radius(o.sparsify, points);
     if(o.dimension == "auto") {
       SC::Neighbor_search_d search(points);
       SC::Intrinsic_dimension_estimate e = SC::estimate_intrinsic_dimension(points, search);
@@ -178,12 +236,11 @@ int main(int argc, char** argv)
     int threads = o.threads ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     report["threads"] = threads;
-    if(threads > 1)
-      return run(o, points, k, report, bar, compute<CGAL::Parallel_tag>(points, k, bar.callback()), read_seconds, start);
+    if(threads > 1) return run<CGAL::Parallel_tag>(o, points, k, radius, report, bar, read_seconds, start);
 #else
     report["threads"] = 1;
 #endif
-    return run(o, points, k, report, bar, compute<CGAL::Sequential_tag>(points, k, bar.callback()), read_seconds, start);
+    return run<CGAL::Sequential_tag>(o, points, k, radius, report, bar, read_seconds, start);
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << '\n';
     return 2;

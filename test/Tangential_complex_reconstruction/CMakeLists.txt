@@ -1,4 +1,5 @@
 mr_add_gtest(test_tangential_complex Tangential_complex_reconstruction test_tangential_complex.cpp)
+mr_add_gtest(test_inconsistency_removal Tangential_complex_reconstruction test_inconsistency_removal.cpp)
 
 # The command-line tool: results in its JSON report, outputs, errors.
 set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)
@@ -14,6 +15,19 @@ tc_tool_report(torus_report
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--output;${tc_out}/torus.off"
   "betti_numbers_z2=[1,2,1];is_manifold=ON;is_pseudomanifold=ON;inconsistent_simplices=0;input/points=1307;input/ambient_dimension=3;intrinsic_dimension/source=given;f_vector/0=1307"
   ${tc_out}/torus.off)
+# Removal: the grid-like Klein bottle has 3331 inconsistent simplices before.
+tc_tool_report(klein_removal
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--time-limit;0;--max-rounds;200"
+  "strategy=automatic;points_used=10000;inconsistent_simplices_before=3331;inconsistent_simplices=0;inconsistent_configurations=0;betti_numbers_z2=[1,2,1];is_manifold=ON;removal/time_limit_reached=OFF;quality/simplices=20000;sparsification_radius=0.0"
+  "")
+tc_tool_report(sparsified_sphere
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--sparsify;auto;--strategy;skyline-weights"
+  "strategy=skyline-weights;input/points=2646;betti_numbers_z2=[1,0,1];is_manifold=ON;inconsistent_simplices=0"
+  "")
+add_test(NAME tangential_tool_sparsify_keeps_fewer_points
+  COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off -k 2 --sparsify 0.05)
+set_tests_properties(tangential_tool_sparsify_keeps_fewer_points PROPERTIES
+  PASS_REGULAR_EXPRESSION "2646 points in R\\^3, [0-9]+ kept by sparsification\n.*manifold: yes")
 add_test(NAME tangential_tool_output_reads_back
   COMMAND analyze_complex --input ${tc_out}/torus.off)
 set_tests_properties(tangential_tool_output_reads_back PROPERTIES DEPENDS tangential_tool_torus_report
@@ -25,7 +39,7 @@ tc_tool_report(three_sphere_auto_dimension
 add_test(NAME tangential_tool_summary
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2)
 set_tests_properties(tangential_tool_summary PROPERTIES
-  PASS_REGULAR_EXPRESSION "intrinsic dimension: 2 \\(given\\)\ninconsistent simplices: 0\n.*Betti numbers \\(Z/2\\): 1 2 1\n.*manifold: yes")
+  PASS_REGULAR_EXPRESSION "intrinsic dimension: 2 \\(given\\)\ninconsistent simplices: 0 before removal, 0 after \\(automatic, 0 rounds\\)\n.*Betti numbers \\(Z/2\\): 1 2 1\n.*manifold: yes")
 
 function(tc_tool_error name expected)
   add_test(NAME tangential_tool_error_${name}
@@ -46,10 +60,20 @@ tc_tool_error(too_few_points "a tangential complex of dimension 2 needs at least
               --input ${CMAKE_CURRENT_SOURCE_DIR}/data/three_points.xyz -k 2)
 tc_tool_error(output_extension "unknown output format '.obj' for ${tc_out}/x.obj: use .off or .ply (complexes of dimension 2 at most) or .txt (any dimension) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --output ${tc_out}/x.obj)
+tc_tool_error(bad_strategy "unknown inconsistency removal strategy 'anneal' (expected automatic, skyline-weights, perturb-weights or perturb-positions) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --strategy anneal)
+tc_tool_error(bad_sparsify "--sparsify must be a positive radius or 'auto', got '-1'"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --sparsify -1)
+tc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --time-limit -3)
+tc_tool_error(sparsify_too_much "the sparsification radius 100.000000 keeps 1 points, fewer than k + 2"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --sparsify 100)
 tc_tool_error(off_for_3_manifold "--output ${tc_out}/s3.off: OFF and PLY files hold complexes of dimension at most 2, not 3: use .txt (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off -k 3 --quiet --output ${tc_out}/s3.off)
 
 add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
+set_tests_properties(tangential_tool_klein_removal tangential_tool_sparsified_sphere tangential_tool_sparsify_keeps_fewer_points
+  PROPERTIES LABELS fast)
 set_tests_properties(tangential_complex_of_a_torus tangential_tool_torus_report tangential_tool_output_reads_back
   tangential_tool_three_sphere_auto_dimension tangential_tool_summary PROPERTIES LABELS fast)
 set_tests_properties(tangential_complex_of_a_torus PROPERTIES
@@ -58,10 +82,10 @@ set_tests_properties(tangential_complex_of_a_torus PROPERTIES
 # The same input gives byte-identical output with 1 and 2 threads.
 add_test(NAME tangential_tool_one_thread
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
-          --threads 1 --output ${tc_out}/so3_1.txt)
+          --threads 1 --max-rounds 6 --time-limit 0 --output ${tc_out}/so3_1.txt)
 add_test(NAME tangential_tool_two_threads
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
-          --threads 2 --output ${tc_out}/so3_2.txt)
+          --threads 2 --max-rounds 6 --time-limit 0 --output ${tc_out}/so3_2.txt)
 add_test(NAME tangential_tool_threads_give_identical_files
   COMMAND ${CMAKE_COMMAND} -E compare_files ${tc_out}/so3_1.txt ${tc_out}/so3_2.txt)
 set_tests_properties(tangential_tool_threads_give_identical_files PROPERTIES

@@ -6,7 +6,9 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_H
 
+#include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/Named_parameters.h>
+#include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/Tangential_complex.h>
 #include <CGAL/Tangential_complex_reconstruction/reconstruct_with_tangential_complex.h>

@@ -44,6 +44,9 @@ public:
   /// The D coordinates of point `i`.
   const double* point(std::size_t i) const { return coordinates_.data() + i * dimension_; }
   /// Coordinate `j` of point `i`.
+  /// Coordinates of point `i`, writable.
+  double* point_data(std::size_t i) { return coordinates_.data() + i * dimension_; }
+  /// Coordinate `j` of point `i`.
   double coordinate(std::size_t i, std::size_t j) const { return coordinates_[i * dimension_ + j]; }
   /// All coordinates, point after point.
   const std::vector<double>& coordinates() const { return coordinates_; }
@@ -57,6 +60,12 @@ public:
   }
   /// Appends a point given by a pointer to its D coordinates.
   void push_back(const double* p) { coordinates_.insert(coordinates_.end(), p, p + dimension_); }
+  /// Exchanges the contents with `other`.
+  void swap(Point_cloud_d& other) noexcept
+  {
+    std::swap(dimension_, other.dimension_);
+    coordinates_.swap(other.coordinates_);
+  }
   /// Prepares room for `n` points.
   void reserve(std::size_t n) { coordinates_.reserve(n * dimension_); }
 

@@ -14,6 +14,9 @@ namespace internal_np {
 enum number_of_neighbors_for_pca_t { number_of_neighbors_for_pca };
 enum tangent_space_map_t { tangent_space_map };
 enum concurrency_tag_t { concurrency_tag };
+enum inconsistency_removal_strategy_t { inconsistency_removal_strategy };
+enum max_relative_weight_t { max_relative_weight };
+enum sparsification_radius_t { sparsification_radius };
 } // namespace internal_np
 
 // CGAL's Named_function_parameters, with chaining members for this
@@ -33,6 +36,12 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
   CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
+  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
+  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
+  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 #undef CGAL_TCR_NAMED_PARAMETER
 };
 /// \endcond
@@ -60,6 +69,19 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
 CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
 /// A `Simplicial_complex_d::Progress_callback`, for progress and cancellation.
 CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
+/// An `Inconsistency_removal_strategy`.
+CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
+/// The relative amplitude omega_0 (in (0, 1/2)) of weights and moves: a squared weight at most
+/// `omega_0^2 l_p^2`, a move at most `omega_0 l_p`, `l_p` the distance from `p` to its nearest neighbour.
+CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
+/// The radius of the epsilon-net the points are first thinned to (0: keep all points).
+CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
+/// Seed of the random weights and moves (an `unsigned int`).
+CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
+/// Time limit in seconds of the inconsistency removal (a `double`; 0: none).
+CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
+/// Largest number of rounds of the inconsistency removal (a `std::size_t`).
+CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 #undef CGAL_TCR_NAMED_PARAMETER
 
 } // namespace parameters

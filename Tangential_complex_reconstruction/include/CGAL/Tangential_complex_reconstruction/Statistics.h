@@ -39,6 +39,19 @@ struct Statistics
   std::size_t incomplete_stars = 0;
   /// Stars without any `k`-simplex.
   std::size_t empty_stars = 0;
+
+  /// Inconsistent simplices before `remove_inconsistencies()`.
+  std::size_t initial_inconsistent_simplices = 0;
+  /// Rounds of the removal.
+  std::size_t removal_rounds = 0;
+  /// Weights (or positions) set by the removal, counted with repetition.
+  std::size_t removal_changed_points = 0;
+  /// Stars recomputed by the removal, counted with repetition.
+  std::size_t removal_recomputed_stars = 0;
+  /// The removal stopped at its time limit.
+  bool removal_time_limit_reached = false;
+  /// Wall time of the removal.
+  double removal_seconds = 0;
 };
 
 } // namespace Tangential_complex_reconstruction

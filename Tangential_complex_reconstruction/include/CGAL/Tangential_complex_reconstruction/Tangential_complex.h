@@ -6,6 +6,10 @@
 
 #include <CGAL/Tangential_complex_reconstruction/Named_parameters.h>
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
+#include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
+#include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_configurations.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 
@@ -13,6 +17,7 @@
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
+#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/tags.h>
@@ -83,6 +88,12 @@ public:
       \cgalParamType{`Simplicial_complex_d::Progress_callback`}
       \cgalParamDefault{none}
     \cgalParamNEnd
+    \cgalParamNBegin{sparsification_radius}
+      \cgalParamDescription{the points are first thinned to an epsilon-net of this radius
+        (`Simplicial_complex_d::epsilon_net()`): the theory wants a sparse sample; 0 keeps all points}
+      \cgalParamType{`double`}
+      \cgalParamDefault{0}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
 
   \throws std::invalid_argument when `k < 1`, `k >= D`, there are fewer than
@@ -124,7 +135,25 @@ public:
     pca_neighbors_ = (std::min)(pca_neighbors_, n - 1);
     callback_ = choose_parameter(get_parameter(np, CGAL::internal_np::callback), Simplicial_complex_d::Progress_callback());
     read_tangent_spaces(get_parameter(np, internal_np::tangent_space_map));
+    input_size_ = n;
+    const double radius = choose_parameter(get_parameter(np, internal_np::sparsification_radius), 0.);
+    if(radius != 0) {
+      if(!given_bases_.empty())
+        throw std::invalid_argument("sparsification_radius and tangent_space_map cannot be combined");
+      kept_ = Simplicial_complex_d::epsilon_net(points_, radius);
+      if(kept_.size() < std::size_t(k) + 2)
+        throw std::invalid_argument("the sparsification radius " + std::to_string(radius) + " keeps " +
+                                    std::to_string(kept_.size()) + " points, fewer than k + 2");
+      input_points_ = points_;
+      points_ = Simplicial_complex_d::subset_of(input_points_, kept_);
+      pca_neighbors_ = (std::min)(pca_neighbors_, points_.size() - 1);
+    }
   }
+
+  /// Number of input points (before sparsification).
+  std::size_t number_of_input_points() const { return input_size_; }
+  /// The index among the input points of point `i` (the same without sparsification).
+  std::size_t input_index(std::size_t i) const { return kept_.empty() ? i : kept_[i]; }
 
   /// Intrinsic dimension `k`.
   int intrinsic_dimension() const { return k_; }
@@ -132,7 +161,8 @@ public:
   std::size_t ambient_dimension() const { return points_.dimension(); }
   /// Number of points.
   std::size_t number_of_points() const { return points_.size(); }
-  /// The points.
+  /// The points: the input, or its moved copy after `remove_inconsistencies()` with
+  /// `Inconsistency_removal_strategy::perturb_positions`.
   const Simplicial_complex_d::Point_cloud_d& points() const { return points_; }
 
   /*!
@@ -162,8 +192,110 @@ public:
     bases_.swap(bases);
     stars_.swap(stars);
     inconsistent_.swap(inconsistent);
+    max_squared_radius_.swap(max_squared_radius_pass_);
+    nearest_squared_distance_.swap(nearest_squared_distance_pass_);
+    squared_weights_.assign(points_.size(), 0.);
+    if(!original_points_.empty()) points_ = original_points_;
+    original_points_ = Simplicial_complex_d::Point_cloud_d();
+    statistics.initial_inconsistent_simplices = inconsistent_.size() / (std::size_t(k_) + 1);
     statistics_ = statistics;
     computed_ = true;
+  }
+
+  /*!
+  Removes the inconsistencies between the stars, round after round, until
+  none is left or the time limit is reached; the strategies are described
+  with `Inconsistency_removal_strategy`. The result is deterministic for a
+  given seed and number of rounds, and the same with either concurrency tag.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{inconsistency_removal_strategy}
+      \cgalParamDescription{how the stars are made to agree}
+      \cgalParamType{`Inconsistency_removal_strategy`}
+      \cgalParamDefault{`Inconsistency_removal_strategy::automatic`}
+    \cgalParamNEnd
+    \cgalParamNBegin{max_relative_weight}
+      \cgalParamDescription{omega_0: squared weights at most `omega_0^2 l_p^2`, moves at most `omega_0 l_p`,
+        with `l_p` the distance from `p` to its nearest neighbour}
+      \cgalParamType{`double` in (0, 0.5)}
+      \cgalParamDefault{0.45}
+    \cgalParamNEnd
+    \cgalParamNBegin{random_seed}
+      \cgalParamDescription{seed of the random weights and moves}
+      \cgalParamType{`unsigned int`}
+      \cgalParamDefault{0}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_running_time}
+      \cgalParamDescription{time limit in seconds, 0 for none; the result then depends on the speed
+        of the machine: use `number_of_iterations` for reproducible runs}
+      \cgalParamType{`double`}
+      \cgalParamDefault{0}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_iterations}
+      \cgalParamDescription{largest number of rounds}
+      \cgalParamType{`std::size_t`}
+      \cgalParamDefault{1000}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{progress (inconsistent simplices removed) and cancellation}
+      \cgalParamType{`Simplicial_complex_d::Progress_callback`}
+      \cgalParamDefault{the one given to the constructor}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns whether no inconsistency is left.
+  \pre `is_computed()`.
+  \throws std::invalid_argument when `max_relative_weight` is not in (0, 0.5).
+  \throws Simplicial_complex_d::Cancelled on cancellation; the object is then as before the call.
+  */
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  bool remove_inconsistencies(const NamedParameters& np = CGAL::parameters::default_values())
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    CGAL_precondition(computed_);
+    internal::Removal_settings settings;
+    settings.strategy = choose_parameter(get_parameter(np, internal_np::inconsistency_removal_strategy),
+                                         Inconsistency_removal_strategy::automatic);
+    settings.omega = choose_parameter(get_parameter(np, internal_np::max_relative_weight), 0.45);
+    settings.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+    settings.time_limit_seconds = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), 0.);
+    settings.max_rounds = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), std::size_t(1000));
+    if(!(settings.omega > 0 && settings.omega < 0.5))
+      throw std::invalid_argument("max_relative_weight must be in (0, 0.5), got " + std::to_string(settings.omega));
+    const Simplicial_complex_d::Progress_callback callback =
+      choose_parameter(get_parameter(np, CGAL::internal_np::callback), callback_);
+    // Work on copies: cancellation leaves the object as it was.
+    Simplicial_complex_d::Point_cloud_d points = points_;
+    Simplicial_complex_d::Point_cloud_d original = original_points_.empty() ? points_ : original_points_;
+    std::vector<std::vector<std::uint32_t>> stars = stars_;
+    std::vector<double> radius = max_squared_radius_, weights = squared_weights_;
+    std::vector<std::uint32_t> inconsistent = inconsistent_;
+    internal::Star_state state{points, original, bases_, stars, radius, weights, nearest_squared_distance_,
+                               inconsistent, k_, initial_neighbors()};
+    // Progress: the inconsistent simplices removed (the fewest left so far).
+    Simplicial_complex_d::internal::Progress_reporter progress(callback, "inconsistencies", inconsistent.size() / (std::size_t(k_) + 1));
+    internal::Removal_outcome outcome = internal::Inconsistency_remover<ConcurrencyTag>(state, settings, progress).run();
+    progress.finish();
+    if(outcome.moved_points) original_points_.swap(original);
+    points_.swap(points);
+    stars_.swap(stars);
+    max_squared_radius_.swap(radius);
+    squared_weights_.swap(weights);
+    inconsistent_.swap(inconsistent);
+    statistics_.removal_rounds += outcome.rounds;
+    statistics_.removal_changed_points += outcome.changed_points;
+    statistics_.removal_recomputed_stars += outcome.recomputed_stars;
+    statistics_.removal_time_limit_reached = outcome.time_limit_reached;
+    statistics_.removal_seconds += outcome.seconds;
+    return inconsistent_.empty();
+  }
+
+  /// The squared weight of point `i` (0 unless set by `remove_inconsistencies()`). \pre `is_computed()`.
+  double squared_weight(std::size_t i) const
+  {
+    CGAL_precondition(computed_ && i < squared_weights_.size());
+    return squared_weights_[i];
   }
 
   /// Whether `compute_tangential_complex()` has completed.
@@ -207,6 +339,34 @@ public:
         c.insert(s);
       }
     return c;
+  }
+
+  /// Number of inconsistent configurations: the (k+1)-simplices, each an
+  /// inconsistent simplex and the point whose cell the other star crosses
+  /// instead (Boissonnat and Ghosh). \pre `is_computed()`.
+  std::size_t number_of_inconsistent_configurations() const
+  {
+    CGAL_precondition(computed_);
+    return internal::inconsistent_configurations(points_, bases_, squared_weights_, stars_, inconsistent_, k_).size() /
+           (std::size_t(k_) + 2);
+  }
+
+  /// Shape of the `k`-simplices of the complex and its distance to the
+  /// input points (all of them, also those sparsification left out, at
+  /// their input position). \pre `is_computed()`.
+  Reconstruction_quality quality() const
+  {
+    CGAL_precondition(computed_);
+    const std::size_t w = std::size_t(k_) + 1;
+    std::vector<std::uint32_t> flat;
+    for(const auto& star : stars_) flat.insert(flat.end(), star.begin(), star.end());
+    internal::sort_flat_simplices(flat, w);
+    flat.erase(internal::unique_flat(flat, w), flat.end());
+    std::vector<Simplex> simplices;
+    for(std::size_t i = 0; i < flat.size(); i += w) simplices.emplace_back(flat.begin() + std::ptrdiff_t(i), flat.begin() + std::ptrdiff_t(i + w));
+    const Simplicial_complex_d::Point_cloud_d& input =
+      !input_points_.empty() ? input_points_ : !original_points_.empty() ? original_points_ : points_;
+    return reconstruction_quality(points_, simplices, input);
   }
 
   /// Timings and counts of the last computation.
@@ -263,17 +423,16 @@ private:
   // points; the pass's wall time is split between the phases in proportion
   // to the CPU time of each step.
   void star_pass(const Simplicial_complex_d::Neighbor_search_d& search, std::vector<double>& bases,
-                 std::vector<std::vector<std::uint32_t>>& stars, Statistics& statistics, double tree_seconds) const
+                 std::vector<std::vector<std::uint32_t>>& stars, Statistics& statistics, double tree_seconds)
   {
     using Clock = std::chrono::steady_clock;
     const std::size_t n = points_.size();
-    const std::size_t initial = (std::min)(n - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 10 : k_ == 3 ? 36 : 12 * k_));
-    internal::Star_pass_input in{points_, search, k_, given_bases_.empty() ? pca_neighbors_ : 0, initial};
+    internal::Star_pass_input in{points_, search, k_, given_bases_.empty() ? pca_neighbors_ : 0, initial_neighbors()};
     std::vector<internal::Star_pass_output> out(n);
     auto t = Clock::now();
     {
       Simplicial_complex_d::internal::Progress_reporter progress(callback_, "stars", n);
-      internal::star_pass<ConcurrencyTag>(in, bases, out, progress);
+      internal::star_pass<ConcurrencyTag>(in, nullptr, bases, out, progress);
       progress.finish();
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t).count();
@@ -282,7 +441,12 @@ private:
         throw std::invalid_argument("points " + std::to_string(i) + " and " + std::to_string(out[i].duplicate_of) +
                                     " are identical: remove duplicate points first");
     double neighbor = 0, tangent = 0, star = 0;
+    max_squared_radius_pass_.assign(n, 0.);
+    nearest_squared_distance_pass_.assign(n, 0.);
     for(std::size_t i = 0; i < n; ++i) {
+      max_squared_radius_pass_[i] = out[i].star.complete ? out[i].star.max_squared_radius
+                                                         : std::numeric_limits<double>::infinity();
+      nearest_squared_distance_pass_[i] = out[i].nearest_squared_distance;
       neighbor += out[i].neighbor_seconds;
       tangent += out[i].tangent_seconds;
       star += out[i].star_seconds;
@@ -297,6 +461,12 @@ private:
     statistics.neighbors_seconds = tree_seconds + scale * neighbor;
     statistics.tangent_spaces_seconds = scale * tangent;
     statistics.stars_seconds = scale * star;
+  }
+
+  // Neighbours a star starts from.
+  std::size_t initial_neighbors() const
+  {
+    return (std::min)(points_.size() - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 10 : k_ == 3 ? 36 : 12 * k_));
   }
 
   std::vector<Simplex> unflatten(const std::vector<std::uint32_t>& flat) const
@@ -314,6 +484,12 @@ private:
   std::vector<double> given_bases_, bases_;
   std::vector<std::vector<std::uint32_t>> stars_;
   std::vector<std::uint32_t> inconsistent_;
+  std::vector<double> max_squared_radius_, nearest_squared_distance_, squared_weights_;
+  std::vector<double> max_squared_radius_pass_, nearest_squared_distance_pass_;  // of the pass in progress
+  Simplicial_complex_d::Point_cloud_d original_points_;  // the input, once positions are perturbed
+  Simplicial_complex_d::Point_cloud_d input_points_;     // all input points, when sparsified
+  std::vector<std::uint32_t> kept_;                      // their indices kept by sparsification
+  std::size_t input_size_ = 0;
   Statistics statistics_;
   bool computed_ = false;
 };

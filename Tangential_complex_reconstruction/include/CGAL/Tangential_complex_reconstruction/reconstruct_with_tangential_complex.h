@@ -12,11 +12,15 @@ namespace Tangential_complex_reconstruction {
 /*!
 \ingroup PkgTangentialComplexReconstructionRef
 
-Builds the tangential complex of `points` for the intrinsic dimension `k` and
-returns it as a complex over the point indices; one call for
-`Tangential_complex`, with the same named parameters and also
-`concurrency_tag` (`CGAL::Sequential_tag()` by default, or `CGAL::Parallel_tag()`).
+Builds the tangential complex of `points` for the intrinsic dimension `k`,
+removes its inconsistencies, and returns it as a complex over the point
+indices; one call for `Tangential_complex::compute_tangential_complex()` and
+`Tangential_complex::remove_inconsistencies()`, with their named parameters
+(except `sparsification_radius`: the vertices would not be the input's
+indices) and also `concurrency_tag` (`CGAL::Sequential_tag()` by default, or
+`CGAL::Parallel_tag()`).
 
+\throws std::invalid_argument as `Tangential_complex`, and when `sparsification_radius` is given.
 \tparam Traits a model of `TangentialComplexTraits` whose `Point_d` is the value type of `PointRange`.
 */
 template <class Traits = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, class PointRange,
@@ -27,8 +31,11 @@ reconstruct_with_tangential_complex(const PointRange& points, int k,
 {
   using Concurrency = typename CGAL::internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t,
                                                                           NamedParameters, CGAL::Sequential_tag>::type;
+  if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::sparsification_radius), 0.) != 0)
+    throw std::invalid_argument("reconstruct_with_tangential_complex() does not sparsify: use Tangential_complex");
   Tangential_complex<Traits, Concurrency> tc(points, k, np);
   tc.compute_tangential_complex();
+  tc.remove_inconsistencies(np);
   return tc.complex();
 }
 

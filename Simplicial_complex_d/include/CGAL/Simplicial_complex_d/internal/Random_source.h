@@ -15,6 +15,21 @@ namespace CGAL {
 namespace Simplicial_complex_d {
 namespace internal {
 
+// A seed for stream (a, b) of a run seeded with `seed` (SplitMix64
+// finalizer): per-item streams make results independent of the order in
+// which items are processed, hence of the thread schedule.
+inline std::uint64_t mixed_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0)
+{
+  std::uint64_t z = seed;
+  for(std::uint64_t x : {a, b}) {
+    z += 0x9e3779b97f4a7c15ULL + x;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+  }
+  return z;
+}
+
 class Random_source
 {
 public:

@@ -31,6 +31,20 @@ inline void sort_flat_simplices(std::vector<std::uint32_t>& flat, std::size_t wi
   flat.swap(sorted);
 }
 
+// The end of the sorted list once repeated simplices are removed, as std::unique.
+inline std::vector<std::uint32_t>::iterator unique_flat(std::vector<std::uint32_t>& flat, std::size_t width)
+{
+  std::size_t kept = 0;
+  for(std::size_t i = 0; i < flat.size(); i += width) {
+    if(kept > 0 && std::equal(flat.begin() + std::ptrdiff_t(i), flat.begin() + std::ptrdiff_t(i + width),
+                              flat.begin() + std::ptrdiff_t(kept - width)))
+      continue;
+    std::copy(flat.begin() + std::ptrdiff_t(i), flat.begin() + std::ptrdiff_t(i + width), flat.begin() + std::ptrdiff_t(kept));
+    kept += width;
+  }
+  return flat.begin() + std::ptrdiff_t(kept);
+}
+
 inline bool flat_contains(const std::vector<std::uint32_t>& flat, const std::uint32_t* simplex, std::size_t width)
 {
   std::size_t lo = 0, hi = flat.size() / width;

@@ -43,6 +43,10 @@ struct Local_star_result
   // Distance from p within which every point must have been used for the
   // star to be the one of all points (valid when complete).
   double certified_radius = 0;
+  // Largest squared power radius of a cell (infinite for a cell too flat to
+  // solve), and p's own weight: the certified radius for a weight bound W
+  // is sqrt(r2 + w_p) + sqrt(r2 + W).
+  double max_squared_radius = 0, own_weight = 0;
 };
 
 template <class LocalKernel>
@@ -64,7 +68,7 @@ class Local_star
   using Neighbor = Simplicial_complex_d::Neighbor;
 
 public:
-  explicit Local_star(int k) : k_(k) {}
+  explicit Local_star(int k) : k_(k), y_(k) {}
 
   // Starts the star of p: `basis` (D x k orthonormal columns) spans T_p;
   // `squared_weight(i)` is point i's own weight w(i), 0 without weights.
@@ -75,6 +79,8 @@ public:
     points_ = &points;
     basis_ = basis;
     p_ = p;
+    const Eigen::Index D = Eigen::Index(points.dimension());
+    origin_ = Eigen::Map<const Eigen::VectorXd>(points.point(p), D);
     // A fresh triangulation: clear() would keep the hidden points of earlier
     // stars, and a new one starts its point-location walk from the same
     // random seed (0), so a star does not depend on the stars the thread
@@ -83,7 +89,7 @@ public:
     local_.clear();
     weights_.clear();
     ids_.clear();
-    append(p, nullptr, squared_weight(p));
+    append_projected(p, squared_weight(p), 0.);
     vp_ = rt_->insert(weighted(0));
     vp_->data().row = 0;
   }
@@ -92,22 +98,18 @@ public:
   template <class Squared_weight>
   void add(const std::vector<Neighbor>& neighbors, std::size_t from, std::size_t to, const Squared_weight& squared_weight)
   {
-    const Eigen::Index D = Eigen::Index(points_->dimension());
-    Eigen::Map<const Eigen::VectorXd> origin(points_->point(p_), D);
-    Eigen::VectorXd y(k_);
-    auto hint = vp_;
     for(std::size_t r = from; r < to; ++r) {
       const Neighbor& q = neighbors[r];
-      y.noalias() = basis_.transpose() * (Eigen::Map<const Eigen::VectorXd>(points_->point(q.index), D) - origin);
-      // The weight loses the squared distance from q to T_p.
-      append(q.index, y.data(), squared_weight(q.index) - (std::max)(0., q.squared_distance - y.squaredNorm()));
-      auto v = rt_->insert(weighted(ids_.size() - 1), hint);
+      append_projected(q.index, squared_weight(q.index), q.squared_distance);
+      // The walk starts from p, which is never hidden (every other point q
+      // has w(q) < l_q^2 <= |q - p|^2, so p's power cell holds p); a later
+      // point may hide any other vertex, which then cannot serve as a hint.
+      auto v = rt_->insert(weighted(ids_.size() - 1), vp_);
       if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
       // The same weighted point as an earlier neighbour (mirror images across
       // T_p): CGAL returns the existing vertex, which keeps the earlier one.
       if(v->data().row != Row::none) continue;
       v->data().row = std::uint32_t(ids_.size() - 1);
-      hint = v;
     }
   }
 
@@ -123,7 +125,7 @@ public:
     std::vector<std::uint32_t> simplex(std::size_t(k_) + 1);
     Eigen::MatrixXd A(k_, k_);
     Eigen::VectorXd b(k_);
-    double radius = 0;
+    double radius = 0, max_r2 = 0;
     for(auto c : cells_) {
       if(rt_->is_infinite(c)) { result.complete = false; continue; }
       for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = c->vertex(i)->data().row;
@@ -142,27 +144,33 @@ public:
       for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[j]) * (centre(j) - x0[j]);
       // A point q can enter only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w).
       // A cell too flat for the solve gives no finite bound: the star is not certified.
+      // (|p - c~|^2 = r2 + w(p): p is a vertex.)
       double needed = std::isfinite(r2) ? std::sqrt((std::max)(0., r2 + weights_[0])) +
                                             std::sqrt((std::max)(0., r2 + max_squared_weight))
                                         : std::numeric_limits<double>::infinity();
       radius = (std::max)(radius, needed);
+      max_r2 = std::isfinite(r2) ? (std::max)(max_r2, r2) : std::numeric_limits<double>::infinity();
       for(auto& v : simplex) v = ids_[v];
       std::sort(simplex.begin(), simplex.end());
       result.simplices.insert(result.simplices.end(), simplex.begin(), simplex.end());
     }
     result.certified_radius = radius;
+    result.max_squared_radius = max_r2;
+    result.own_weight = weights_[0];
     sort_flat_simplices(result.simplices, std::size_t(k_) + 1);
     return result;
   }
 
 private:
-  // Appends a point: its id, local coordinates (the origin for nullptr) and weight.
-  void append(std::uint32_t id, const double* local, double weight)
+  // Appends point `id`, of weight w at squared distance d2 from p: its
+  // coordinates in T_p, and the weight less its squared distance to T_p.
+  void append_projected(std::uint32_t id, double w, double d2)
   {
+    const Eigen::Index D = Eigen::Index(points_->dimension());
+    y_.noalias() = basis_.transpose() * (Eigen::Map<const Eigen::VectorXd>(points_->point(id), D) - origin_);
     ids_.push_back(id);
-    if(local) local_.insert(local_.end(), local, local + k_);
-    else local_.insert(local_.end(), std::size_t(k_), 0.);
-    weights_.push_back(weight);
+    local_.insert(local_.end(), y_.data(), y_.data() + k_);
+    weights_.push_back(w - (std::max)(0., d2 - y_.squaredNorm()));
   }
 
   const double* local(std::size_t r) const { return local_.data() + r * std::size_t(k_); }
@@ -183,6 +191,7 @@ private:
   std::optional<RT> rt_;
   const Simplicial_complex_d::Point_cloud_d* points_ = nullptr;
   Eigen::MatrixXd basis_;
+  Eigen::VectorXd origin_, y_;
   std::uint32_t p_ = 0;
   typename RT::Vertex_handle vp_;
   std::vector<double> local_;  // k coordinates a point

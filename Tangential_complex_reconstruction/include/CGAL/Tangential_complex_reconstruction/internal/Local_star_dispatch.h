@@ -38,6 +38,12 @@ struct Star_pass_input
   int k;
   std::size_t pca_neighbors;      // 0 when the tangent spaces are given
   std::size_t initial_neighbors;  // first neighbourhood of a star
+  // The points' own squared weights (nullptr: all 0) and a bound on all of
+  // them, present and future, which the certificates hold against.
+  const std::vector<double>* squared_weights = nullptr;
+  double max_squared_weight = 0;
+
+  double squared_weight(std::uint32_t i) const { return squared_weights ? (*squared_weights)[i] : 0.; }
 };
 
 // What the pass found at one point.
@@ -46,6 +52,10 @@ struct Star_pass_output
   Local_star_result star;
   std::uint32_t enlargements = 0, neighbors_used = 0;
   std::uint32_t duplicate_of = std::uint32_t(-1);
+  // A point farther than this from p cannot change its star (infinite when
+  // the star is not certified, having used all points).
+  double influence_radius = 0;
+  double nearest_squared_distance = 0;  // to p's nearest neighbour
   double neighbor_seconds = 0, tangent_seconds = 0, star_seconds = 0;  // CPU time of each step
 };
 
@@ -59,12 +69,12 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
 {
   using Clock = std::chrono::steady_clock;
   const std::size_t n = in.points.size();
-  auto no_weight = [](std::uint32_t) { return 0.; };
-  local.reset(in.points, std::uint32_t(i), basis, no_weight);
+  auto weight = [&in](std::uint32_t j) { return in.squared_weight(j); };
+  local.reset(in.points, std::uint32_t(i), basis, weight);
   std::size_t used = (std::min)(in.initial_neighbors, nn.size());
-  local.add(nn, 0, used, no_weight);
+  local.add(nn, 0, used, weight);
   for(;;) {
-    Local_star_result r = local.star(0.);
+    Local_star_result r = local.star(in.max_squared_weight);
     // Every point not inserted is at least this far from p (squared).
     const double available = used < nn.size() ? nn[used].squared_distance
                              : used + 1 == n  ? std::numeric_limits<double>::infinity()
@@ -73,6 +83,8 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
     // the bound, which CGAL's symbolic perturbation may still let in.
     const double needed = r.certified_radius * r.certified_radius * (1 + 1e-9);
     if(used + 1 == n || (r.complete && needed < available)) {
+      out.influence_radius = r.complete && needed < available ? std::sqrt(needed)
+                                                              : std::numeric_limits<double>::infinity();
       out.star = std::move(r);
       out.neighbors_used = std::uint32_t(used);
       return;
@@ -94,7 +106,7 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
     }
     if(next > nn.size()) nn = in.search.nearest_neighbors(i, next);
     out.neighbor_seconds += std::chrono::duration<double>(Clock::now() - t).count();
-    local.add(nn, used, next, no_weight);
+    local.add(nn, used, next, weight);
     used = next;
   }
 }
@@ -110,6 +122,7 @@ void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_in
   std::vector<Simplicial_complex_d::Neighbor> nn =
     in.search.nearest_neighbors(i, (std::max)(in.pca_neighbors, in.initial_neighbors));
   out.neighbor_seconds = since(t);
+  out.nearest_squared_distance = nn.front().squared_distance;
   if(nn.front().squared_distance == 0) {
     out.duplicate_of = nn.front().index;
     return;
@@ -127,16 +140,19 @@ void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_in
   out.star_seconds = since(t) - (out.neighbor_seconds - queries_before);  // growth queries count as neighbours
 }
 
+// Runs one_point on points[subset[j]] into outputs[j] (subset nullptr: all points).
 template <class LocalKernel, class ConcurrencyTag>
-void star_pass_in(const Star_pass_input& in, std::vector<double>& bases, std::vector<Star_pass_output>& outputs,
-                  Simplicial_complex_d::internal::Progress_reporter& progress)
+void star_pass_in(const Star_pass_input& in, const std::vector<std::uint32_t>* subset, std::vector<double>& bases,
+                  std::vector<Star_pass_output>& outputs, Simplicial_complex_d::internal::Progress_reporter& progress)
 {
+  const std::size_t m = subset ? subset->size() : in.points.size();
+  auto point = [subset](std::size_t j) { return subset ? std::size_t((*subset)[j]) : j; };
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
     tbb::enumerable_thread_specific<Local_star<LocalKernel>> locals(in.k);
-    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(in.points.size(), [&](std::size_t i) {
+    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(m, [&](std::size_t j) {
       if(progress.cancelled()) return;
-      one_point(locals.local(), i, in, bases, outputs[i]);
+      one_point(locals.local(), point(j), in, bases, outputs[j]);
       progress.advance();
     }, 16);
     return;
@@ -147,24 +163,25 @@ void star_pass_in(const Star_pass_input& in, std::vector<double>& bases, std::ve
                 "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
 #endif
   Local_star<LocalKernel> local(in.k);
-  for(std::size_t i = 0; i < in.points.size(); ++i) {
+  for(std::size_t j = 0; j < m; ++j) {
     if(progress.cancelled()) return;
-    one_point(local, i, in, bases, outputs[i]);
+    one_point(local, point(j), in, bases, outputs[j]);
     progress.advance();
   }
 }
 
-// Runs the pass over all points; `bases` holds the given tangent spaces, or
-// receives the estimated ones.
+// Runs the pass over the points of `subset` (nullptr: all points), output j
+// for subset[j]; `bases` holds the given tangent spaces, or receives the
+// estimated ones.
 template <class ConcurrencyTag>
-void star_pass(const Star_pass_input& in, std::vector<double>& bases, std::vector<Star_pass_output>& outputs,
-               Simplicial_complex_d::internal::Progress_reporter& progress)
+void star_pass(const Star_pass_input& in, const std::vector<std::uint32_t>* subset, std::vector<double>& bases,
+               std::vector<Star_pass_output>& outputs, Simplicial_complex_d::internal::Progress_reporter& progress)
 {
   switch(in.k) {
-  case 1: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<1>>, ConcurrencyTag>(in, bases, outputs, progress); break;
-  case 2: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<2>>, ConcurrencyTag>(in, bases, outputs, progress); break;
-  case 3: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<3>>, ConcurrencyTag>(in, bases, outputs, progress); break;
-  default: star_pass_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, ConcurrencyTag>(in, bases, outputs, progress);
+  case 1: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<1>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  case 2: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<2>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  case 3: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<3>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  default: star_pass_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, ConcurrencyTag>(in, subset, bases, outputs, progress);
   }
 }
 

@@ -1,0 +1,80 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_SIMPLEX_QUALITY_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_SIMPLEX_QUALITY_H
+
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace CGAL {
+namespace Simplicial_complex_d {
+
+/*!
+\ingroup PkgSimplicialComplexDRef
+Shape measures of a `j`-simplex of points of R^D.
+*/
+struct Simplex_shape
+{
+  /// Thickness: the `j`-volume divided by that of the regular simplex whose
+  /// edges are as long as the longest edge; 1 for a regular simplex, 0 for a
+  /// degenerate one. A sliver has small thickness.
+  double thickness = 0;
+  /// Circumradius (of the smallest sphere through the vertices, in their
+  /// affine hull) over the shortest edge; infinite for a degenerate simplex.
+  double radius_edge_ratio = 0;
+};
+
+/*!
+\ingroup PkgSimplicialComplexDRef
+The shape of the simplex whose vertices are the points `ids[0..j]` of `points`.
+\pre `j >= 1`.
+*/
+template <class IdIterator>
+Simplex_shape simplex_shape(const Point_cloud_d& points, IdIterator first, IdIterator last)
+{
+  const Eigen::Index D = Eigen::Index(points.dimension());
+  const Eigen::Index j = Eigen::Index(std::distance(first, last)) - 1;
+  CGAL_precondition(j >= 1);
+  Eigen::Map<const Eigen::VectorXd> v0(points.point(*first), D);
+  Eigen::MatrixXd E(D, j);
+  IdIterator it = first;
+  ++it;
+  for(Eigen::Index c = 0; c < j; ++c, ++it) E.col(c) = Eigen::Map<const Eigen::VectorXd>(points.point(*it), D) - v0;
+  double longest = 0, shortest = std::numeric_limits<double>::infinity();
+  for(IdIterator a = first; a != last; ++a)
+    for(IdIterator b = std::next(a); b != last; ++b) {
+      double d = (Eigen::Map<const Eigen::VectorXd>(points.point(*a), D) -
+                  Eigen::Map<const Eigen::VectorXd>(points.point(*b), D)).norm();
+      longest = (std::max)(longest, d);
+      shortest = (std::min)(shortest, d);
+    }
+  Simplex_shape shape;
+  const Eigen::MatrixXd G = E.transpose() * E;
+  // j! vol = sqrt(det G); the regular simplex of edge L: j! vol = L^j sqrt(j + 1) / 2^(j/2).
+  const double det = (std::max)(0., G.determinant());
+  if(longest > 0)
+    shape.thickness = (std::min)(1., std::sqrt(det) * std::pow(2., double(j) / 2) /
+                                       (std::pow(longest, double(j)) * std::sqrt(double(j + 1))));
+  // Circumcentre v0 + E a with 2 G a = diag(G).
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(G);
+  lu.setThreshold(1e-12);
+  if(shortest > 0 && lu.isInvertible()) {
+    Eigen::VectorXd a = lu.solve(0.5 * G.diagonal());
+    shape.radius_edge_ratio = (E * a).norm() / shortest;
+  } else {
+    shape.radius_edge_ratio = std::numeric_limits<double>::infinity();
+  }
+  return shape;
+}
+
+} // namespace Simplicial_complex_d
+} // namespace CGAL
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_SIMPLEX_QUALITY_H

@@ -1,0 +1,282 @@
+// Inconsistency removal: the skyline and flip weights on hand-made input,
+// the strategies on samples whose stars disagree, determinism, parallel
+// against sequential, cancellation, sparsification and quality measures.
+#include <CGAL/Tangential_complex_reconstruction.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Skyline.h>
+
+#include <CGAL/Simplicial_complex_d.h>
+#include <CGAL/Simplicial_complex_d/Simplex_quality.h>
+#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace TC = CGAL::Tangential_complex_reconstruction;
+using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
+using Betti = std::vector<std::size_t>;
+using Strategy = TC::Inconsistency_removal_strategy;
+
+namespace {
+
+SC::Point_cloud_d read(const std::string& path) { return SC::IO::read_point_file(path).points; }
+const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
+
+template <class Concurrency = CGAL::Parallel_tag, class NP = CGAL::parameters::Default_named_parameters>
+TC::Tangential_complex<Kernel, Concurrency> removed(const SC::Point_cloud_d& points, int k,
+                                                    const NP& np = CGAL::parameters::default_values())
+{
+  TC::Tangential_complex<Kernel, Concurrency> tc(points, k);
+  tc.compute_tangential_complex();
+  tc.remove_inconsistencies(np);
+  return tc;
+}
+
+template <class Tc>
+void expect_manifold(const Tc& tc, int k, const Betti& betti, const std::string& what)
+{
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), 0u) << what;
+  EXPECT_EQ(tc.number_of_inconsistent_configurations(), 0u) << what;
+  SC::Manifold_report r = SC::manifold_report(tc.complex(), k);
+  EXPECT_TRUE(r.is_manifold()) << what << ": " << r.pseudomanifold.reason << r.combinatorial_manifold.reason;
+  EXPECT_EQ(r.betti_numbers, betti) << what;
+}
+
+std::vector<std::vector<std::vector<SC::Vertex_id>>> all_stars(const TC::Tangential_complex<Kernel, CGAL::Parallel_tag>& a)
+{
+  std::vector<std::vector<std::vector<SC::Vertex_id>>> s;
+  for(std::size_t i = 0; i < a.number_of_points(); ++i) s.push_back(a.star(i));
+  return s;
+}
+
+} // namespace
+
+TEST(Skyline, HandMadeIntervals)
+{
+  using TC::internal::highest_point_of_skyline;
+  // Nothing forbidden: the middle of the range.
+  auto c = highest_point_of_skyline({}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.5);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  // A free gap between two intervals.
+  c = highest_point_of_skyline({{0., 0.4, 0.2}, {0.6, 1., 0.5}}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.5);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  // All covered: the highest stretch, (0, 0.5) at 0.3, joined from two pieces.
+  c = highest_point_of_skyline({{0., 0.5, 0.3}, {0.5, 1., 0.1}, {0.2, 0.7, 0.6}}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.25);
+  EXPECT_DOUBLE_EQ(c.height, 0.3);
+  // Intervals clipped to the range; the widest free stretch wins.
+  c = highest_point_of_skyline({{-1., 0.3, 0.2}, {0.9, 5., 0.2}, {0.35, 0.4, 0.9}}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.65);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  // A single point forbids nothing; an empty range leaves the weight at 0.
+  c = highest_point_of_skyline({{0.5, 0.5, 0.}}, 1.);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  c = highest_point_of_skyline({{0., 1., 0.2}}, 0.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.);
+}
+
+TEST(FlipWeight, FourPointsHaveEqualPowerAtTheReturnedWeight)
+{
+  // Four points of R^3 near the plane z = 0; the star of r = point 0 is in that plane.
+  SC::Point_cloud_d points(3);
+  for(auto p : {std::vector<double>{0, 0, 0.01}, {1, 0.1, -0.02}, {0.2, 1, 0.03}, {0.9, 1.2, 0.}}) points.push_back(p);
+  std::vector<double> weights{0.01, 0., 0.02, 0.};
+  Eigen::MatrixXd plane(3, 2);
+  plane << 1, 0, 0, 1, 0, 0;
+  const std::uint32_t tau[4] = {0, 1, 2, 3};
+  auto w = TC::internal::flip_weight(points, weights, tau, 2, 3, points.point(0), plane);
+  ASSERT_TRUE(bool(w));
+  weights[3] = *w;
+  const std::uint32_t abc[3] = {0, 1, 2};
+  TC::internal::Power_centre c = TC::internal::power_centre_on_plane(points, weights, abc, 2, points.point(0), plane);
+  const double power = (c.centre - Eigen::Vector3d(points.point(3))).squaredNorm() - weights[3];
+  EXPECT_NEAR(power, c.squared_radius, 1e-12);
+  // Three collinear points and a fourth do not flip at a single weight.
+  SC::Point_cloud_d line(3);
+  for(auto p : {std::vector<double>{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0.5, 1, 0}}) line.push_back(p);
+  EXPECT_FALSE(bool(TC::internal::flip_weight(line, std::vector<double>(4, 0.), tau, 2, 3, line.point(0), plane)));
+}
+
+TEST(SimplexShape, RegularAndDegenerateSimplices)
+{
+  SC::Point_cloud_d triangle(3);
+  for(auto p : {std::vector<double>{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.) / 2, 0}}) triangle.push_back(p);
+  std::vector<std::uint32_t> ids{0, 1, 2};
+  SC::Simplex_shape s = SC::simplex_shape(triangle, ids.begin(), ids.end());
+  EXPECT_NEAR(s.thickness, 1., 1e-12);
+  EXPECT_NEAR(s.radius_edge_ratio, 1. / std::sqrt(3.), 1e-12);
+  // The regular 3-simplex, as four vertices of the standard simplex in R^5.
+  SC::Point_cloud_d tetrahedron(5);
+  for(int i = 0; i < 4; ++i) {
+    std::vector<double> p(5, 0.);
+    p[std::size_t(i)] = 1;
+    tetrahedron.push_back(p);
+  }
+  std::vector<std::uint32_t> four{0, 1, 2, 3};
+  EXPECT_NEAR(SC::simplex_shape(tetrahedron, four.begin(), four.end()).thickness, 1., 1e-12);
+  SC::Point_cloud_d flat(2);
+  for(auto p : {std::vector<double>{0, 0}, {1, 0}, {2, 0}}) flat.push_back(p);
+  s = SC::simplex_shape(flat, ids.begin(), ids.end());
+  EXPECT_EQ(s.thickness, 0.);
+  EXPECT_TRUE(std::isinf(s.radius_edge_ratio));
+}
+
+TEST(EpsilonNet, SparseAndCoveringByBruteForce)
+{
+  SC::Point_cloud_d points = SC::sample_sphere(1500, 2, 1., 5);
+  const double r = 0.1;
+  std::vector<std::uint32_t> net = SC::epsilon_net(points, r);
+  ASSERT_GT(net.size(), 100u);
+  ASSERT_LT(net.size(), 1500u);
+  EXPECT_TRUE(std::is_sorted(net.begin(), net.end()));
+  auto d2 = [&](std::size_t a, std::size_t b) {
+    double s = 0;
+    for(std::size_t c = 0; c < 3; ++c) s += std::pow(points.coordinate(a, c) - points.coordinate(b, c), 2);
+    return s;
+  };
+  for(std::size_t a = 0; a < net.size(); ++a)
+    for(std::size_t b = a + 1; b < net.size(); ++b) ASSERT_GT(d2(net[a], net[b]), r * r);
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    double nearest = 1e300;
+    for(std::uint32_t v : net) nearest = std::min(nearest, d2(i, v));
+    ASSERT_LE(nearest, r * r);
+  }
+  try {
+    SC::epsilon_net(points, -1);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the sparsification radius must be finite and non-negative, got -1.000000");
+  }
+}
+
+TEST(InconsistencyRemoval, ManifoldsWithTheRightBettiNumbers)
+{
+  // Uniform random points of the flat torus: 60 inconsistent simplices before removal.
+  SC::Point_cloud_d flat_torus = SC::sample_flat_torus(10000, 2, 1., 1);
+  auto torus = removed(flat_torus, 2);
+  EXPECT_GT(torus.statistics().initial_inconsistent_simplices, 0u);
+  expect_manifold(torus, 2, Betti{1, 2, 1}, "flat torus, 10^4 random points");
+  expect_manifold(removed(read(data_dir + "sphere3D_2646.off"), 2), 2, Betti{1, 0, 1}, "sphere3D_2646");
+  // A grid-like Klein bottle in R^5: weights alone stall, moves finish.
+  auto klein = removed(read(data_dir + "Kl.off"), 2);
+  EXPECT_GT(klein.statistics().initial_inconsistent_simplices, 1000u);
+  expect_manifold(klein, 2, Betti{1, 2, 1}, "Kl.off");
+  expect_manifold(removed(read(data_dir + "tore3D_1307.off"), 2), 2, Betti{1, 2, 1}, "tore3D_1307");
+  expect_manifold(removed(read(data_dir + "S3_in_R4_2k_uniform.off"), 3), 3, Betti{1, 0, 0, 1}, "S3_in_R4_2k_uniform");
+  const std::string klein5 = std::string(MR_SHARED_DATA_DIR) + "/gudhi/KleinBottle5D.off";
+  if(std::ifstream(klein5)) expect_manifold(removed(read(klein5), 2), 2, Betti{1, 2, 1}, "KleinBottle5D");
+}
+
+TEST(InconsistencyRemoval, EveryStrategyOnTheSphere)
+{
+  const SC::Point_cloud_d sphere = read(data_dir + "sphere3D_2646.off");
+  for(Strategy s : {Strategy::automatic, Strategy::skyline_weights, Strategy::perturb_weights, Strategy::perturb_positions}) {
+    auto tc = removed(sphere, 2, TC::parameters::inconsistency_removal_strategy(s));
+    expect_manifold(tc, 2, Betti{1, 0, 1}, TC::strategy_name(s));
+    EXPECT_EQ(tc.points().coordinates() == sphere.coordinates(), s != Strategy::perturb_positions) << TC::strategy_name(s);
+  }
+}
+
+TEST(InconsistencyRemoval, MovesStayWithinTheirBound)
+{
+  const SC::Point_cloud_d sphere = read(data_dir + "sphere3D_2646.off");
+  const double omega = 0.2;
+  auto tc = removed(sphere, 2, TC::parameters::inconsistency_removal_strategy(Strategy::perturb_positions)
+                                 .max_relative_weight(omega));
+  SC::Neighbor_search_d search(sphere);
+  std::size_t moved = 0;
+  for(std::size_t i = 0; i < sphere.size(); ++i) {
+    double d2 = 0;
+    for(std::size_t c = 0; c < 3; ++c) d2 += std::pow(tc.points().coordinate(i, c) - sphere.coordinate(i, c), 2);
+    moved += d2 > 0;
+    EXPECT_LE(std::sqrt(d2), omega * std::sqrt(search.nearest_neighbors(i, 1).front().squared_distance) * (1 + 1e-12));
+  }
+  EXPECT_GT(moved, 0u);
+  EXPECT_GT(tc.quality().max_distance_to_complex, 0.);
+}
+
+TEST(InconsistencyRemoval, DeterministicAndParallelEqualsSequential)
+{
+  const SC::Point_cloud_d klein = read(data_dir + "Kl.off");
+  auto np = TC::parameters::random_seed(7u).number_of_iterations(std::size_t(12));
+  auto a = removed<CGAL::Parallel_tag>(klein, 2, np);
+  auto b = removed<CGAL::Parallel_tag>(klein, 2, np);
+  auto c = removed<CGAL::Sequential_tag>(klein, 2, np);
+  ASSERT_GT(a.statistics().removal_rounds, 2u);
+  EXPECT_EQ(all_stars(a), all_stars(b));
+  EXPECT_EQ(a.points().coordinates(), c.points().coordinates());
+  for(std::size_t i = 0; i < a.number_of_points(); ++i) {
+    ASSERT_EQ(a.star(i), c.star(i)) << "star " << i;
+    ASSERT_EQ(a.squared_weight(i), c.squared_weight(i)) << "weight " << i;
+  }
+}
+
+TEST(InconsistencyRemoval, CancellationLeavesTheObjectAsItWas)
+{
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(read(data_dir + "Kl.off"), 2);
+  tc.compute_tangential_complex();
+  const std::size_t before = tc.number_of_inconsistent_simplices();
+  const auto star = tc.star(17);
+  SC::Progress_callback stop = [](const SC::Progress& p) { return p.done == 0; };
+  try {
+    tc.remove_inconsistencies(TC::parameters::callback(stop));
+    FAIL() << "not cancelled";
+  } catch(const SC::Cancelled& e) {
+    EXPECT_STREQ(e.what(), "cancelled during the inconsistencies phase");
+  }
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), before);
+  EXPECT_EQ(tc.star(17), star);
+  EXPECT_EQ(tc.squared_weight(17), 0.);
+}
+
+TEST(InconsistencyRemoval, BadArguments)
+{
+  TC::Tangential_complex<> tc(read(data_dir + "tore3D_1307.off"), 2);
+  tc.compute_tangential_complex();
+  try {
+    tc.remove_inconsistencies(TC::parameters::max_relative_weight(0.5));
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "max_relative_weight must be in (0, 0.5), got 0.500000");
+  }
+  try {
+    TC::strategy_from_name("anneal");
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown inconsistency removal strategy 'anneal' (expected automatic, skyline-weights, "
+                           "perturb-weights or perturb-positions)");
+  }
+  for(Strategy s : {Strategy::automatic, Strategy::skyline_weights, Strategy::perturb_weights, Strategy::perturb_positions})
+    EXPECT_EQ(TC::strategy_from_name(TC::strategy_name(s)), s);
+}
+
+TEST(Sparsification, KeepsANetAndMeasuresTheDistanceToTheInput)
+{
+  const SC::Point_cloud_d sphere = read(data_dir + "sphere3D_2646.off");
+  const double radius = 1.5 * SC::median_nearest_neighbor_distance(sphere);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(sphere, 2, TC::parameters::sparsification_radius(radius));
+  EXPECT_EQ(tc.number_of_input_points(), sphere.size());
+  EXPECT_LT(tc.number_of_points(), sphere.size() * 3 / 4);
+  for(std::size_t i = 0; i < tc.number_of_points(); i += 97)
+    EXPECT_EQ(std::vector<double>(tc.points().point(i), tc.points().point(i) + 3),
+              std::vector<double>(sphere.point(tc.input_index(i)), sphere.point(tc.input_index(i)) + 3));
+  tc.compute_tangential_complex();
+  tc.remove_inconsistencies();
+  expect_manifold(tc, 2, Betti{1, 0, 1}, "sparsified sphere");
+  const TC::Reconstruction_quality q = tc.quality();
+  EXPECT_GT(q.max_distance_to_complex, 0.);
+  EXPECT_LE(q.max_distance_to_complex, radius);
+  EXPECT_GT(q.min_thickness, 0.);
+  EXPECT_LE(q.min_thickness, q.mean_thickness);
+  EXPECT_LE(q.mean_thickness, 1.);
+  EXPECT_LE(q.mean_radius_edge_ratio, q.max_radius_edge_ratio);
+  EXPECT_EQ(q.simplices, tc.complex().number_of_simplices(2));
+  // Without sparsification every input point is a vertex.
+  EXPECT_EQ(removed(sphere, 2).quality().max_distance_to_complex, 0.);
+}
