@@ -3,19 +3,27 @@
 // in its own forked child so that peak memory is its own; both in parallel
 // with all cores (TBB's default).
 //
-// Usage: benchmark_tangential_complex [--quick] [--gudhi-max-points N] [DATA_DIR]
+// Usage: benchmark_tangential_complex [--quick] [--removal [--time-limit S] [--gudhi-time-limit S]]
+//                                     [--gudhi-max-points N] [DATA_DIR]
+//   --removal             the whole pipeline, stars and inconsistency removal (ours: at most 30 s,
+//                         GUDHI's perturbation: at most 60 s), with Betti numbers and manifoldness
 //   --quick               skips the 10^6-point torus and D = 256
 //   --gudhi-max-points N  runs GUDHI only on inputs of at most N points (default 10^6)
 //   DATA_DIR              folder of GUDHI's point files (default: ../shared/data/gudhi beside the sources)
 #include <CGAL/Tangential_complex_reconstruction.h>
 
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+#include <CGAL/Simplicial_complex_d/Local_pca_smoothing.h>
+#include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
+#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
 #ifdef MR_WITH_GUDHI
+#include <gudhi/Simplex_tree.h>
 #include <gudhi/Tangential_complex.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,14 +43,42 @@ namespace {
 struct Measure
 {
   bool ran = false;
-  double total = 0, stars = 0, neighbors = 0, tangents = 0;
-  std::size_t inconsistent = 0;
+  double total = 0, stars = 0, neighbors = 0, tangents = 0, removal = 0;
+  std::size_t inconsistent = 0, left = 0;
+  std::size_t betti[5] = {0, 0, 0, 0, 0};
+  bool manifold = false;
   long peak_kb = 0;
 };
 
 double since(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Betti numbers and manifoldness of a complex, into the measure (fixed size: it crosses a pipe).
+void describe(const SC::Abstract_simplicial_complex& c, int k, Measure& r)
+{
+  SC::Manifold_report m = SC::manifold_report(c, k);
+  for(std::size_t i = 0; i < m.betti_numbers.size() && i < 5; ++i) r.betti[i] = m.betti_numbers[i];
+  r.manifold = m.is_manifold();
+}
+
+// The whole pipeline: stars, then inconsistency removal for at most `limit` seconds.
+Measure ours_pipeline(const SC::Point_cloud_d& points, int k, double limit)
+{
+  Measure r;
+  auto t = std::chrono::steady_clock::now();
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, k);
+  tc.compute_tangential_complex();
+  r.stars = since(t);
+  r.inconsistent = tc.number_of_inconsistent_simplices();
+  auto s = std::chrono::steady_clock::now();
+  tc.remove_inconsistencies(TC::parameters::maximum_running_time(limit));
+  r.removal = since(s);
+  r.total = since(t);
+  r.left = tc.number_of_inconsistent_simplices();
+  describe(tc.complex(), k, r);
+  return r;
 }
 
 Measure ours(const SC::Point_cloud_d& points, int k)
@@ -79,7 +115,97 @@ Measure gudhi(const SC::Point_cloud_d& cloud)
   r.inconsistent = tc.number_of_inconsistent_simplices().num_inconsistent_simplices;
   return r;
 }
+
+// GUDHI's pipeline: stars, then its random moves (fix_inconsistencies_using_perturbation)
+// of at most omega times the median nearest-neighbour distance, as ours, for at most `limit` seconds.
+template <int K>
+Measure gudhi_pipeline(const SC::Point_cloud_d& cloud, double limit)
+{
+  using GTC = Gudhi::tangential_complex::Tangential_complex<Kernel, CGAL::Dimension_tag<K>, CGAL::Parallel_tag>;
+  std::vector<Kernel::Point_d> points;
+  points.reserve(cloud.size());
+  for(std::size_t i = 0; i < cloud.size(); ++i)
+    points.emplace_back(int(cloud.dimension()), cloud.point(i), cloud.point(i) + cloud.dimension());
+  const double amplitude = 0.45 * SC::median_nearest_neighbor_distance(cloud);
+  Measure r;
+  auto t = std::chrono::steady_clock::now();
+  GTC tc(points, K, Kernel());
+  tc.compute_tangential_complex();
+  r.stars = since(t);
+  r.inconsistent = tc.number_of_inconsistent_simplices().num_inconsistent_simplices;
+  auto s = std::chrono::steady_clock::now();
+  tc.fix_inconsistencies_using_perturbation(amplitude, limit);
+  r.removal = since(s);
+  r.total = since(t);
+  r.left = tc.number_of_inconsistent_simplices().num_inconsistent_simplices;
+  Gudhi::Simplex_tree<> tree;
+  tc.create_complex(tree);
+  SC::Abstract_simplicial_complex c;
+  std::vector<SC::Vertex_id> simplex;
+  for(auto sh : tree.skeleton_simplex_range(K)) {
+    if(tree.dimension(sh) != K) continue;
+    simplex.clear();
+    for(auto v : tree.simplex_vertex_range(sh)) simplex.push_back(SC::Vertex_id(v));
+    std::sort(simplex.begin(), simplex.end());
+    c.insert(simplex);
+  }
+  describe(c, K, r);
+  return r;
+}
 #endif
+
+void print_pipeline(const char* side, const Measure& m, int k)
+{
+  std::printf("  %-6s total %8.3f s (stars %7.3f s, removal %7.3f s)  peak %6.0f MB  inconsistent %zu -> %zu  betti",
+              side, m.total, m.stars, m.removal, m.peak_kb / 1024., m.inconsistent, m.left);
+  for(int i = 0; i <= k; ++i) std::printf(" %zu", m.betti[i]);
+  std::printf("  manifold %s\n", m.manifold ? "yes" : "no");
+}
+
+// --removal: the whole pipeline on the inputs of the inconsistency removal issue.
+int run_pipelines(bool quick, std::size_t gudhi_max, const std::string& data, double limit, double gudhi_limit)
+{
+  struct Input { std::string name; std::function<SC::Point_cloud_d()> points; int k; };
+  std::vector<Input> inputs;
+  auto file = [&](const char* name, int k) {
+    std::string path = data + "/" + name;
+    if(std::filesystem::exists(path)) inputs.push_back({name, [path] { return SC::IO::read_point_file(path).points; }, k});
+    else std::printf("(skipping %s: not found)\n", path.c_str());
+  };
+  inputs.push_back({"flat torus R^4, 10^4 random points", [] { return SC::sample_flat_torus(10000, 2, 1., 1); }, 2});
+  inputs.push_back({"flat torus R^4, 10^5 random points", [] { return SC::sample_flat_torus(100000, 2, 1., 1); }, 2});
+  if(!quick)
+    inputs.push_back({"flat torus R^4, 10^6 random points", [] { return SC::sample_flat_torus(1000000, 2, 1., 1); }, 2});
+  for(auto [name, k] : {std::pair<const char*, int>{"tore3D_1307.off", 2}, {"sphere3D_2646.off", 2}, {"Kl.off", 2},
+                        {"KleinBottle5D.off", 2}, {"S3_in_R4_2k_uniform.off", 3}, {"SO3_10000.off", 3}, {"bunny_5000.off", 2}})
+    file(name, k);
+  inputs.push_back({"flat 3-torus R^6, 2x10^4 random points", [] { return SC::sample_flat_torus(20000, 3, 1., 2); }, 3});
+  auto noisy_sphere = [] { return SC::add_gaussian_noise(SC::sample_sphere(10000, 2, 1., 3), 0.01, 4); };
+  auto noisy_torus = [] { return SC::add_gaussian_noise(SC::sample_flat_torus(10000, 2, 1., 5), 0.01, 6); };
+  inputs.push_back({"sphere, 10^4 points, noise 0.01", noisy_sphere, 2});
+  inputs.push_back({"flat torus R^4, 10^4 points, noise 0.01", noisy_torus, 2});
+  // The same, smoothed first (two passes of projection onto local PCA planes, 30 neighbours), for both sides.
+  inputs.push_back({"sphere, noise 0.01, smoothed", [=] { return SC::smooth_by_local_pca(noisy_sphere(), 2); }, 2});
+  inputs.push_back({"flat torus R^4, noise 0.01, smoothed", [=] { return SC::smooth_by_local_pca(noisy_torus(), 2); }, 2});
+  for(const Input& in : inputs) {
+    const SC::Point_cloud_d points = in.points();
+    std::printf("%s (k = %d, %zu points)\n", in.name.c_str(), in.k, points.size());
+    std::fflush(stdout);
+    Measure a = run_in_child<Measure>([&] { return ours_pipeline(points, in.k, limit); });
+    if(a.ran) print_pipeline("ours", a, in.k);
+    else std::printf("  ours   failed\n");
+#ifdef MR_WITH_GUDHI
+    if(points.size() > gudhi_max) { std::printf("  GUDHI  skipped (more than %zu points)\n", gudhi_max); continue; }
+    std::fflush(stdout);
+    Measure g = run_in_child<Measure>([&] { return in.k == 2 ? gudhi_pipeline<2>(points, gudhi_limit) : gudhi_pipeline<3>(points, gudhi_limit); });
+    if(!g.ran) { std::printf("  GUDHI  failed\n"); continue; }
+    print_pipeline("GUDHI", g, in.k);
+    if(a.ran) std::printf("  ratio ours / GUDHI: total %.2f  peak memory %.2f\n", a.total / g.total, double(a.peak_kb) / double(g.peak_kb));
+#endif
+    std::fflush(stdout);
+  }
+  return 0;
+}
 
 // Inputs are made one at a time, so that the children inherit only the current one.
 struct Case
@@ -99,15 +225,20 @@ void print(const char* side, const Measure& m)
 
 int main(int argc, char** argv)
 {
-  bool quick = false;
+  bool quick = false, removal = false;
+  double limit = 30, gudhi_limit = 60;
   std::size_t gudhi_max = 1000000;
   std::string data = MR_SHARED_DATA_DIR "/gudhi";
   for(int a = 1; a < argc; ++a) {
     std::string arg = argv[a];
     if(arg == "--quick") quick = true;
+    else if(arg == "--removal") removal = true;
+    else if(arg == "--time-limit" && a + 1 < argc) limit = std::strtod(argv[++a], nullptr);
+    else if(arg == "--gudhi-time-limit" && a + 1 < argc) gudhi_limit = std::strtod(argv[++a], nullptr);
     else if(arg == "--gudhi-max-points" && a + 1 < argc) gudhi_max = std::strtoul(argv[++a], nullptr, 10);
     else data = arg;
   }
+  if(removal) return run_pipelines(quick, gudhi_max, data, limit, gudhi_limit);
   std::vector<Case> cases;
   for(std::size_t n : {10000u, 100000u, 1000000u})
     if(!(quick && n == 1000000u))

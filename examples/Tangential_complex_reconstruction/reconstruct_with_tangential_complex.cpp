@@ -7,6 +7,7 @@
 
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
+#include <CGAL/Simplicial_complex_d/Local_pca_smoothing.h>
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
@@ -42,6 +43,7 @@ struct Options
   unsigned seed = 0;
   double time_limit = 60;
   std::size_t max_rounds = 1000;
+  int smooth = 0;
   bool quiet = false;
 };
 
@@ -179,6 +181,7 @@ int main(int argc, char** argv)
      "inconsistency removal: automatic (default), skyline-weights, perturb-weights, perturb-positions")
     ("sparsify", po::value(&o.sparsify), "first thin the points to an epsilon-net of this radius, or 'auto'")
     ("time-limit", po::value(&o.time_limit), "seconds for the inconsistency removal (default 60, 0: none)")
+    ("smooth", po::value(&o.smooth), "first denoise: passes of projection onto local PCA planes (default 0)")
     ("max-rounds", po::value(&o.max_rounds), "rounds of the inconsistency removal at most (default 1000)")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
@@ -199,6 +202,7 @@ int main(int argc, char** argv)
     if(vm.count("threads") && o.threads < 1) throw po::error("--threads must be at least 1");
     if(!(o.time_limit >= 0) || !std::isfinite(o.time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
     TC::strategy_from_name(o.strategy);
+    if(o.smooth < 0) throw po::error("--smooth must be a number of passes, at least 0");
     if(!o.output.empty()) manifold_tools::check_output_extension(o.output, k > 0 ? k : -1);
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
@@ -210,12 +214,15 @@ int main(int argc, char** argv)
     SC::IO::Point_file_content content = SC::IO::read_point_file(o.input);
     double read_seconds = since(start);
     for(const std::string& w : content.warnings) std::cerr << tool << ": warning: " << o.input << ": " << w << '\n';
-    const SC::Point_cloud_d& points = content.points;
+    if(o.smooth > 0 && o.dimension == "auto")
+      throw std::invalid_argument("--smooth needs the intrinsic dimension: give -k");
+    const SC::Point_cloud_d points = o.smooth > 0 ? SC::smooth_by_local_pca(content.points, k, 30, o.smooth) : content.points;
 
     nlohmann::json report;
     report["input"] = {{"file", o.input}, {"format", content.format}, {"points", points.size()},
                        {"ambient_dimension", points.dimension()}};
     report["seed"] = o.seed;
+    report["smoothing_passes"] = o.smooth;
     const double radius = sparsification_radius(o.sparsify, points);
     if(o.dimension == "auto") {
       SC::Neighbor_search_d search(points);

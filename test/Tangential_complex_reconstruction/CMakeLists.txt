@@ -24,6 +24,10 @@ tc_tool_report(sparsified_sphere
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--sparsify;auto;--strategy;skyline-weights"
   "strategy=skyline-weights;input/points=2646;betti_numbers_z2=[1,0,1];is_manifold=ON;inconsistent_simplices=0"
   "")
+tc_tool_report(smoothed_sphere
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--smooth;2"
+  "smoothing_passes=2;betti_numbers_z2=[1,0,1];is_manifold=ON;inconsistent_simplices=0"
+  "")
 add_test(NAME tangential_tool_sparsify_keeps_fewer_points
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off -k 2 --sparsify 0.05)
 set_tests_properties(tangential_tool_sparsify_keeps_fewer_points PROPERTIES
@@ -68,11 +72,13 @@ tc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --time-limit -3)
 tc_tool_error(sparsify_too_much "the sparsification radius 100.000000 keeps 1 points, fewer than k + 2"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --sparsify 100)
+tc_tool_error(smooth_without_k "--smooth needs the intrinsic dimension: give -k"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k auto --smooth 1)
 tc_tool_error(off_for_3_manifold "--output ${tc_out}/s3.off: OFF and PLY files hold complexes of dimension at most 2, not 3: use .txt (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off -k 3 --quiet --output ${tc_out}/s3.off)
 
 add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
-set_tests_properties(tangential_tool_klein_removal tangential_tool_sparsified_sphere tangential_tool_sparsify_keeps_fewer_points
+set_tests_properties(tangential_tool_klein_removal tangential_tool_sparsified_sphere tangential_tool_smoothed_sphere tangential_tool_sparsify_keeps_fewer_points
   PROPERTIES LABELS fast)
 set_tests_properties(tangential_complex_of_a_torus tangential_tool_torus_report tangential_tool_output_reads_back
   tangential_tool_three_sphere_auto_dimension tangential_tool_summary PROPERTIES LABELS fast)

@@ -7,6 +7,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Skyline.h>
 
 #include <CGAL/Simplicial_complex_d.h>
+#include <CGAL/Simplicial_complex_d/Local_pca_smoothing.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
@@ -171,6 +172,30 @@ TEST(InconsistencyRemoval, ManifoldsWithTheRightBettiNumbers)
   expect_manifold(removed(read(data_dir + "S3_in_R4_2k_uniform.off"), 3), 3, Betti{1, 0, 0, 1}, "S3_in_R4_2k_uniform");
   const std::string klein5 = std::string(MR_SHARED_DATA_DIR) + "/gudhi/KleinBottle5D.off";
   if(std::ifstream(klein5)) expect_manifold(removed(read(klein5), 2), 2, Betti{1, 2, 1}, "KleinBottle5D");
+}
+
+TEST(InconsistencyRemoval, NoisySamplesAfterSmoothing)
+{
+  // Gaussian noise of 1% of the radius: an inconsistent simplex at nearly
+  // every point; two passes of local PCA smoothing first, then removal.
+  const SC::Point_cloud_d sphere = SC::add_gaussian_noise(SC::sample_sphere(10000, 2, 1., 3), 0.01, 4);
+  const SC::Point_cloud_d torus = SC::add_gaussian_noise(SC::sample_flat_torus(10000, 2, 1., 5), 0.01, 6);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> raw(sphere, 2);
+  raw.compute_tangential_complex();
+  EXPECT_GT(raw.number_of_inconsistent_simplices(), 10000u);
+  const SC::Point_cloud_d smoothed = SC::smooth_by_local_pca(sphere, 2);
+  double worst = 0;  // distance to the unit sphere, after
+  for(std::size_t i = 0; i < smoothed.size(); ++i)
+    worst = std::max(worst, std::abs(Eigen::Map<const Eigen::Vector3d>(smoothed.point(i)).norm() - 1));
+  EXPECT_LT(worst, 0.02);
+  expect_manifold(removed(smoothed, 2), 2, Betti{1, 0, 1}, "noisy sphere, smoothed");
+  expect_manifold(removed(SC::smooth_by_local_pca(torus, 2), 2), 2, Betti{1, 2, 1}, "noisy flat torus, smoothed");
+  try {
+    SC::smooth_by_local_pca(sphere, 3);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "smoothing needs 1 <= k < D, got k = 3 in R^3");
+  }
 }
 
 TEST(InconsistencyRemoval, EveryStrategyOnTheSphere)
