@@ -2,23 +2,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Removal of inconsistencies, round after round: the vertices of the
-// inconsistent simplices get new weights (or positions), the stars they can
-// change are recomputed (a star changes only through points closer than its
-// certified radius), the inconsistencies are counted again.
+// inconsistent simplices get new weights (the skyline of
+// internal/Skyline_weights.h, or random) or positions, the stars they touch
+// are recomputed (internal/Touched_stars.h), the inconsistencies are counted
+// again.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
 
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Skyline.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Skyline_weights.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Touched_stars.h>
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
-#include <CGAL/Simplicial_complex_d/Simplex_quality.h>
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 #include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
@@ -75,16 +74,10 @@ public:
   Inconsistency_remover(Star_state& state, const Removal_settings& settings,
                         Simplicial_complex_d::internal::Progress_reporter& progress)
     : s_(state), settings_(settings), progress_(progress), attempts_(state.points.size(), 0),
-      cell_centres_(state.points.size()), centres_valid_(state.points.size(), 0)
+      max_weight_(max_weight(state, settings.omega)),
+      touched_(state.points, state.bases, state.squared_weights, state.stars, state.max_squared_radius, state.k, max_weight_)
   {
-    // Weight ranges are capped at the 99th percentile of omega^2 l_p^2: the
-    // certificates hold against the largest weight, which one isolated point
-    // would otherwise make large for all.
-    std::vector<double> l2(s_.nearest_squared_distance);
-    std::nth_element(l2.begin(), l2.begin() + std::ptrdiff_t(l2.size() * 99 / 100), l2.end());
-    const double max_l2 = l2[l2.size() * 99 / 100];
-    max_weight_ = settings_.omega * settings_.omega * max_l2;
-    max_move_ = settings_.omega * std::sqrt(max_l2);  // moves are capped likewise
+    max_move_ = std::sqrt(max_weight_);  // moves are capped likewise
   }
 
   Removal_outcome run()
@@ -110,12 +103,12 @@ public:
       if(strategy == Inconsistency_removal_strategy::skyline_weights) changed = skyline_round(q);
       if(strategy != Inconsistency_removal_strategy::perturb_positions) {
         if(changed.empty()) changed = perturb_weights(q);
-        affected = touched_stars(changed, true, true);
+        affected = touched_(*search_, changed, true, true);
       } else {
-        affected = touched_stars(q, true, false);  // stars the points leave
+        affected = touched_(*search_, q, true, false);  // stars the points leave
         perturb_positions(q);
         search_ = std::make_unique<Search>(s_.points);
-        std::vector<std::uint32_t> more = touched_stars(q, false, true);  // and those they break where they land
+        std::vector<std::uint32_t> more = touched_(*search_, q, false, true);  // and those they break where they land
         affected.insert(affected.end(), more.begin(), more.end());
         std::sort(affected.begin(), affected.end());
         affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
@@ -145,6 +138,16 @@ public:
   }
 
 private:
+  // Weight ranges are capped at omega^2 times the 99th percentile of l_p^2:
+  // the certificates hold against the largest weight, which one isolated
+  // point would otherwise make large for all.
+  static double max_weight(const Star_state& s, double omega)
+  {
+    std::vector<double> l2(s.nearest_squared_distance);
+    std::nth_element(l2.begin(), l2.begin() + std::ptrdiff_t(l2.size() * 99 / 100), l2.end());
+    return omega * omega * l2[l2.size() * 99 / 100];
+  }
+
   struct Snapshot
   {
     Simplicial_complex_d::Point_cloud_d points;
@@ -219,93 +222,6 @@ private:
     }
   }
 
-  // The stars that the points of `changed` touch: those with one of them as
-  // a vertex (`vertices`), or whose cells one of them breaks, with its
-  // present weight and position (`conflicts`). A star neither holds is
-  // unchanged: its cells stay regular, and they already cover a
-  // neighbourhood of its point.
-  std::vector<std::uint32_t> touched_stars(const std::vector<std::uint32_t>& changed, bool vertices, bool conflicts)
-  {
-    const std::size_t n = s_.points.size();
-    std::vector<double> radius(n), finite;
-    for(std::size_t p = 0; p < n; ++p) {
-      const double r2 = s_.max_squared_radius[p];
-      radius[p] = std::sqrt((std::max)(0., r2 + s_.squared_weights[p])) + std::sqrt((std::max)(0., r2 + max_weight_));
-      if(std::isfinite(radius[p])) finite.push_back(radius[p]);
-    }
-    // Stars wider than `cap` are checked one by one, the others found by range queries.
-    double cap = 0;
-    if(!finite.empty()) {
-      std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(finite.size() * 9 / 10), finite.end());
-      cap = 2 * finite[finite.size() * 9 / 10];
-    }
-    std::vector<std::uint32_t> wide;
-    for(std::uint32_t p = 0; p < n; ++p)
-      if(!(radius[p] <= cap)) wide.push_back(p);
-    std::vector<std::vector<std::uint32_t>> candidates(changed.size());
-    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
-      const std::uint32_t q = changed[c];
-      for(const auto& nb : search_->neighbors_within_squared_radius(q, cap * cap))
-        if(nb.squared_distance < radius[nb.index] * radius[nb.index]) candidates[c].push_back(nb.index);
-      for(std::uint32_t p : wide)
-        if(p != q && search_->squared_distance(p, q) < radius[p] * radius[p]) candidates[c].push_back(p);
-    }, 16);
-    if(conflicts) {
-      std::vector<std::uint32_t> need;
-      for(const auto& list : candidates)
-        for(std::uint32_t p : list)
-          if(!centres_valid_[p]) { centres_valid_[p] = 2; need.push_back(p); }
-      Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(need.size(), [&](std::size_t j) {
-        compute_cell_centres(need[j]);
-      }, 16);
-    }
-    const std::size_t width = std::size_t(s_.k) + 1, D = s_.points.dimension();
-    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
-      const std::uint32_t q = changed[c];
-      const double wq = s_.squared_weights[q];
-      Eigen::Map<const Eigen::VectorXd> xq(s_.points.point(q), Eigen::Index(D));
-      std::vector<std::uint32_t> kept{q};
-      for(std::uint32_t p : candidates[c]) {
-        const std::vector<std::uint32_t>& star = s_.stars[p];
-        bool hit = vertices && std::find(star.begin(), star.end(), q) != star.end();
-        if(!hit && conflicts) {
-          const std::vector<double>& cells = cell_centres_[p];
-          for(std::size_t i = 0; i < cells.size() && !hit; i += D + 1) {
-            const double r2 = cells[i + D];
-            if(!std::isfinite(r2)) { hit = true; break; }
-            const double power = (Eigen::Map<const Eigen::VectorXd>(cells.data() + i, Eigen::Index(D)) - xq).squaredNorm() - wq;
-            hit = power < r2 + 1e-9 * (std::abs(r2) + std::abs(power));  // ties count as hits
-          }
-        }
-        if(hit) kept.push_back(p);
-      }
-      (void)width;
-      candidates[c].swap(kept);
-    }, 16);
-    std::vector<std::uint32_t> out;
-    for(const auto& list : candidates) out.insert(out.end(), list.begin(), list.end());
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
-
-  // The power centres (D coordinates, then the squared radius) of the cells of the star of p.
-  void compute_cell_centres(std::uint32_t p)
-  {
-    const std::size_t D = s_.points.dimension(), width = std::size_t(s_.k) + 1;
-    Eigen::Map<const Eigen::MatrixXd> basis(s_.bases.data() + std::size_t(p) * D * std::size_t(s_.k), Eigen::Index(D), s_.k);
-    std::vector<double>& cells = cell_centres_[p];
-    cells.clear();
-    const std::vector<std::uint32_t>& star = s_.stars[p];
-    for(std::size_t i = 0; i < star.size(); i += width) {
-      Power_centre c = power_centre_on_plane(s_.points, s_.squared_weights, star.data() + i, s_.k, s_.points.point(p), basis);
-      if(c.centre.size() == 0) c.centre = Eigen::VectorXd::Zero(Eigen::Index(D));
-      cells.insert(cells.end(), c.centre.data(), c.centre.data() + D);
-      cells.push_back(c.squared_radius);
-    }
-    centres_valid_[p] = 1;
-  }
-
   // Recomputes the stars of `subset` with the current weights and positions.
   void recompute(const std::vector<std::uint32_t>& subset)
   {
@@ -319,33 +235,26 @@ private:
       s_.stars[subset[j]] = std::move(out[j].star.simplices);
       s_.max_squared_radius[subset[j]] = out[j].star.complete ? out[j].star.max_squared_radius
                                                               : std::numeric_limits<double>::infinity();
-      centres_valid_[subset[j]] = 0;
+      touched_.forget(subset[j]);
     }
   }
 
-  std::vector<std::uint32_t> link_of(std::uint32_t q) const
-  {
-    std::vector<std::uint32_t> link(s_.stars[q]);
-    std::sort(link.begin(), link.end());
-    link.erase(std::unique(link.begin(), link.end()), link.end());
-    return link;
-  }
-
-  // One round of the weight assignment on a set of the points of q no two of
-  // which are in each other's stars; returns the points whose weight changed.
+  // One round of the weight assignment on the points of q, but none in the
+  // star of one chosen before (their weights are then chosen independently);
+  // returns the points given a new weight.
   std::vector<std::uint32_t> skyline_round(const std::vector<std::uint32_t>& q)
   {
-    const std::size_t n = s_.points.size();
-    std::vector<char> blocked(n, 0);
+    const Weighted_stars stars{s_.points, s_.bases, s_.squared_weights, s_.stars, s_.k};
+    std::vector<char> blocked(s_.points.size(), 0);
     std::vector<std::uint32_t> chosen;
     for(std::uint32_t p : q) {
       if(blocked[p]) continue;
       chosen.push_back(p);
-      for(std::uint32_t v : link_of(p)) blocked[v] = 1;
+      for(std::uint32_t v : stars.link_of(p)) blocked[v] = 1;
     }
     std::vector<double> new_weight(chosen.size());
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(chosen.size(), [&](std::size_t c) {
-      new_weight[c] = skyline_weight(chosen[c], configurations_around(chosen[c]));
+      new_weight[c] = skyline_weight(stars, chosen[c], weight_range(chosen[c]));
     }, 4);
     // Where the skyline keeps the weight the point already has, its
     // candidates miss what is wrong there: a random weight instead.
@@ -358,78 +267,18 @@ private:
     return chosen;
   }
 
-  // The configurations of k + 2 points, p among them, that the stars around
-  // p flip as p's weight varies: pairs of cells sharing a facet in the star
-  // of p or of a vertex of its link (a facet of a star cell opposite its
-  // point is shared in the stars of the facet's vertices). Sorted, flat.
-  std::vector<std::uint32_t> configurations_around(std::uint32_t p) const
-  {
-    const std::size_t width = std::size_t(s_.k) + 1;
-    std::vector<std::uint32_t> taus, stars = link_of(p), tau(width + 1);
-    if(stars.empty()) stars.push_back(p);
-    for(std::uint32_t r : stars) {
-      const std::vector<std::uint32_t>& star = s_.stars[r];
-      for(std::size_t a = 0; a < star.size(); a += width)
-        for(std::size_t b = a + width; b < star.size(); b += width) {
-          if(!union_of_adjacent(star.data() + a, star.data() + b, width, tau.data())) continue;
-          if(std::binary_search(tau.begin(), tau.end(), p)) taus.insert(taus.end(), tau.begin(), tau.end());
-        }
-    }
-    sort_flat_simplices(taus, width + 1);
-    taus.erase(unique_flat(taus, width + 1), taus.end());
-    return taus;
-  }
-
-  // Writes the union of two sorted cells into tau when they share a facet
-  // (their union has k + 2 vertices).
-  static bool union_of_adjacent(const std::uint32_t* a, const std::uint32_t* b, std::size_t width, std::uint32_t* tau)
-  {
-    std::size_t i = 0, j = 0, t = 0;
-    while(i < width || j < width) {
-      if(t == width + 1) return false;
-      if(j == width || (i < width && a[i] < b[j])) tau[t++] = a[i++];
-      else if(i == width || b[j] < a[i]) tau[t++] = b[j++];
-      else { tau[t++] = a[i++]; ++j; }
-    }
-    return t == width + 1;
-  }
-
-  // The weight of p at the highest point of the skyline of the configurations taus.
-  double skyline_weight(std::uint32_t p, const std::vector<std::uint32_t>& taus) const
-  {
-    const std::size_t D = s_.points.dimension(), tau_width = std::size_t(s_.k) + 2;
-    const Eigen::Index k = s_.k;
-    std::vector<Weight_interval> intervals;
-    for(std::size_t t = 0; t < taus.size(); t += tau_width) {
-      const std::uint32_t* tau = taus.data() + t;
-      double low = std::numeric_limits<double>::infinity(), high = -low;
-      for(std::size_t i = 0; i < tau_width; ++i) {
-        Eigen::Map<const Eigen::MatrixXd> basis(s_.bases.data() + std::size_t(tau[i]) * D * std::size_t(k),
-                                                Eigen::Index(D), k);
-        auto w = flip_weight(s_.points, s_.squared_weights, tau, s_.k, p, s_.points.point(tau[i]), basis);
-        if(!w) continue;
-        low = (std::min)(low, *w);
-        high = (std::max)(high, *w);
-      }
-      if(low < high)
-        intervals.push_back({low, high, Simplicial_complex_d::simplex_shape(s_.points, tau, tau + tau_width).thickness});
-    }
-    return highest_point_of_skyline(intervals, weight_range(p)).weight;
-  }
-
   Star_state& s_;
   Removal_settings settings_;
   Simplicial_complex_d::internal::Progress_reporter& progress_;
   std::vector<std::uint32_t> attempts_;
   std::unique_ptr<Search> search_;
-  std::vector<std::vector<double>> cell_centres_;  // of the stars, computed when needed
+  double max_weight_ = 0, max_move_ = 0;
+  Touched_stars<ConcurrencyTag> touched_;
   std::vector<std::size_t> counts_;                // inconsistent simplices after each round
   bool moving_ = false;                            // the automatic strategy moves points
   std::size_t reported_ = 0;                       // progress: inconsistent simplices removed
   std::unique_ptr<Snapshot> best_;  // the best state since the automatic strategy began to move points
-  std::vector<char> centres_valid_;
   Simplicial_complex_d::Progress_callback no_callback_;  // recomputations report through the rounds
-  double max_weight_ = 0, max_move_ = 0;
 };
 
 } // namespace internal

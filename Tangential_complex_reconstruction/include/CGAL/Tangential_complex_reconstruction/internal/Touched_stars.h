@@ -1,0 +1,155 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Which stars a new weight or position of some points can change: those
+// with one of the points as a vertex, and those whose cells one of them
+// breaks (its power from a cell's power centre on the tangent plane is
+// below the cell's power radius). A star neither holds is unchanged: its
+// cells stay regular, and they already cover a neighbourhood of its point.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TOUCHED_STARS_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TOUCHED_STARS_H
+
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+template <class ConcurrencyTag>
+class Touched_stars
+{
+public:
+  // max_squared_radius: of each star's cells; max_weight: a bound on all weights.
+  Touched_stars(const Simplicial_complex_d::Point_cloud_d& points, const std::vector<double>& bases,
+                const std::vector<double>& squared_weights, const std::vector<std::vector<std::uint32_t>>& stars,
+                const std::vector<double>& max_squared_radius, int k, double max_weight)
+    : points_(points), bases_(bases), weights_(squared_weights), stars_(stars), max_r2_(max_squared_radius), k_(k),
+      max_weight_(max_weight), centres_(points.size()), valid_(points.size(), 0)
+  {}
+
+  // The star of p was recomputed: its cached centres are stale.
+  void forget(std::uint32_t p) { valid_[p] = 0; }
+
+  // The stars, sorted, that the points of `changed` touch as vertices
+  // (`vertices`) or break with their present weight and position
+  // (`conflicts`), found through `search` (over the present positions).
+  std::vector<std::uint32_t> operator()(const Simplicial_complex_d::Neighbor_search_d& search,
+                                        const std::vector<std::uint32_t>& changed, bool vertices, bool conflicts)
+  {
+    std::vector<std::vector<std::uint32_t>> candidates = within_reach(search, changed);
+    if(conflicts) {
+      std::vector<std::uint32_t> need;
+      for(const auto& list : candidates)
+        for(std::uint32_t p : list)
+          if(!valid_[p]) { valid_[p] = 1; need.push_back(p); }
+      Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(need.size(), [&](std::size_t j) {
+        compute_centres(need[j]);
+      }, 16);
+    }
+    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
+      const std::uint32_t q = changed[c];
+      std::vector<std::uint32_t> kept{q};
+      for(std::uint32_t p : candidates[c]) {
+        const std::vector<std::uint32_t>& star = stars_[p];
+        if((vertices && std::find(star.begin(), star.end(), q) != star.end()) || (conflicts && breaks(q, p)))
+          kept.push_back(p);
+      }
+      candidates[c].swap(kept);
+    }, 16);
+    std::vector<std::uint32_t> out;
+    for(const auto& list : candidates) out.insert(out.end(), list.begin(), list.end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+private:
+  // For each point of `changed`, the stars whose certified radius (for the
+  // weight bound) reaches it. Stars wider than a cap (twice the 90th
+  // percentile) are checked one by one, the others found by range queries.
+  std::vector<std::vector<std::uint32_t>> within_reach(const Simplicial_complex_d::Neighbor_search_d& search,
+                                                       const std::vector<std::uint32_t>& changed) const
+  {
+    const std::size_t n = points_.size();
+    std::vector<double> radius(n), finite;
+    for(std::size_t p = 0; p < n; ++p) {
+      const double r2 = max_r2_[p];
+      radius[p] = std::sqrt((std::max)(0., r2 + weights_[p])) + std::sqrt((std::max)(0., r2 + max_weight_));
+      if(std::isfinite(radius[p])) finite.push_back(radius[p]);
+    }
+    double cap = 0;
+    if(!finite.empty()) {
+      std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(finite.size() * 9 / 10), finite.end());
+      cap = 2 * finite[finite.size() * 9 / 10];
+    }
+    std::vector<std::uint32_t> wide;
+    for(std::uint32_t p = 0; p < n; ++p)
+      if(!(radius[p] <= cap)) wide.push_back(p);
+    std::vector<std::vector<std::uint32_t>> candidates(changed.size());
+    Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
+      const std::uint32_t q = changed[c];
+      for(const auto& nb : search.neighbors_within_squared_radius(q, cap * cap))
+        if(nb.squared_distance < radius[nb.index] * radius[nb.index]) candidates[c].push_back(nb.index);
+      for(std::uint32_t p : wide)
+        if(p != q && search.squared_distance(p, q) < radius[p] * radius[p]) candidates[c].push_back(p);
+    }, 16);
+    return candidates;
+  }
+
+  // Whether q, with its weight, breaks a cell of the star of p (a degenerate cell counts as broken).
+  bool breaks(std::uint32_t q, std::uint32_t p) const
+  {
+    const std::size_t D = points_.dimension();
+    Eigen::Map<const Eigen::VectorXd> xq(points_.point(q), Eigen::Index(D));
+    const std::vector<double>& cells = centres_[p];
+    for(std::size_t i = 0; i < cells.size(); i += D + 1) {
+      const double r2 = cells[i + D];
+      if(!std::isfinite(r2)) return true;
+      const double power = (Eigen::Map<const Eigen::VectorXd>(cells.data() + i, Eigen::Index(D)) - xq).squaredNorm() - weights_[q];
+      if(power < r2 + 1e-9 * (std::abs(r2) + std::abs(power))) return true;  // ties count as breaking
+    }
+    return false;
+  }
+
+  // The power centres (D coordinates, then the squared radius) of the cells of the star of p.
+  void compute_centres(std::uint32_t p)
+  {
+    const std::size_t D = points_.dimension(), width = std::size_t(k_) + 1;
+    Eigen::Map<const Eigen::MatrixXd> basis(bases_.data() + std::size_t(p) * D * std::size_t(k_), Eigen::Index(D), k_);
+    std::vector<double>& cells = centres_[p];
+    cells.clear();
+    const std::vector<std::uint32_t>& star = stars_[p];
+    for(std::size_t i = 0; i < star.size(); i += width) {
+      Power_centre c = power_centre_on_plane(points_, weights_, star.data() + i, k_, points_.point(p), basis);
+      if(c.centre.size() == 0) c.centre = Eigen::VectorXd::Zero(Eigen::Index(D));
+      cells.insert(cells.end(), c.centre.data(), c.centre.data() + D);
+      cells.push_back(c.squared_radius);
+    }
+  }
+
+  const Simplicial_complex_d::Point_cloud_d& points_;
+  const std::vector<double>& bases_;
+  const std::vector<double>& weights_;
+  const std::vector<std::vector<std::uint32_t>>& stars_;
+  const std::vector<double>& max_r2_;
+  int k_;
+  double max_weight_;
+  std::vector<std::vector<double>> centres_;  // of the stars, computed when needed
+  std::vector<char> valid_;
+};
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TOUCHED_STARS_H
