@@ -1,0 +1,12 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The Witness_complex package, all of it.
+
+#ifndef CGAL_WITNESS_COMPLEX_H
+#define CGAL_WITNESS_COMPLEX_H
+
+#include <CGAL/Witness_complex/Landmarks.h>
+#include <CGAL/Witness_complex/Metric_spaces.h>
+
+#endif // CGAL_WITNESS_COMPLEX_H

@@ -1,0 +1,116 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_WITNESS_COMPLEX_METRIC_SPACES_H
+#define CGAL_WITNESS_COMPLEX_METRIC_SPACES_H
+
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Witness_complex {
+
+/*!
+\ingroup PkgWitnessComplexRef
+The points of a `Simplicial_complex_d::Point_cloud_d` with the Euclidean
+distance of R^D.
+\cgalModels{WitnessComplexTraits}
+*/
+class Euclidean_metric
+{
+public:
+  /// Keeps a reference to `points`, which must outlive the metric.
+  explicit Euclidean_metric(const Simplicial_complex_d::Point_cloud_d& points) : points_(points) {}
+  /// Not from a temporary.
+  explicit Euclidean_metric(Simplicial_complex_d::Point_cloud_d&&) = delete;
+
+  /// Number of points.
+  std::size_t number_of_points() const { return points_.size(); }
+
+  /// Euclidean distance between points `i` and `j`.
+  double distance(std::size_t i, std::size_t j) const
+  {
+    const double *a = points_.point(i), *b = points_.point(j);
+    double s = 0;
+    for(std::size_t c = 0; c < points_.dimension(); ++c) s += (a[c] - b[c]) * (a[c] - b[c]);
+    return std::sqrt(s);
+  }
+
+  /// The points.
+  const Simplicial_complex_d::Point_cloud_d& points() const { return points_; }
+
+private:
+  const Simplicial_complex_d::Point_cloud_d& points_;
+};
+
+/*!
+\ingroup PkgWitnessComplexRef
+A finite metric space given by its distance matrix, stored row by row.
+\cgalModels{WitnessComplexTraits}
+*/
+class Distance_matrix_metric
+{
+public:
+  /*!
+  Takes the `n * n` distances, row by row.
+  \throws std::invalid_argument when the size is not a square, a distance is
+  negative or not finite, the diagonal is not 0, or the matrix is not symmetric.
+  */
+  explicit Distance_matrix_metric(std::vector<double> distances) : d_(std::move(distances))
+  {
+    n_ = std::size_t(std::llround(std::sqrt(double(d_.size()))));
+    if(n_ * n_ != d_.size())
+      throw std::invalid_argument("a distance matrix needs n * n entries, got " + std::to_string(d_.size()));
+    for(std::size_t i = 0; i < n_; ++i)
+      for(std::size_t j = 0; j < n_; ++j) {
+        const double x = d_[i * n_ + j];
+        const std::string where = "distance (" + std::to_string(i) + ", " + std::to_string(j) + ")";
+        if(!std::isfinite(x) || x < 0) throw std::invalid_argument(where + " is not a finite non-negative number");
+        if(i == j && x != 0) throw std::invalid_argument(where + " is not 0");
+        if(x != d_[j * n_ + i]) throw std::invalid_argument(where + " differs from distance (" + std::to_string(j) + ", " +
+                                                            std::to_string(i) + "): the matrix is not symmetric");
+      }
+  }
+
+  /// Number of points.
+  std::size_t number_of_points() const { return n_; }
+  /// The distance between points `i` and `j`.
+  double distance(std::size_t i, std::size_t j) const { return d_[i * n_ + j]; }
+
+private:
+  std::vector<double> d_;
+  std::size_t n_ = 0;
+};
+
+/*!
+\ingroup PkgWitnessComplexRef
+`n` points with the distance given by a functor: `distance(i, j)` calls
+`f(i, j)`, which must be symmetric, non-negative and 0 on the diagonal.
+\cgalModels{WitnessComplexTraits}
+*/
+template <class DistanceFunction>
+class Distance_function_metric
+{
+public:
+  /// `n` points, distances by `f`.
+  Distance_function_metric(std::size_t n, DistanceFunction f) : n_(n), f_(std::move(f)) {}
+  /// Number of points.
+  std::size_t number_of_points() const { return n_; }
+  /// `f(i, j)`.
+  double distance(std::size_t i, std::size_t j) const { return double(f_(i, j)); }
+
+private:
+  std::size_t n_;
+  DistanceFunction f_;
+};
+
+} // namespace Witness_complex
+} // namespace CGAL
+
+#endif // CGAL_WITNESS_COMPLEX_METRIC_SPACES_H

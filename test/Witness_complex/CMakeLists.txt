@@ -1,0 +1,1 @@
+mr_add_gtest(test_witness_landmarks Witness_complex test_landmarks.cpp)
