@@ -1,1 +1,1 @@
-mr_add_gtest(test_witness_landmarks Witness_complex test_landmarks.cpp test_weak_witness_complex.cpp)
+mr_add_gtest(test_witness_landmarks Witness_complex test_landmarks.cpp test_weak_witness_complex.cpp test_multiscale.cpp)

@@ -66,13 +66,24 @@ public:
     return touched;
   }
 
-  /// Inserts the next landmark when the distances from all witnesses to it are known (`distances[w]`).
-  std::size_t insert(std::size_t point, const std::vector<double>& distances)
+  /// Inserts the next landmark when the distances from all witnesses to it
+  /// are known (`distances[w]`); calls `changed(w, old_list, new_list)` for
+  /// each witness whose list changes. Returns their number.
+  template <class OnChange>
+  std::size_t insert(std::size_t point, const std::vector<double>& distances, const OnChange& changed)
   {
     const std::uint32_t position = std::uint32_t(landmarks_.size());
     landmarks_.push_back(point);
     std::size_t touched = 0;
-    for(std::size_t w = 0; w < lists_.size(); ++w) touched += offer(w, {position, distances[w]});
+    std::vector<Landmark_distance> old;
+    for(std::size_t w = 0; w < lists_.size(); ++w) {
+      const Landmark_distance candidate{position, distances[w]};
+      if(lists_[w].size() == size_ && !(candidate < lists_[w].back())) continue;
+      old = lists_[w];
+      offer(w, candidate);
+      changed(w, old, lists_[w]);
+      ++touched;
+    }
     return touched;
   }
 

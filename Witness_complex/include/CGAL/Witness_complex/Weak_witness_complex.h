@@ -31,28 +31,14 @@ distances). Vertices are the landmarks' point indices.
 \pre `table.list_size() > max_dimension`.
 \throws std::invalid_argument when the lists are too short for `max_dimension`.
 */
-template <class Metric>
-Simplicial_complex_d::Abstract_simplicial_complex weak_witness_complex(const Nearest_landmark_table<Metric>& table,
-                                                                       int max_dimension)
+namespace internal {
+
+// The largest complex whose simplices are all among the witnessed ones
+// (`witnessed[j]`: sorted simplices of j + 1 vertices; sorted and made unique here).
+inline Simplicial_complex_d::Abstract_simplicial_complex
+complex_of_witnessed(std::vector<std::vector<std::vector<Simplicial_complex_d::Vertex_id>>>& witnessed)
 {
-  if(max_dimension < 0 || std::size_t(max_dimension) >= table.list_size())
-    throw std::invalid_argument("a weak witness complex of dimension " + std::to_string(max_dimension) +
-                                " needs lists of at least " + std::to_string(max_dimension + 1) +
-                                " landmarks, they have " + std::to_string(table.list_size()));
   using Vertex = Simplicial_complex_d::Vertex_id;
-  // The witnessed simplices: the prefixes of the lists, by size.
-  std::vector<std::vector<std::vector<Vertex>>> witnessed(std::size_t(max_dimension) + 1);
-  std::vector<Vertex> prefix;
-  for(std::size_t w = 0; w < table.number_of_witnesses(); ++w) {
-    const std::vector<Landmark_distance>& list = table.nearest(w);
-    prefix.clear();
-    for(std::size_t j = 0; j < list.size() && j <= std::size_t(max_dimension); ++j) {
-      prefix.push_back(Vertex(table.landmarks()[list[j].landmark]));
-      std::vector<Vertex> s(prefix);
-      std::sort(s.begin(), s.end());
-      witnessed[j].push_back(std::move(s));
-    }
-  }
   Simplicial_complex_d::Abstract_simplicial_complex complex;
   std::vector<Vertex> facet;
   for(std::size_t j = 0; j < witnessed.size(); ++j) {
@@ -70,6 +56,40 @@ Simplicial_complex_d::Abstract_simplicial_complex weak_witness_complex(const Nea
     }
   }
   return complex;
+}
+
+// The simplices a witness witnesses: the sets of its 1, 2, ..., d + 1 nearest
+// landmarks, as sorted point indices.
+template <class Output>
+void witnessed_prefixes(const std::vector<Landmark_distance>& list, const std::vector<std::size_t>& landmarks,
+                        int max_dimension, Output out)
+{
+  std::vector<Simplicial_complex_d::Vertex_id> prefix;
+  for(std::size_t j = 0; j < list.size() && j <= std::size_t(max_dimension); ++j) {
+    prefix.push_back(Simplicial_complex_d::Vertex_id(landmarks[list[j].landmark]));
+    std::vector<Simplicial_complex_d::Vertex_id> s(prefix);
+    std::sort(s.begin(), s.end());
+    out(j, std::move(s));
+  }
+}
+
+} // namespace internal
+
+template <class Metric>
+Simplicial_complex_d::Abstract_simplicial_complex weak_witness_complex(const Nearest_landmark_table<Metric>& table,
+                                                                       int max_dimension)
+{
+  if(max_dimension < 0 || std::size_t(max_dimension) >= table.list_size())
+    throw std::invalid_argument("a weak witness complex of dimension " + std::to_string(max_dimension) +
+                                " needs lists of at least " + std::to_string(max_dimension + 1) +
+                                " landmarks, they have " + std::to_string(table.list_size()));
+  using Vertex = Simplicial_complex_d::Vertex_id;
+  // The witnessed simplices: the prefixes of the lists, by size.
+  std::vector<std::vector<std::vector<Vertex>>> witnessed(std::size_t(max_dimension) + 1);
+  for(std::size_t w = 0; w < table.number_of_witnesses(); ++w)
+    internal::witnessed_prefixes(table.nearest(w), table.landmarks(), max_dimension,
+                                 [&](std::size_t j, std::vector<Vertex> s) { witnessed[j].push_back(std::move(s)); });
+  return internal::complex_of_witnessed(witnessed);
 }
 
 } // namespace Witness_complex

@@ -1,0 +1,71 @@
+// The multi-scale reconstruction of Guibas and Oudot: the Betti numbers on
+// the longest plateau, on samples of circles;
+// the plateau search on hand-made steps; a distance matrix gives the same
+// diagram as the Euclidean model.
+#include <CGAL/Witness_complex.h>
+
+#include <CGAL/Simplicial_complex_d/Homology.h>
+#include <CGAL/Simplicial_complex_d/Manifold_samples.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace WC = CGAL::Witness_complex;
+using Betti = std::vector<std::size_t>;
+
+TEST(Multiscale, LongestPlateauOnHandMadeSteps)
+{
+  std::vector<WC::Scale_step> steps{{1, INFINITY, 1, {1, 0}}, {2, 8., 3, {1, 0}}, {3, 4., 6, {1, 0}},
+                                    {4, 2., 8, {1, 1}},       {5, 1., 9, {1, 1}}, {6, 0.1, 9, {1, 1}},
+                                    {7, 0.09, 9, {3, 0}}};
+  const WC::Betti_plateau p = WC::longest_plateau(steps);
+  EXPECT_EQ(p.betti_numbers, (Betti{1, 1}));
+  EXPECT_EQ(p.first_step, 3u);
+  EXPECT_EQ(p.last_step, 5u);
+  EXPECT_EQ(p.landmarks_from, 4u);
+  EXPECT_EQ(p.landmarks_to, 6u);
+  EXPECT_DOUBLE_EQ(p.length, std::log(20.));
+}
+
+// Curves only for now: on surfaces the weak witness complex keeps holes
+// (the sphere, 200 landmarks and 20000 witnesses: Betti 1 has 32), which the
+// relaxed and weighted complexes, still to come, are there to fill.
+TEST(Multiscale, PlateauBettiNumbersOnCurves)
+{
+  struct Case { const char* name; SC::Point_cloud_d points; int dimension; Betti betti; };
+  std::vector<Case> cases{{"circle", SC::sample_circle(2000, 1., 1), 2, {1, 1, 0}},
+                          {"circle in R^10", SC::random_isometric_embedding(SC::sample_circle(2000, 3., 2), 10, 3), 2, {1, 1, 0}}};
+  for(const Case& c : cases) {
+    const WC::Euclidean_metric metric(c.points);
+    const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, 400, c.dimension);
+    EXPECT_EQ(r.plateau.betti_numbers, c.betti) << c.name;
+    EXPECT_GT(r.plateau.length, 0.5) << c.name;
+    Betti b = SC::betti_numbers(r.complex);
+    b.resize(c.betti.size(), 0);
+    EXPECT_EQ(b, c.betti) << c.name << ": the complex of the plateau";
+    ASSERT_EQ(r.steps.size(), 400u);  // every insertion recorded
+    for(std::size_t i = 1; i < r.steps.size(); ++i) ASSERT_LE(r.steps[i].radius, r.steps[i - 1].radius);
+  }
+}
+
+TEST(Multiscale, DistanceMatrixGivesTheSameDiagramAndAScheduleRecordsFewerSteps)
+{
+  const SC::Point_cloud_d circle = SC::sample_circle(500, 1., 5);
+  const WC::Euclidean_metric euclidean(circle);
+  std::vector<double> matrix(500 * 500);
+  for(std::size_t i = 0; i < 500; ++i)
+    for(std::size_t j = 0; j < 500; ++j) matrix[i * 500 + j] = euclidean.distance(i, j);
+  const WC::Multiscale_result a = WC::multiscale_weak_witness_reconstruction(euclidean, 100, 2);
+  const WC::Multiscale_result b = WC::multiscale_weak_witness_reconstruction(WC::Distance_matrix_metric(matrix), 100, 2);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for(std::size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].betti_numbers, b.steps[i].betti_numbers);
+    EXPECT_EQ(a.steps[i].simplices, b.steps[i].simplices);
+  }
+  const WC::Multiscale_result c = WC::multiscale_weak_witness_reconstruction(euclidean, 100, 2, 0.05);
+  EXPECT_LT(c.steps.size(), 60u);
+  EXPECT_EQ(c.steps.back().landmarks, 100u);
+  EXPECT_EQ(c.plateau.betti_numbers, (Betti{1, 1, 0}));
+}
