@@ -45,12 +45,18 @@ struct Betti_plateau
 {
   /// Betti numbers on the plateau.
   std::vector<std::size_t> betti_numbers;
-  /// First and last recorded steps of the plateau (indices into `Multiscale_result::steps`).
-  std::size_t first_step = 0, last_step = 0;
-  /// Landmarks at its first and last steps.
-  std::size_t landmarks_from = 0, landmarks_to = 0;
-  /// Insertion radii at its first and last steps.
-  double radius_from = 0, radius_to = 0;
+  /// First recorded step of the plateau (an index into `Multiscale_result::steps`).
+  std::size_t first_step = 0;
+  /// Last recorded step of the plateau.
+  std::size_t last_step = 0;
+  /// Landmarks at its first step.
+  std::size_t landmarks_from = 0;
+  /// Landmarks at its last step.
+  std::size_t landmarks_to = 0;
+  /// Insertion radius at its first step.
+  double radius_from = 0;
+  /// Insertion radius at its last step.
+  double radius_to = 0;
   /// `log(radius_from / radius_to)`.
   double length = 0;
 };
