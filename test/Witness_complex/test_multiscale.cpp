@@ -29,14 +29,12 @@ TEST(Multiscale, LongestPlateauOnHandMadeSteps)
   EXPECT_DOUBLE_EQ(p.length, std::log(20.));
 }
 
-// Curves only for now: on surfaces the weak witness complex keeps holes
-// (the sphere, 200 landmarks and 20000 witnesses: Betti 1 has 32), which the
-// relaxed and weighted complexes, still to come, are there to fill.
+// The weak witness complex on curves.
 TEST(Multiscale, PlateauBettiNumbersOnCurves)
 {
   struct Case { const char* name; SC::Point_cloud_d points; int dimension; Betti betti; };
-  std::vector<Case> cases{{"circle", SC::sample_circle(2000, 1., 1), 2, {1, 1, 0}},
-                          {"circle in R^10", SC::random_isometric_embedding(SC::sample_circle(2000, 3., 2), 10, 3), 2, {1, 1, 0}}};
+  std::vector<Case> cases{{"circle", SC::sample_circle(2000, 1., 1), 2, {1, 1}},
+                          {"circle in R^10", SC::random_isometric_embedding(SC::sample_circle(2000, 3., 2), 10, 3), 2, {1, 1}}};
   for(const Case& c : cases) {
     const WC::Euclidean_metric metric(c.points);
     const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, 400, c.dimension);
@@ -67,5 +65,31 @@ TEST(Multiscale, DistanceMatrixGivesTheSameDiagramAndAScheduleRecordsFewerSteps)
   const WC::Multiscale_result c = WC::multiscale_weak_witness_reconstruction(euclidean, 100, 2, 0.05);
   EXPECT_LT(c.steps.size(), 60u);
   EXPECT_EQ(c.steps.back().landmarks, 100u);
-  EXPECT_EQ(c.plateau.betti_numbers, (Betti{1, 1, 0}));
+  EXPECT_EQ(c.plateau.betti_numbers, (Betti{1, 1}));
+}
+
+// Surfaces: the weak witness complex keeps holes (the sphere, 200 landmarks
+// and 20000 witnesses: Betti 1 is 32 at the end); relaxed by a tenth of the
+// scale, the plateau has the surface's Betti numbers.
+TEST(Multiscale, RelaxedPlateauOnSurfaces)
+{
+  struct Case { const char* name; SC::Point_cloud_d points; std::size_t landmarks; Betti betti; };
+  std::vector<Case> cases{{"sphere", SC::sample_sphere(10000, 2, 1., 2), 200, {1, 0, 1}},
+                          {"torus", SC::sample_torus_of_revolution(15000, 2., 0.8, 3), 500, {1, 2, 1}}};
+  for(const Case& c : cases) {
+    const WC::Euclidean_metric metric(c.points);
+    const WC::Multiscale_result weak = WC::multiscale_weak_witness_reconstruction(metric, c.landmarks, 3, 0.02);
+    EXPECT_GT(weak.steps.back().betti_numbers[1], c.betti[1] + 5) << c.name << ": holes without relaxation";
+    const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, c.landmarks, 3, 0.02, 0.1);
+    EXPECT_EQ(r.plateau.betti_numbers, c.betti) << c.name;
+    Betti b = SC::betti_numbers(r.complex);
+    b.resize(3, 0);
+    EXPECT_EQ(b, c.betti) << c.name << ": the complex of the plateau";
+  }
+  try {
+    WC::multiscale_weak_witness_reconstruction(WC::Euclidean_metric(cases[0].points), 10, 2, 0., -1.);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the relaxation must be at least 0, got -1.000000");
+  }
 }

@@ -115,3 +115,59 @@ TEST(WeakWitnessComplex, CircleFromFurthestPointLandmarks)
     EXPECT_STREQ(e.what(), "a weak witness complex of dimension 3 needs lists of at least 4 landmarks, they have 3");
   }
 }
+
+TEST(RelaxedWitnessComplex, EqualsTheDefinitionByBruteForce)
+{
+  const SC::Point_cloud_d points = SC::sample_sphere(250, 2, 1., 12);
+  const WC::Euclidean_metric metric(points);
+  const WC::Landmark_sequence landmarks = WC::random_landmarks(metric, 12, 5);
+  const std::vector<std::size_t>& L = landmarks.landmarks;
+  const unsigned m = unsigned(L.size());
+  WC::Nearest_landmark_table<WC::Euclidean_metric> full(metric, m), short_lists(metric, 3);
+  for(std::size_t l : L) { full.insert(l); short_lists.insert(l); }
+  // nu = 0 is the weak witness complex.
+  auto simplices = [](const SC::Abstract_simplicial_complex& c) {
+    std::set<std::vector<SC::Vertex_id>> out;
+    for(int d = 0; d <= c.dimension(); ++d)
+      for(SC::Simplex_handle s : c.simplices(d)) {
+        auto r = c.vertices(s);
+        out.insert(std::vector<SC::Vertex_id>(r.begin(), r.end()));
+      }
+    return out;
+  };
+  EXPECT_EQ(simplices(WC::relaxed_witness_complex(short_lists, 2, 0.)), simplices(WC::weak_witness_complex(short_lists, 2)));
+  const double nu = 0.15;
+  // A witness witnesses a set of j landmarks all within d_j + nu, d_j its j-th nearest landmark distance.
+  auto witnessed = [&](unsigned mask) {
+    const std::size_t j = std::size_t(__builtin_popcount(mask));
+    for(std::size_t w = 0; w < points.size(); ++w) {
+      std::vector<double> d;
+      double far_in = 0;
+      for(unsigned i = 0; i < m; ++i) {
+        d.push_back(metric.distance(w, L[i]));
+        if(mask & (1u << i)) far_in = std::max(far_in, d.back());
+      }
+      std::sort(d.begin(), d.end());
+      if(far_in <= d[j - 1] + nu) return true;
+    }
+    return false;
+  };
+  std::vector<char> is_witnessed(1u << m, 0);
+  for(unsigned mask = 1; mask < (1u << m); ++mask)
+    if(__builtin_popcount(mask) <= 3) is_witnessed[mask] = witnessed(mask);
+  std::set<std::vector<SC::Vertex_id>> expected;
+  for(unsigned mask = 1; mask < (1u << m); ++mask) {
+    if(__builtin_popcount(mask) > 3) continue;
+    bool all_faces = true;
+    for(unsigned f = mask; f && all_faces; f = (f - 1) & mask) all_faces = is_witnessed[f];
+    if(!all_faces) continue;
+    std::vector<SC::Vertex_id> v;
+    for(unsigned i = 0; i < m; ++i)
+      if(mask & (1u << i)) v.push_back(SC::Vertex_id(L[i]));
+    std::sort(v.begin(), v.end());
+    expected.insert(v);
+  }
+  const auto got = simplices(WC::relaxed_witness_complex(full, 2, nu));
+  EXPECT_EQ(got, expected);
+  EXPECT_GT(got.size(), simplices(WC::weak_witness_complex(full, 2)).size());
+}

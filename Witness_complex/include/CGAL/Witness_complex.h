@@ -10,6 +10,7 @@
 #include <CGAL/Witness_complex/Metric_spaces.h>
 #include <CGAL/Witness_complex/Multiscale_reconstruction.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
+#include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
 
 #endif // CGAL_WITNESS_COMPLEX_H

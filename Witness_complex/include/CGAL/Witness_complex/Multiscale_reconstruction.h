@@ -5,6 +5,7 @@
 #define CGAL_WITNESS_COMPLEX_MULTISCALE_RECONSTRUCTION_H
 
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
+#include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
 
 #include <CGAL/Simplicial_complex_d/Homology.h>
@@ -32,7 +33,8 @@ struct Scale_step
   double radius = 0;
   /// Simplices of the weak witness complex.
   std::size_t simplices = 0;
-  /// Its Z/2 Betti numbers, up to the dimension asked.
+  /// Its Z/2 Betti numbers in dimensions 0 to `max_dimension - 1` (the
+  /// simplices of the top dimension are there to fill the cycles below).
   std::vector<std::size_t> betti_numbers;
 };
 
@@ -110,30 +112,39 @@ inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps)
 \ingroup PkgWitnessComplexRef
 
 The multi-scale reconstruction of Guibas and Oudot: landmarks are inserted
-one at a time by furthest-point sampling (from point 0), the weak witness
-complex of dimension `max_dimension` is kept up to date (only the witnesses
-whose nearest landmarks change are looked at), and its Z/2 Betti numbers are
-recorded: at every insertion when `growth` is 0, otherwise each time the
-number of landmarks has grown by the factor `1 + growth`. The plateau is the
-longest run of equal Betti numbers in scale; its complex is the
-reconstruction (rebuilt at the end from the landmarks of its last step).
+one at a time by furthest-point sampling (from point 0), the witness complex
+of dimension `max_dimension` is kept up to date, and its Z/2 Betti numbers in
+dimensions 0 to `max_dimension - 1` are recorded: at every insertion when
+`growth` is 0, otherwise each time the number of landmarks has grown by the
+factor `1 + growth`. With `relaxation` 0 the complex is the weak witness
+complex, and only the witnesses whose nearest landmarks change are looked at.
+With `relaxation` rho > 0 it is the relaxed witness complex
+(`relaxed_witness_complex()`) with `nu = rho` times the present insertion
+radius, rebuilt from the nearest-landmark lists (of `3 (max_dimension + 1)`
+landmarks) at each recorded step: on surfaces and above, the weak witness
+complex keeps holes that a relaxation of a tenth of the scale fills. The
+plateau is the longest run of equal Betti numbers in scale; its complex is
+the reconstruction.
 \tparam Metric a model of `WitnessComplexTraits`.
-\throws std::invalid_argument when `max_dimension < 1` or `growth < 0`.
+\throws std::invalid_argument when `max_dimension < 1`, `growth < 0` or `relaxation < 0`.
 */
 template <class Metric>
 Multiscale_result multiscale_weak_witness_reconstruction(const Metric& metric, std::size_t max_landmarks,
-                                                         int max_dimension, double growth = 0)
+                                                         int max_dimension, double growth = 0, double relaxation = 0)
 {
   if(max_dimension < 1) throw std::invalid_argument("max_dimension must be at least 1, got " + std::to_string(max_dimension));
   if(!(growth >= 0)) throw std::invalid_argument("growth must be at least 0, got " + std::to_string(growth));
+  if(!(relaxation >= 0)) throw std::invalid_argument("the relaxation must be at least 0, got " + std::to_string(relaxation));
   using Vertex = Simplicial_complex_d::Vertex_id;
   const std::size_t n = metric.number_of_points();
   if(n == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
   max_landmarks = (std::min)(max_landmarks, n);
-  Nearest_landmark_table<Metric> table(metric, std::size_t(max_dimension) + 1);
+  const std::size_t list_size = (relaxation > 0 ? 3 : 1) * (std::size_t(max_dimension) + 1);
+  Nearest_landmark_table<Metric> table(metric, list_size);
   // How many witnesses witness each simplex: changed witness by witness.
   std::map<std::vector<Vertex>, std::size_t> count;
   auto change = [&](std::size_t, const std::vector<Landmark_distance>& before, const std::vector<Landmark_distance>& after) {
+    if(relaxation > 0) return;  // rebuilt at each recorded step
     internal::witnessed_prefixes(before, table.landmarks(), max_dimension, [&](std::size_t, std::vector<Vertex> s) {
       auto it = count.find(s);
       if(--it->second == 0) count.erase(it);
@@ -141,7 +152,8 @@ Multiscale_result multiscale_weak_witness_reconstruction(const Metric& metric, s
     internal::witnessed_prefixes(after, table.landmarks(), max_dimension,
                                  [&](std::size_t, std::vector<Vertex> s) { ++count[std::move(s)]; });
   };
-  auto complex_now = [&] {
+  auto complex_now = [&](double radius) {
+    if(relaxation > 0) return relaxed_witness_complex(table, max_dimension, relaxation * radius);
     std::vector<std::vector<std::vector<Vertex>>> witnessed(std::size_t(max_dimension) + 1);
     for(const auto& entry : count) witnessed[entry.first.size() - 1].push_back(entry.first);
     return internal::complex_of_witnessed(witnessed);
@@ -162,19 +174,20 @@ Multiscale_result multiscale_weak_witness_reconstruction(const Metric& metric, s
     table.insert(chosen, distances, change);
     const std::size_t m = table.landmarks().size();
     if(growth == 0 || m == max_landmarks || radius <= 0 || double(m) >= double(recorded_at) * (1 + growth)) {
-      const Simplicial_complex_d::Abstract_simplicial_complex c = complex_now();
+      const Simplicial_complex_d::Abstract_simplicial_complex c = complex_now(chosen_radius);
       std::vector<std::size_t> betti = Simplicial_complex_d::betti_numbers(c);
-      betti.resize(std::size_t(max_dimension) + 1, 0);
+      betti.resize(std::size_t(max_dimension), 0);
       result.steps.push_back({m, chosen_radius, c.number_of_simplices(), betti});
       recorded_at = m;
     }
   }
   result.plateau = longest_plateau(result.steps);
   // The reconstruction: the complex of the plateau's last step, from its landmarks.
-  Nearest_landmark_table<Metric> at_plateau(metric, std::size_t(max_dimension) + 1);
+  Nearest_landmark_table<Metric> at_plateau(metric, list_size);
   for(std::size_t l = 0; l < result.plateau.landmarks_to && l < table.landmarks().size(); ++l)
     at_plateau.insert(table.landmarks()[l]);
-  result.complex = weak_witness_complex(at_plateau, max_dimension);
+  result.complex = relaxation > 0 ? relaxed_witness_complex(at_plateau, max_dimension, relaxation * result.plateau.radius_to)
+                                  : weak_witness_complex(at_plateau, max_dimension);
   return result;
 }
 
