@@ -13,3 +13,7 @@ target_link_libraries(reconstruct_with_tangential_complex PRIVATE CGAL::Tangenti
 
 add_executable(tangential_complex_of_a_torus Tangential_complex_reconstruction/tangential_complex_of_a_torus.cpp)
 target_link_libraries(tangential_complex_of_a_torus PRIVATE CGAL::Tangential_complex_reconstruction)
+
+add_executable(reconstruct_with_witness_complex Witness_complex/reconstruct_with_witness_complex.cpp)
+target_link_libraries(reconstruct_with_witness_complex PRIVATE CGAL::Witness_complex
+                      Boost::program_options nlohmann_json::nlohmann_json)

@@ -1,1 +1,33 @@
 mr_add_gtest(test_witness_landmarks Witness_complex test_landmarks.cpp test_weak_witness_complex.cpp test_multiscale.cpp)
+
+# The command-line tool: its JSON report, diagram files and errors.
+set(wc_tool $<TARGET_FILE:reconstruct_with_witness_complex>)
+set(wc_out ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME witness_tool_sphere_report
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere.json;--betti-csv;${wc_out}/sphere.csv;--betti-plot;${wc_out}/sphere.svg;--output;${wc_out}/sphere.txt"
+          -DREPORT=${wc_out}/sphere.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=relaxed;reconstruction/betti_numbers_z2/2=1"
+          "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+add_test(NAME witness_tool_output_reads_back COMMAND analyze_complex --input ${wc_out}/sphere.txt)
+set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_tool_sphere_report
+  PASS_REGULAR_EXPRESSION "Betti numbers \\(Z/2\\): 1 0 1")
+set_tests_properties(witness_tool_sphere_report witness_tool_output_reads_back PROPERTIES LABELS fast)
+
+function(wc_tool_error name expected)
+  add_test(NAME witness_tool_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool} "-DARGS=${ARGN}" -DEXPECTED_EXIT=2
+            "-DEXPECTED_STDERR=reconstruct_with_witness_complex: error: ${expected}\n"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+  set_tests_properties(witness_tool_error_${name} PROPERTIES LABELS fast)
+endfunction()
+wc_tool_error(strong "--complex strong is not available yet: use weak (with --relaxation) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex strong)
+wc_tool_error(weighted "--weighted is not available yet (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --weighted)
+wc_tool_error(missing_input "the option '--input' is required (see --help)" -k 2)
+wc_tool_error(bad_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off:4: coordinate 'nan' is not finite"
+              --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off -k 2)
+wc_tool_error(bad_relaxation "--relaxation must be at least 0 (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --relaxation -1)

@@ -1,0 +1,154 @@
+// Command-line tool: multi-scale reconstruction with witness complexes.
+// Landmarks by furthest-point sampling, Betti numbers at each recorded step,
+// the longest plateau; writes a JSON report, the Betti diagram (CSV, SVG)
+// and the plateau's complex. Exit 0 when it ran; 2 with one line
+// `reconstruct_with_witness_complex: error: ...` on stderr otherwise.
+#include <CGAL/Witness_complex.h>
+
+#include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+#include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
+#include <CGAL/Simplicial_complex_d/Homology.h>
+
+#include "../common/manifold_report_json.h"
+#include "../common/peak_memory.h"
+#include "../common/write_complex_file.h"
+#include "betti_diagram.h"
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <iostream>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace WC = CGAL::Witness_complex;
+namespace po = boost::program_options;
+
+namespace {
+
+const char* tool = "reconstruct_with_witness_complex";
+
+double since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The simplices of dimension at most k: the reconstruction of a k-manifold.
+SC::Abstract_simplicial_complex skeleton(const SC::Abstract_simplicial_complex& c, int k)
+{
+  SC::Abstract_simplicial_complex out;
+  for(int d = 0; d <= std::min(k, c.dimension()); ++d)
+    for(SC::Simplex_handle s : c.simplices(d)) out.insert(c.vertices(s));
+  return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output;
+  std::size_t max_landmarks = 1000;
+  double relaxation = -1, growth = 0;
+  unsigned seed = 0;
+  bool weighted = false, quiet = false;
+  po::options_description options("Usage: reconstruct_with_witness_complex --input FILE --intrinsic-dimension K|auto [options]");
+  options.add_options()("help,h", "show this help")
+    ("input,i", po::value(&input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
+    ("intrinsic-dimension,k", po::value(&dimension), "dimension k of the manifold, or 'auto' to estimate it")
+    ("max-landmarks,m", po::value(&max_landmarks), "landmarks inserted at most (default 1000)")
+    ("complex", po::value(&complex_kind), "weak (default); strong and lazy are not available yet")
+    ("relaxation", po::value(&relaxation), "nu as a fraction of the scale (default 0.1 for k >= 2, 0 for k = 1)")
+    ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
+    ("weighted", po::bool_switch(&weighted), "weighted witness complex (not available yet)")
+    ("report,r", po::value(&report_path), "write a JSON report")
+    ("betti-plot", po::value(&plot), "write the Betti diagram as SVG")
+    ("betti-csv", po::value(&csv), "write the Betti diagram as CSV")
+    ("output,o", po::value(&output), "write the plateau's complex: .off or .ply (k <= 2), .txt or .sc")
+    ("seed,s", po::value(&seed), "recorded in the report (no step is random: sampling starts at point 0)")
+    ("quiet,q", po::bool_switch(&quiet), "print nothing but errors");
+  int k = 0;
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, options), vm);
+    po::notify(vm);
+    if(vm.count("help")) { std::cout << options; return 0; }
+    if(input.empty()) throw po::error("the option '--input' is required");
+    if(dimension.empty()) throw po::error("the option '--intrinsic-dimension' is required");
+    if(dimension != "auto") {
+      std::size_t used = 0;
+      try { k = std::stoi(dimension, &used); } catch(const std::exception&) { used = 0; }
+      if(used != dimension.size() || k < 1)
+        throw po::error("--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '" + dimension + "'");
+    }
+    if(complex_kind != "weak")
+      throw po::error("--complex " + complex_kind + " is not available yet: use weak (with --relaxation)");
+    if(weighted) throw po::error("--weighted is not available yet");
+    if(max_landmarks < 2) throw po::error("--max-landmarks must be at least 2");
+    if(vm.count("relaxation") && !(relaxation >= 0)) throw po::error("--relaxation must be at least 0");
+    if(!(growth >= 0)) throw po::error("--growth must be at least 0");
+  } catch(const std::exception& e) {
+    std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    SC::IO::Point_file_content content = SC::IO::read_point_file(input);
+    const double read_seconds = since(start);
+    for(const std::string& w : content.warnings) std::cerr << tool << ": warning: " << input << ": " << w << '\n';
+    const SC::Point_cloud_d& points = content.points;
+    if(points.size() < 2) throw std::invalid_argument("a reconstruction needs at least 2 points, got " + std::to_string(points.size()));
+    nlohmann::json report;
+    report["input"] = {{"file", input}, {"format", content.format}, {"points", points.size()}, {"ambient_dimension", points.dimension()}};
+    if(k == 0) {
+      SC::Neighbor_search_d search(points);
+      k = SC::estimate_intrinsic_dimension(points, search).dimension;
+      report["intrinsic_dimension"] = {{"value", k}, {"source", "estimated"}};
+    } else {
+      report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
+    }
+    if(!output.empty()) manifold_tools::check_output_extension(output, k);
+    if(relaxation < 0) relaxation = k >= 2 ? 0.1 : 0.;
+    auto t = std::chrono::steady_clock::now();
+    const WC::Euclidean_metric metric(points);
+    const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, max_landmarks, k + 1, growth, relaxation);
+    const double reconstruction_seconds = since(t);
+    // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
+    const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
+    const SC::Abstract_simplicial_complex& complex = r.complex;
+    const std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    report["complex"] = {{"kind", relaxation > 0 ? "relaxed" : "weak"}, {"relaxation", relaxation}, {"max_dimension", k + 1}};
+    report["seed"] = seed;
+    report["landmarks"] = r.steps.empty() ? 0 : r.steps.back().landmarks;
+    nlohmann::json scales = nlohmann::json::array();
+    for(const auto& s : r.steps)
+      scales.push_back({{"landmarks", s.landmarks}, {"radius", s.radius}, {"simplices", s.simplices}, {"betti_numbers_z2", s.betti_numbers}});
+    report["scales"] = scales;
+    report["plateau"] = {{"betti_numbers_z2", r.plateau.betti_numbers}, {"landmarks_from", r.plateau.landmarks_from},
+                         {"landmarks_to", r.plateau.landmarks_to}, {"radius_from", r.plateau.radius_from},
+                         {"radius_to", r.plateau.radius_to}, {"length", r.plateau.length}};
+    report["reconstruction"] = {{"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}};
+    report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};
+    report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
+    if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);
+    if(!plot.empty()) manifold_tools::write_betti_svg(plot, r);
+    if(!output.empty())
+      manifold_tools::write_complex_file(output, points, e == ".off" || e == ".ply" ? skeleton(complex, k) : complex);
+    if(!report_path.empty()) manifold_tools::write_json_report(report_path, report);
+    if(!quiet) {
+      std::cout << input << ": " << points.size() << " points in R^" << points.dimension() << ", k = " << k << "\n"
+                << "landmarks: " << report["landmarks"].get<std::size_t>() << ", " << r.steps.size() << " steps recorded\n"
+                << "plateau: Betti numbers (Z/2)";
+      for(std::size_t b : r.plateau.betti_numbers) std::cout << ' ' << b;
+      std::cout << ", landmarks " << r.plateau.landmarks_from << " to " << r.plateau.landmarks_to << ", length "
+                << r.plateau.length << "\n";
+      std::cout << "complex of the plateau: " << complex.number_of_simplices() << " simplices, Betti numbers (Z/2)";
+      for(std::size_t b : betti) std::cout << ' ' << b;
+      std::cout << "\n";
+      std::cout << "time: " << since(start) << " s\n";
+    }
+    return 0;
+  } catch(const std::exception& e) {
+    std::cerr << tool << ": error: " << e.what() << '\n';
+    return 2;
+  }
+}
