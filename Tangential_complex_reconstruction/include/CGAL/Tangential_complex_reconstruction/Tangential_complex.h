@@ -226,8 +226,9 @@ public:
       \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_running_time}
-      \cgalParamDescription{time limit in seconds, 0 for none; the result then depends on the speed
-        of the machine: use `number_of_iterations` for reproducible runs}
+      \cgalParamDescription{time limit in seconds, 0 for none: no round starts when one as long as the
+        last would end after it; the result then depends on the speed of the machine: use
+        `number_of_iterations` for reproducible runs}
       \cgalParamType{`double`}
       \cgalParamDefault{0}
     \cgalParamNEnd

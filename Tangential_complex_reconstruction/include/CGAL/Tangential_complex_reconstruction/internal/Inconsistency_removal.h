@@ -87,13 +87,16 @@ public:
     search_ = std::make_unique<Search>(s_.points);
     const std::size_t width = std::size_t(s_.k) + 1;
     counts_.push_back(s_.inconsistent.size() / width);
+    double last_round_seconds = 0;
     while(!s_.inconsistent.empty() && outcome.rounds < settings_.max_rounds) {
       if(progress_.cancelled()) throw Simplicial_complex_d::Cancelled("inconsistencies");
-      if(settings_.time_limit_seconds > 0 &&
-         std::chrono::duration<double>(Clock::now() - start).count() > settings_.time_limit_seconds) {
+      // Stop when another round as long as the last one would pass the limit.
+      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+      if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > settings_.time_limit_seconds) {
         outcome.time_limit_reached = true;
         break;
       }
+      const auto round_start = Clock::now();
       std::vector<std::uint32_t> q(s_.inconsistent);
       std::sort(q.begin(), q.end());
       q.erase(std::unique(q.begin(), q.end()), q.end());
@@ -123,6 +126,7 @@ public:
       outcome.recomputed_stars += affected.size();
       const std::size_t removed = counts_.front() - (std::min)(counts_.front(), *std::min_element(counts_.begin(), counts_.end()));
       if(removed > reported_) { progress_.advance(removed - reported_); reported_ = removed; }
+      last_round_seconds = std::chrono::duration<double>(Clock::now() - round_start).count();
     }
     if(best_ && best_->inconsistent.size() < s_.inconsistent.size()) {  // moves made it worse: back to the best
       s_.points = best_->points;
