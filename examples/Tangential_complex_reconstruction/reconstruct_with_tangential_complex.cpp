@@ -11,6 +11,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
+#include "../common/intrinsic_dimension_option.h"
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
 #include "../common/progress_bar.h"
@@ -192,13 +193,7 @@ int main(int argc, char** argv)
     po::notify(vm);
     if(vm.count("help")) { std::cout << options; return 0; }
     if(o.input.empty()) throw po::error("the option '--input' is required");
-    if(o.dimension.empty()) throw po::error("the option '--intrinsic-dimension' is required");
-    if(o.dimension != "auto") {
-      std::size_t used = 0;
-      try { k = std::stoi(o.dimension, &used); } catch(const std::exception&) { used = 0; }
-      if(used != o.dimension.size() || k < 1)
-        throw po::error("--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '" + o.dimension + "'");
-    }
+    k = manifold_tools::parse_intrinsic_dimension(o.dimension);
     if(vm.count("threads") && o.threads < 1) throw po::error("--threads must be at least 1");
     if(!(o.time_limit >= 0) || !std::isfinite(o.time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
     TC::strategy_from_name(o.strategy);

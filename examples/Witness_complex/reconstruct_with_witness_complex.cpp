@@ -9,6 +9,7 @@
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
 #include <CGAL/Simplicial_complex_d/Homology.h>
 
+#include "../common/intrinsic_dimension_option.h"
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
 #include "../common/write_complex_file.h"
@@ -73,13 +74,7 @@ int main(int argc, char** argv)
     po::notify(vm);
     if(vm.count("help")) { std::cout << options; return 0; }
     if(input.empty()) throw po::error("the option '--input' is required");
-    if(dimension.empty()) throw po::error("the option '--intrinsic-dimension' is required");
-    if(dimension != "auto") {
-      std::size_t used = 0;
-      try { k = std::stoi(dimension, &used); } catch(const std::exception&) { used = 0; }
-      if(used != dimension.size() || k < 1)
-        throw po::error("--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '" + dimension + "'");
-    }
+    k = manifold_tools::parse_intrinsic_dimension(dimension);
     if(complex_kind != "weak")
       throw po::error("--complex " + complex_kind + " is not available yet: use weak (with --relaxation)");
     if(weighted) throw po::error("--weighted is not available yet");

@@ -15,6 +15,46 @@
 namespace SC = CGAL::Simplicial_complex_d;
 namespace WC = CGAL::Witness_complex;
 
+namespace {
+
+// The simplices of a complex, as sorted vertex lists.
+std::set<std::vector<SC::Vertex_id>> simplices_of(const SC::Abstract_simplicial_complex& c)
+{
+  std::set<std::vector<SC::Vertex_id>> out;
+  for(int d = 0; d <= c.dimension(); ++d)
+    for(SC::Simplex_handle s : c.simplices(d)) {
+      auto r = c.vertices(s);
+      out.insert(std::vector<SC::Vertex_id>(r.begin(), r.end()));
+    }
+  return out;
+}
+
+// The complex of the definition, up to dimension 2: the subsets of the
+// landmarks L (as bit masks) all of whose faces are witnessed.
+template <class Witnessed>
+std::set<std::vector<SC::Vertex_id>> complex_by_definition(const std::vector<std::size_t>& L, const Witnessed& witnessed)
+{
+  const unsigned m = unsigned(L.size());
+  std::vector<char> is_witnessed(1u << m, 0);
+  for(unsigned mask = 1; mask < (1u << m); ++mask)
+    if(__builtin_popcount(mask) <= 3) is_witnessed[mask] = witnessed(mask);
+  std::set<std::vector<SC::Vertex_id>> out;
+  for(unsigned mask = 1; mask < (1u << m); ++mask) {
+    if(__builtin_popcount(mask) > 3) continue;
+    bool all_faces = true;  // every non-empty sub-mask
+    for(unsigned f = mask; f && all_faces; f = (f - 1) & mask) all_faces = is_witnessed[f];
+    if(!all_faces) continue;
+    std::vector<SC::Vertex_id> v;
+    for(unsigned i = 0; i < m; ++i)
+      if(mask & (1u << i)) v.push_back(SC::Vertex_id(L[i]));
+    std::sort(v.begin(), v.end());
+    out.insert(v);
+  }
+  return out;
+}
+
+} // namespace
+
 TEST(NearestLandmarks, IncrementalListsEqualListsFromScratch)
 {
   SC::internal::Random_source random(11);
@@ -69,30 +109,7 @@ TEST(WeakWitnessComplex, EqualsTheDefinitionByBruteForce)
     }
     return false;
   };
-  std::vector<char> is_witnessed(1u << m, 0);
-  std::set<std::vector<SC::Vertex_id>> expected;
-  for(unsigned mask = 1; mask < (1u << m); ++mask) {
-    if(__builtin_popcount(mask) > 3) continue;
-    is_witnessed[mask] = witnessed(mask);
-  }
-  for(unsigned mask = 1; mask < (1u << m); ++mask) {
-    if(__builtin_popcount(mask) > 3) continue;
-    bool all_faces = true;  // every non-empty sub-mask
-    for(unsigned f = mask; f && all_faces; f = (f - 1) & mask) all_faces = is_witnessed[f];
-    if(!all_faces) continue;
-    std::vector<SC::Vertex_id> v;
-    for(unsigned i = 0; i < m; ++i)
-      if(mask & (1u << i)) v.push_back(SC::Vertex_id(L[i]));
-    std::sort(v.begin(), v.end());
-    expected.insert(v);
-  }
-  std::set<std::vector<SC::Vertex_id>> got;
-  for(int d = 0; d <= complex.dimension(); ++d)
-    for(SC::Simplex_handle s : complex.simplices(d)) {
-      auto r = complex.vertices(s);
-      got.insert(std::vector<SC::Vertex_id>(r.begin(), r.end()));
-    }
-  EXPECT_EQ(got, expected);
+  EXPECT_EQ(simplices_of(complex), complex_by_definition(L, witnessed));
   EXPECT_GT(complex.number_of_simplices(2), 0u);
 }
 
@@ -126,16 +143,7 @@ TEST(RelaxedWitnessComplex, EqualsTheDefinitionByBruteForce)
   WC::Nearest_landmark_table<WC::Euclidean_metric> full(metric, m), short_lists(metric, 3);
   for(std::size_t l : L) { full.insert(l); short_lists.insert(l); }
   // nu = 0 is the weak witness complex.
-  auto simplices = [](const SC::Abstract_simplicial_complex& c) {
-    std::set<std::vector<SC::Vertex_id>> out;
-    for(int d = 0; d <= c.dimension(); ++d)
-      for(SC::Simplex_handle s : c.simplices(d)) {
-        auto r = c.vertices(s);
-        out.insert(std::vector<SC::Vertex_id>(r.begin(), r.end()));
-      }
-    return out;
-  };
-  EXPECT_EQ(simplices(WC::relaxed_witness_complex(short_lists, 2, 0.)), simplices(WC::weak_witness_complex(short_lists, 2)));
+  EXPECT_EQ(simplices_of(WC::relaxed_witness_complex(short_lists, 2, 0.)), simplices_of(WC::weak_witness_complex(short_lists, 2)));
   const double nu = 0.15;
   // A witness witnesses a set of j landmarks all within d_j + nu, d_j its j-th nearest landmark distance.
   auto witnessed = [&](unsigned mask) {
@@ -152,22 +160,7 @@ TEST(RelaxedWitnessComplex, EqualsTheDefinitionByBruteForce)
     }
     return false;
   };
-  std::vector<char> is_witnessed(1u << m, 0);
-  for(unsigned mask = 1; mask < (1u << m); ++mask)
-    if(__builtin_popcount(mask) <= 3) is_witnessed[mask] = witnessed(mask);
-  std::set<std::vector<SC::Vertex_id>> expected;
-  for(unsigned mask = 1; mask < (1u << m); ++mask) {
-    if(__builtin_popcount(mask) > 3) continue;
-    bool all_faces = true;
-    for(unsigned f = mask; f && all_faces; f = (f - 1) & mask) all_faces = is_witnessed[f];
-    if(!all_faces) continue;
-    std::vector<SC::Vertex_id> v;
-    for(unsigned i = 0; i < m; ++i)
-      if(mask & (1u << i)) v.push_back(SC::Vertex_id(L[i]));
-    std::sort(v.begin(), v.end());
-    expected.insert(v);
-  }
-  const auto got = simplices(WC::relaxed_witness_complex(full, 2, nu));
-  EXPECT_EQ(got, expected);
-  EXPECT_GT(got.size(), simplices(WC::weak_witness_complex(full, 2)).size());
+  const auto got = simplices_of(WC::relaxed_witness_complex(full, 2, nu));
+  EXPECT_EQ(got, complex_by_definition(L, witnessed));
+  EXPECT_GT(got.size(), simplices_of(WC::weak_witness_complex(full, 2)).size());
 }

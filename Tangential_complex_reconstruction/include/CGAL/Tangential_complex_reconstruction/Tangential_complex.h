@@ -183,7 +183,8 @@ public:
     std::vector<double> bases = given_bases_;
     if(bases.empty()) bases.assign(points_.size() * points_.dimension() * std::size_t(k_), 0.);
     std::vector<std::vector<std::uint32_t>> stars(points_.size());
-    star_pass(search, bases, stars, statistics, seconds(t));
+    std::vector<double> max_squared_radius(points_.size()), nearest_squared_distance(points_.size());
+    star_pass(search, bases, stars, max_squared_radius, nearest_squared_distance, statistics, seconds(t));
 
     t = Clock::now();
     std::vector<std::uint32_t> inconsistent = internal::inconsistent_simplices(stars, std::size_t(k_) + 1);
@@ -192,8 +193,8 @@ public:
     bases_.swap(bases);
     stars_.swap(stars);
     inconsistent_.swap(inconsistent);
-    max_squared_radius_.swap(max_squared_radius_pass_);
-    nearest_squared_distance_.swap(nearest_squared_distance_pass_);
+    max_squared_radius_.swap(max_squared_radius);
+    nearest_squared_distance_.swap(nearest_squared_distance);
     squared_weights_.assign(points_.size(), 0.);
     if(!original_points_.empty()) points_ = original_points_;
     original_points_ = Simplicial_complex_d::Point_cloud_d();
@@ -424,7 +425,8 @@ private:
   // points; the pass's wall time is split between the phases in proportion
   // to the CPU time of each step.
   void star_pass(const Simplicial_complex_d::Neighbor_search_d& search, std::vector<double>& bases,
-                 std::vector<std::vector<std::uint32_t>>& stars, Statistics& statistics, double tree_seconds)
+                 std::vector<std::vector<std::uint32_t>>& stars, std::vector<double>& max_squared_radius,
+                 std::vector<double>& nearest_squared_distance, Statistics& statistics, double tree_seconds) const
   {
     using Clock = std::chrono::steady_clock;
     const std::size_t n = points_.size();
@@ -442,12 +444,9 @@ private:
         throw std::invalid_argument("points " + std::to_string(i) + " and " + std::to_string(out[i].duplicate_of) +
                                     " are identical: remove duplicate points first");
     double neighbor = 0, tangent = 0, star = 0;
-    max_squared_radius_pass_.assign(n, 0.);
-    nearest_squared_distance_pass_.assign(n, 0.);
     for(std::size_t i = 0; i < n; ++i) {
-      max_squared_radius_pass_[i] = out[i].star.complete ? out[i].star.max_squared_radius
-                                                         : std::numeric_limits<double>::infinity();
-      nearest_squared_distance_pass_[i] = out[i].nearest_squared_distance;
+      max_squared_radius[i] = out[i].star.max_squared_radius;
+      nearest_squared_distance[i] = out[i].nearest_squared_distance;
       neighbor += out[i].neighbor_seconds;
       tangent += out[i].tangent_seconds;
       star += out[i].star_seconds;
@@ -486,7 +485,6 @@ private:
   std::vector<std::vector<std::uint32_t>> stars_;
   std::vector<std::uint32_t> inconsistent_;
   std::vector<double> max_squared_radius_, nearest_squared_distance_, squared_weights_;
-  std::vector<double> max_squared_radius_pass_, nearest_squared_distance_pass_;  // of the pass in progress
   Simplicial_complex_d::Point_cloud_d original_points_;  // the input, once positions are perturbed
   Simplicial_complex_d::Point_cloud_d input_points_;     // all input points, when sparsified
   std::vector<std::uint32_t> kept_;                      // their indices kept by sparsification

@@ -35,10 +35,7 @@ Simplicial_complex_d::Abstract_simplicial_complex
 relaxed_witness_complex(const Nearest_landmark_table<Metric>& table, int max_dimension, double nu)
 {
   if(!(nu >= 0)) throw std::invalid_argument("the relaxation must be at least 0, got " + std::to_string(nu));
-  if(max_dimension < 0 || std::size_t(max_dimension) >= table.list_size())
-    throw std::invalid_argument("a witness complex of dimension " + std::to_string(max_dimension) +
-                                " needs lists of at least " + std::to_string(max_dimension + 1) +
-                                " landmarks, they have " + std::to_string(table.list_size()));
+  internal::check_list_size("a relaxed witness complex", max_dimension, table.list_size());
   using Vertex = Simplicial_complex_d::Vertex_id;
   std::vector<std::vector<std::vector<Vertex>>> witnessed(std::size_t(max_dimension) + 1);
   std::vector<std::size_t> pick;

@@ -33,6 +33,15 @@ distances). Vertices are the landmarks' point indices.
 */
 namespace internal {
 
+// Lists of `list_size` landmarks witness simplices of at most that many vertices.
+inline void check_list_size(const char* what, int max_dimension, std::size_t list_size)
+{
+  if(max_dimension < 0 || std::size_t(max_dimension) >= list_size)
+    throw std::invalid_argument(std::string(what) + " of dimension " + std::to_string(max_dimension) +
+                                " needs lists of at least " + std::to_string(max_dimension + 1) +
+                                " landmarks, they have " + std::to_string(list_size));
+}
+
 // The largest complex whose simplices are all among the witnessed ones
 // (`witnessed[j]`: sorted simplices of j + 1 vertices; sorted and made unique here).
 inline Simplicial_complex_d::Abstract_simplicial_complex
@@ -79,10 +88,7 @@ template <class Metric>
 Simplicial_complex_d::Abstract_simplicial_complex weak_witness_complex(const Nearest_landmark_table<Metric>& table,
                                                                        int max_dimension)
 {
-  if(max_dimension < 0 || std::size_t(max_dimension) >= table.list_size())
-    throw std::invalid_argument("a weak witness complex of dimension " + std::to_string(max_dimension) +
-                                " needs lists of at least " + std::to_string(max_dimension + 1) +
-                                " landmarks, they have " + std::to_string(table.list_size()));
+  internal::check_list_size("a weak witness complex", max_dimension, table.list_size());
   using Vertex = Simplicial_complex_d::Vertex_id;
   // The witnessed simplices: the prefixes of the lists, by size.
   std::vector<std::vector<std::vector<Vertex>>> witnessed(std::size_t(max_dimension) + 1);

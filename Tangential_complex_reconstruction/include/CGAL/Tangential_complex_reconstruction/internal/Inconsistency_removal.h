@@ -237,8 +237,7 @@ private:
     star_pass<ConcurrencyTag>(in, &subset, s_.bases, out, quiet);  // tangent spaces given: bases not written
     for(std::size_t j = 0; j < subset.size(); ++j) {
       s_.stars[subset[j]] = std::move(out[j].star.simplices);
-      s_.max_squared_radius[subset[j]] = out[j].star.complete ? out[j].star.max_squared_radius
-                                                              : std::numeric_limits<double>::infinity();
+      s_.max_squared_radius[subset[j]] = out[j].star.max_squared_radius;
       touched_.forget(subset[j]);
     }
   }

@@ -44,9 +44,9 @@ struct Local_star_result
   // star to be the one of all points (valid when complete).
   double certified_radius = 0;
   // Largest squared power radius of a cell (infinite for a cell too flat to
-  // solve), and p's own weight: the certified radius for a weight bound W
+  // solve, or an incomplete star): the certified radius for a weight bound W
   // is sqrt(r2 + w_p) + sqrt(r2 + W).
-  double max_squared_radius = 0, own_weight = 0;
+  double max_squared_radius = std::numeric_limits<double>::infinity();
 };
 
 template <class LocalKernel>
@@ -155,8 +155,7 @@ public:
       result.simplices.insert(result.simplices.end(), simplex.begin(), simplex.end());
     }
     result.certified_radius = radius;
-    result.max_squared_radius = max_r2;
-    result.own_weight = weights_[0];
+    if(result.complete) result.max_squared_radius = max_r2;
     sort_flat_simplices(result.simplices, std::size_t(k_) + 1);
     return result;
   }

@@ -52,9 +52,6 @@ struct Star_pass_output
   Local_star_result star;
   std::uint32_t enlargements = 0, neighbors_used = 0;
   std::uint32_t duplicate_of = std::uint32_t(-1);
-  // A point farther than this from p cannot change its star (infinite when
-  // the star is not certified, having used all points).
-  double influence_radius = 0;
   double nearest_squared_distance = 0;  // to p's nearest neighbour
   double neighbor_seconds = 0, tangent_seconds = 0, star_seconds = 0;  // CPU time of each step
 };
@@ -83,8 +80,6 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
     // the bound, which CGAL's symbolic perturbation may still let in.
     const double needed = r.certified_radius * r.certified_radius * (1 + 1e-9);
     if(used + 1 == n || (r.complete && needed < available)) {
-      out.influence_radius = r.complete && needed < available ? std::sqrt(needed)
-                                                              : std::numeric_limits<double>::infinity();
       out.star = std::move(r);
       out.neighbors_used = std::uint32_t(used);
       return;

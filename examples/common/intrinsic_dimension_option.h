@@ -1,0 +1,26 @@
+// The --intrinsic-dimension K|auto option of the reconstruction tools.
+#ifndef MANIFOLD_RECONSTRUCTION_EXAMPLES_INTRINSIC_DIMENSION_OPTION_H
+#define MANIFOLD_RECONSTRUCTION_EXAMPLES_INTRINSIC_DIMENSION_OPTION_H
+
+#include <boost/program_options/errors.hpp>
+
+#include <string>
+
+namespace manifold_tools {
+
+// The dimension given, or 0 for 'auto'. \throws boost::program_options::error otherwise.
+inline int parse_intrinsic_dimension(const std::string& text)
+{
+  if(text.empty()) throw boost::program_options::error("the option '--intrinsic-dimension' is required");
+  if(text == "auto") return 0;
+  std::size_t used = 0;
+  int k = 0;
+  try { k = std::stoi(text, &used); } catch(const std::exception&) { used = 0; }
+  if(used != text.size() || k < 1)
+    throw boost::program_options::error("--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '" + text + "'");
+  return k;
+}
+
+} // namespace manifold_tools
+
+#endif // MANIFOLD_RECONSTRUCTION_EXAMPLES_INTRINSIC_DIMENSION_OPTION_H
