@@ -105,7 +105,10 @@ int main(int argc, char** argv)
     if(relaxation < 0) relaxation = k >= 2 ? 0.1 : 0.;
     auto t = std::chrono::steady_clock::now();
     const WC::Euclidean_metric metric(points);
-    const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, max_landmarks, k + 1, growth, relaxation);
+    WC::Multiscale_options settings;
+    settings.growth = growth;
+    settings.relaxation = relaxation;
+    const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
     const double reconstruction_seconds = since(t);
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);

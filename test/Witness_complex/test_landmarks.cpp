@@ -58,9 +58,10 @@ TEST(Landmarks, DistanceMatrixGivesTheEuclideanSequence)
   const WC::Landmark_sequence a = WC::furthest_point_sampling(euclidean, 50), b = WC::furthest_point_sampling(from_matrix, 50);
   EXPECT_EQ(a.landmarks, b.landmarks);
   EXPECT_EQ(a.insertion_radii, b.insertion_radii);
-  // A functor of the squared distance orders the same way: the same landmarks.
+  // A functor of the squared distance orders the same way: the same landmarks,
+  // once it says it has no triangle inequality to prune with.
   auto squared = [&](std::size_t i, std::size_t j) { return std::pow(euclidean.distance(i, j), 2); };
-  const WC::Distance_function_metric<decltype(squared)> by_function(300, squared);
+  const WC::Distance_function_metric<decltype(squared)> by_function(300, squared, false);
   EXPECT_EQ(WC::furthest_point_sampling(by_function, 50).landmarks, a.landmarks);
 }
 
@@ -120,4 +121,22 @@ TEST(Landmarks, BadInput)
   SC::Point_cloud_d same(2);
   for(int i = 0; i < 4; ++i) same.push_back(std::vector<double>{1., 2.});
   EXPECT_EQ(WC::furthest_point_sampling(WC::Euclidean_metric(same), 4).landmarks.size(), 1u);
+}
+
+// With the triangle inequality, far cells are skipped: furthest-point
+// sampling evaluates far fewer distances than points times landmarks, and
+// gives the sequence of the metric that does not prune.
+TEST(Landmarks, PruningSavesDistancesAndChangesNothing)
+{
+  const SC::Point_cloud_d torus = SC::sample_torus_of_revolution(20000, 2., 0.7, 9);
+  const WC::Euclidean_metric metric(torus);
+  WC::Nearest_landmark_table<WC::Euclidean_metric> table(metric, 1);
+  const WC::Landmark_sequence s = WC::furthest_point_sampling(metric, 500);
+  for(std::size_t l : s.landmarks) table.insert(l);
+  EXPECT_LT(table.distance_evaluations(), torus.size() * 500 / 10);
+  auto plain = [&](std::size_t i, std::size_t j) { return metric.distance(i, j); };
+  const WC::Distance_function_metric<decltype(plain)> without(torus.size(), plain, false);
+  const WC::Landmark_sequence t = WC::furthest_point_sampling(without, 500);
+  EXPECT_EQ(s.landmarks, t.landmarks);
+  EXPECT_EQ(s.insertion_radii, t.insertion_radii);
 }

@@ -15,6 +15,20 @@ namespace SC = CGAL::Simplicial_complex_d;
 namespace WC = CGAL::Witness_complex;
 using Betti = std::vector<std::size_t>;
 
+namespace {
+
+WC::Multiscale_options settings(double growth, double relaxation = 0,
+                                WC::Multiscale_complex complex = WC::Multiscale_complex::weak)
+{
+  WC::Multiscale_options o;
+  o.growth = growth;
+  o.relaxation = relaxation;
+  o.complex = complex;
+  return o;
+}
+
+} // namespace
+
 TEST(Multiscale, LongestPlateauOnHandMadeSteps)
 {
   std::vector<WC::Scale_step> steps{{1, INFINITY, 1, {1, 0}}, {2, 8., 3, {1, 0}}, {3, 4., 6, {1, 0}},
@@ -37,7 +51,7 @@ TEST(Multiscale, PlateauBettiNumbersOnCurves)
                           {"circle in R^10", SC::random_isometric_embedding(SC::sample_circle(2000, 3., 2), 10, 3), 2, {1, 1}}};
   for(const Case& c : cases) {
     const WC::Euclidean_metric metric(c.points);
-    const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, 400, c.dimension);
+    const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 400, c.dimension);
     EXPECT_EQ(r.plateau.betti_numbers, c.betti) << c.name;
     EXPECT_GT(r.plateau.length, 0.5) << c.name;
     Betti b = SC::betti_numbers(r.complex);
@@ -55,14 +69,14 @@ TEST(Multiscale, DistanceMatrixGivesTheSameDiagramAndAScheduleRecordsFewerSteps)
   std::vector<double> matrix(500 * 500);
   for(std::size_t i = 0; i < 500; ++i)
     for(std::size_t j = 0; j < 500; ++j) matrix[i * 500 + j] = euclidean.distance(i, j);
-  const WC::Multiscale_result a = WC::multiscale_weak_witness_reconstruction(euclidean, 100, 2);
-  const WC::Multiscale_result b = WC::multiscale_weak_witness_reconstruction(WC::Distance_matrix_metric(matrix), 100, 2);
+  const WC::Multiscale_result a = WC::multiscale_witness_reconstruction(euclidean, 100, 2);
+  const WC::Multiscale_result b = WC::multiscale_witness_reconstruction(WC::Distance_matrix_metric(matrix), 100, 2);
   ASSERT_EQ(a.steps.size(), b.steps.size());
   for(std::size_t i = 0; i < a.steps.size(); ++i) {
     EXPECT_EQ(a.steps[i].betti_numbers, b.steps[i].betti_numbers);
     EXPECT_EQ(a.steps[i].simplices, b.steps[i].simplices);
   }
-  const WC::Multiscale_result c = WC::multiscale_weak_witness_reconstruction(euclidean, 100, 2, 0.05);
+  const WC::Multiscale_result c = WC::multiscale_witness_reconstruction(euclidean, 100, 2, settings(0.05));
   EXPECT_LT(c.steps.size(), 60u);
   EXPECT_EQ(c.steps.back().landmarks, 100u);
   EXPECT_EQ(c.plateau.betti_numbers, (Betti{1, 1}));
@@ -78,18 +92,79 @@ TEST(Multiscale, RelaxedPlateauOnSurfaces)
                           {"torus", SC::sample_torus_of_revolution(15000, 2., 0.8, 3), 500, {1, 2, 1}}};
   for(const Case& c : cases) {
     const WC::Euclidean_metric metric(c.points);
-    const WC::Multiscale_result weak = WC::multiscale_weak_witness_reconstruction(metric, c.landmarks, 3, 0.02);
+    const WC::Multiscale_result weak = WC::multiscale_witness_reconstruction(metric, c.landmarks, 3, settings(0.02));
     EXPECT_GT(weak.steps.back().betti_numbers[1], c.betti[1] + 5) << c.name << ": holes without relaxation";
-    const WC::Multiscale_result r = WC::multiscale_weak_witness_reconstruction(metric, c.landmarks, 3, 0.02, 0.1);
+    const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, c.landmarks, 3, settings(0.02, 0.1));
     EXPECT_EQ(r.plateau.betti_numbers, c.betti) << c.name;
     Betti b = SC::betti_numbers(r.complex);
     b.resize(3, 0);
     EXPECT_EQ(b, c.betti) << c.name << ": the complex of the plateau";
   }
   try {
-    WC::multiscale_weak_witness_reconstruction(WC::Euclidean_metric(cases[0].points), 10, 2, 0., -1.);
+    WC::multiscale_witness_reconstruction(WC::Euclidean_metric(cases[0].points), 10, 2, settings(0., -1.));
     FAIL();
   } catch(const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "the relaxation must be at least 0, got -1.000000");
   }
+}
+
+// The complex kept up to date insertion after insertion equals the one
+// computed from scratch at every recorded step, for every kind.
+TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
+{
+  const SC::Point_cloud_d sphere = SC::sample_sphere(3000, 2, 1., 7);
+  const WC::Euclidean_metric metric(sphere);
+  const std::vector<std::size_t> order = WC::furthest_point_sampling(metric, 120).landmarks;
+  for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong, WC::Multiscale_complex::lazy})
+    for(double relaxation : {0., 0.1, 0.3}) {
+      if(kind == WC::Multiscale_complex::strong && relaxation == 0) continue;
+      WC::Multiscale_options o = settings(0, relaxation, kind);
+      std::size_t checked = 0;
+      o.on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
+        if(step.landmarks % 7 != 3) return;  // every 7th step keeps the test short
+        const std::vector<std::size_t> prefix(order.begin(), order.begin() + std::ptrdiff_t(step.landmarks));
+        const double value = std::isfinite(step.radius) ? relaxation * step.radius : 0.;
+        const SC::Abstract_simplicial_complex rebuilt = WC::multiscale_complex_from_scratch(metric, prefix, 3, o, value);
+        ASSERT_EQ(c.f_vector(), rebuilt.f_vector()) << WC::complex_name(kind) << ", " << relaxation << ", step " << step.landmarks;
+        for(int d = 0; d <= c.dimension(); ++d)
+          for(SC::Simplex_handle s : c.simplices(d)) ASSERT_TRUE(rebuilt.find(c.vertices(s)));
+        ++checked;
+      };
+      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 120, 3, o);
+      EXPECT_EQ(checked, 17u);
+      EXPECT_EQ(r.steps.size(), 120u);
+    }
+}
+
+// The strong and lazy witness complexes find the sphere's plateau too.
+TEST(Multiscale, StrongAndLazyPlateauOnTheSphere)
+{
+  const SC::Point_cloud_d sphere = SC::sample_sphere(10000, 2, 1., 2);
+  const WC::Euclidean_metric metric(sphere);
+  for(WC::Multiscale_complex kind : {WC::Multiscale_complex::strong, WC::Multiscale_complex::lazy}) {
+    const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 200, 3, settings(0.02, 0.1, kind));
+    EXPECT_EQ(r.plateau.betti_numbers, (Betti{1, 0, 1})) << WC::complex_name(kind);
+    Betti b = SC::betti_numbers(r.complex);
+    b.resize(3, 0);
+    EXPECT_EQ(b, (Betti{1, 0, 1})) << WC::complex_name(kind) << ": the complex of the plateau";
+  }
+  try {
+    WC::multiscale_witness_reconstruction(metric, 10, 2, settings(0, 0, WC::Multiscale_complex::strong));
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the strong witness complex needs a relaxation above 0 (without one it has only vertices)");
+  }
+}
+
+// The callback sees every insertion and can stop the reconstruction.
+TEST(Multiscale, CallbackStops)
+{
+  const SC::Point_cloud_d circle = SC::sample_circle(1000, 1., 3);
+  WC::Multiscale_options o = settings(0);
+  std::size_t calls = 0;
+  o.callback = [&](std::size_t landmarks, std::size_t max) { ++calls; EXPECT_EQ(max, 300u); return landmarks < 50; };
+  const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, o);
+  EXPECT_EQ(calls, 50u);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.steps.size(), 50u);
 }

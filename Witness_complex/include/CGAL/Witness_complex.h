@@ -7,10 +7,13 @@
 #define CGAL_WITNESS_COMPLEX_H
 
 #include <CGAL/Witness_complex/Landmarks.h>
+#include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Metric_spaces.h>
 #include <CGAL/Witness_complex/Multiscale_reconstruction.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
+#include <CGAL/Witness_complex/Witness_filtration.h>
+#include <CGAL/Witness_complex/Witness_relaxation.h>
 
 #endif // CGAL_WITNESS_COMPLEX_H

@@ -54,6 +54,16 @@ public:
   /// The underlying complex.
   const Abstract_simplicial_complex& complex() const { return complex_; }
 
+  /// The subcomplex of the simplices of value at most `t`.
+  Abstract_simplicial_complex sublevel_complex(double t) const
+  {
+    Abstract_simplicial_complex c;
+    for(int d = 0; d <= complex_.dimension(); ++d)
+      for(Simplex_handle s : complex_.simplices(d))
+        if(value(s) <= t) c.insert(complex_.vertices(s));
+    return c;
+  }
+
   /// All simplices sorted by value, then dimension, then index: a face always
   /// comes before its cofaces.
   std::vector<Simplex_handle> ordered_simplices() const

@@ -4,6 +4,8 @@
 #ifndef CGAL_WITNESS_COMPLEX_LANDMARKS_H
 #define CGAL_WITNESS_COMPLEX_LANDMARKS_H
 
+#include <CGAL/Witness_complex/Nearest_landmarks.h>
+
 #include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -39,8 +42,9 @@ landmark is always the point farthest from the landmarks so far (the
 smallest index among equally far ones), until `max_landmarks` are chosen or
 every point is within `min_radius` of a landmark. The first landmarks up to
 any step with radius `r > min_radius` form an `r`-net: no two closer than
-`r`, every point within `r` of one. Only distances are used.
-`n * landmarks` distance evaluations.
+`r`, every point within `r` of one. Only distances are used; with the
+triangle inequality, far cells are skipped (see `Nearest_landmark_table`),
+otherwise it takes `n * landmarks` distance evaluations.
 \tparam Metric a model of `WitnessComplexTraits`.
 \throws std::invalid_argument when there are no points or `first` is not a point.
 */
@@ -56,19 +60,15 @@ Landmark_sequence furthest_point_sampling(const Metric& metric, std::size_t max_
   Landmark_sequence s;
   max_landmarks = (std::min)(max_landmarks, n);
   if(max_landmarks == 0) return s;
-  std::vector<double> to_landmarks(n, std::numeric_limits<double>::infinity());
+  // The nearest-landmark table with one landmark a witness knows the farthest point.
+  Nearest_landmark_table<Metric> table(metric, 1);
   std::size_t next = first;
   double radius = std::numeric_limits<double>::infinity();
   while(s.landmarks.size() < max_landmarks && radius > min_radius) {
     s.landmarks.push_back(next);
     s.insertion_radii.push_back(radius);
-    const std::size_t chosen = next;
-    radius = -1;
-    for(std::size_t i = 0; i < n; ++i) {
-      const double d = metric.distance(chosen, i);
-      if(d < to_landmarks[i]) to_landmarks[i] = d;
-      if(to_landmarks[i] > radius) { radius = to_landmarks[i]; next = i; }
-    }
+    table.insert(next);
+    std::tie(next, radius) = table.farthest();
     if(radius <= 0) break;  // every point is a landmark, or a copy of one
   }
   return s;

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -49,6 +50,24 @@ private:
   const Simplicial_complex_d::Point_cloud_d& points_;
 };
 
+namespace internal {
+
+template <class Metric, class = void>
+struct Has_triangle_inequality_flag : std::false_type {};
+template <class Metric>
+struct Has_triangle_inequality_flag<Metric, std::void_t<decltype(std::declval<const Metric&>().satisfies_triangle_inequality())>>
+  : std::true_type {};
+
+// The optional member of `WitnessComplexTraits`; a model without it is a metric.
+template <class Metric>
+bool satisfies_triangle_inequality(const Metric& metric)
+{
+  if constexpr(Has_triangle_inequality_flag<Metric>::value) return bool(metric.satisfies_triangle_inequality());
+  else return true;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgWitnessComplexRef
 A finite metric space given by its distance matrix, stored row by row.
@@ -61,8 +80,12 @@ public:
   Takes the `n * n` distances, row by row.
   \throws std::invalid_argument when the size is not a square, a distance is
   negative or not finite, the diagonal is not 0, or the matrix is not symmetric.
+  Pass `triangle_inequality = false` for a dissimilarity that is not a
+  metric (it is not checked: that would take `n^3` steps); the computations
+  then evaluate every distance instead of pruning with it.
   */
-  explicit Distance_matrix_metric(std::vector<double> distances) : d_(std::move(distances))
+  explicit Distance_matrix_metric(std::vector<double> distances, bool triangle_inequality = true)
+    : d_(std::move(distances)), triangle_inequality_(triangle_inequality)
   {
     n_ = std::size_t(std::llround(std::sqrt(double(d_.size()))));
     if(n_ * n_ != d_.size())
@@ -82,16 +105,20 @@ public:
   std::size_t number_of_points() const { return n_; }
   /// The distance between points `i` and `j`.
   double distance(std::size_t i, std::size_t j) const { return d_[i * n_ + j]; }
+  /// As given to the constructor.
+  bool satisfies_triangle_inequality() const { return triangle_inequality_; }
 
 private:
   std::vector<double> d_;
+  bool triangle_inequality_;
   std::size_t n_ = 0;
 };
 
 /*!
 \ingroup PkgWitnessComplexRef
 `n` points with the distance given by a functor: `distance(i, j)` calls
-`f(i, j)`, which must be symmetric, non-negative and 0 on the diagonal.
+`f(i, j)`, which must be symmetric, non-negative and 0 on the diagonal, and
+satisfy the triangle inequality unless `triangle_inequality` is `false`.
 \cgalModels{WitnessComplexTraits}
 */
 template <class DistanceFunction>
@@ -99,15 +126,19 @@ class Distance_function_metric
 {
 public:
   /// `n` points, distances by `f`.
-  Distance_function_metric(std::size_t n, DistanceFunction f) : n_(n), f_(std::move(f)) {}
+  Distance_function_metric(std::size_t n, DistanceFunction f, bool triangle_inequality = true)
+    : n_(n), f_(std::move(f)), triangle_inequality_(triangle_inequality) {}
   /// Number of points.
   std::size_t number_of_points() const { return n_; }
   /// `f(i, j)`.
   double distance(std::size_t i, std::size_t j) const { return double(f_(i, j)); }
+  /// As given to the constructor.
+  bool satisfies_triangle_inequality() const { return triangle_inequality_; }
 
 private:
   std::size_t n_;
   DistanceFunction f_;
+  bool triangle_inequality_;
 };
 
 } // namespace Witness_complex

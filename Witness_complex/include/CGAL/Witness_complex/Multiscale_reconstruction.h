@@ -7,14 +7,19 @@
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
+#include <CGAL/Witness_complex/Lazy_witness_complex.h>
+#include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
 
 #include <CGAL/Simplicial_complex_d/Homology.h>
 
 #include <cmath>
 #include <limits>
-#include <map>
+#include <functional>
+#include <queue>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -31,7 +36,7 @@ struct Scale_step
   /// Insertion radius of the last landmark: every point is within it of the
   /// landmarks before it (the scale of the step).
   double radius = 0;
-  /// Simplices of the weak witness complex.
+  /// Simplices of the witness complex.
   std::size_t simplices = 0;
   /// Its Z/2 Betti numbers in dimensions 0 to `max_dimension - 1` (the
   /// simplices of the top dimension are there to fill the cycles below).
@@ -65,7 +70,7 @@ struct Betti_plateau
 
 /*!
 \ingroup PkgWitnessComplexRef
-What `multiscale_weak_witness_reconstruction()` returns.
+What `multiscale_witness_reconstruction()` returns.
 */
 struct Multiscale_result
 {
@@ -73,9 +78,21 @@ struct Multiscale_result
   std::vector<Scale_step> steps;
   /// The longest plateau.
   Betti_plateau plateau;
-  /// The weak witness complex at the last step of the plateau: the reconstruction.
+  /// The witness complex at the last step of the plateau: the reconstruction.
   Simplicial_complex_d::Abstract_simplicial_complex complex;
+  /// Whether the callback stopped the insertions before `max_landmarks`.
+  bool stopped = false;
 };
+
+namespace internal {
+
+// Whether a schedule of growth `g` records the step with `m` landmarks, the last one recorded at `recorded_at`.
+inline bool growth_due(double g, std::size_t m, std::size_t recorded_at)
+{
+  return g == 0 || double(m) >= double(recorded_at) * (1 + g);
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgWitnessComplexRef
@@ -110,84 +127,220 @@ inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps)
 
 /*!
 \ingroup PkgWitnessComplexRef
+The complex the multi-scale reconstruction follows.
+*/
+enum class Multiscale_complex
+{
+  /// The weak witness complex, relaxed as Guibas and Oudot do (`Witness_condition::guibas_oudot`).
+  weak,
+  /// The strong witness complex (`Witness_condition::strong`); it needs a relaxation.
+  strong,
+  /// The lazy witness complex (`lazy_witness_filtration()`).
+  lazy
+};
+
+/// The name used in reports and on command lines: `weak`, `strong` or `lazy`.
+inline const char* complex_name(Multiscale_complex c)
+{
+  return c == Multiscale_complex::weak ? "weak" : c == Multiscale_complex::strong ? "strong" : "lazy";
+}
+
+/*!
+\ingroup PkgWitnessComplexRef
+The settings of `multiscale_witness_reconstruction()`.
+*/
+struct Multiscale_options
+{
+  /// The complex followed.
+  Multiscale_complex complex = Multiscale_complex::weak;
+  /// `rho`: at a step of insertion radius `r`, the relaxation (on distances) is `rho * r`.
+  double relaxation = 0;
+  /// 0 records the Betti numbers after every insertion; `g > 0` each time
+  /// the number of landmarks has grown by the factor `1 + g`.
+  double growth = 0;
+  /// `nu` of the lazy witness complex (0, 1 or 2).
+  int lazy_nu = 2;
+  /// Called after each insertion with the number of landmarks and the
+  /// maximum; returning `false` stops the reconstruction (the steps so far
+  /// are kept).
+  std::function<bool(std::size_t, std::size_t)> callback;
+  /// Called at each recorded step with the step and its complex.
+  std::function<void(const Scale_step&, const Simplicial_complex_d::Abstract_simplicial_complex&)> on_step;
+};
+
+namespace internal {
+
+// The simplices (or, for the lazy complex, the edges) one witness gives at
+// relaxation `value`: `out(size, sorted vertices, value)`.
+template <class VertexOf, class Output>
+void multiscale_witnessed(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int max_dimension,
+                          const Multiscale_options& o, double value, Output out)
+{
+  if(o.complex == Multiscale_complex::lazy) {
+    if(list.size() < std::size_t(o.lazy_nu)) return;
+    const double reference = lazy_reference(list, o.lazy_nu);
+    std::vector<Simplicial_complex_d::Vertex_id> e(2);
+    for(std::size_t b = 1; b < list.size(); ++b) {
+      const double v = (std::max)(0., list[b].distance - reference);
+      if(v > value) break;
+      for(std::size_t a = 0; a < b; ++a) {
+        e[0] = vertex_of(list[a].landmark);
+        e[1] = vertex_of(list[b].landmark);
+        if(e[1] < e[0]) std::swap(e[0], e[1]);
+        out(2, e, v);
+      }
+    }
+    return;
+  }
+  const Witness_condition c = o.complex == Multiscale_complex::weak ? Witness_condition::guibas_oudot : Witness_condition::strong;
+  for_each_witnessed(list, vertex_of, max_dimension, c, Relaxation_measure::distance, value, out);
+}
+
+// The complex of what witnesses give with `count` witnesses or more (1: all).
+inline Simplicial_complex_d::Abstract_simplicial_complex
+multiscale_complex_of(const Witnessed_simplices& witnessed, const std::vector<Simplicial_complex_d::Vertex_id>& landmarks,
+                      int max_dimension, const Multiscale_options& o)
+{
+  if(o.complex != Multiscale_complex::lazy)
+    return witnessed.complex_of(witnessed.largest_complex([](double count) { return count > 0; }));
+  Witnessed_simplices edges;
+  if(witnessed.dimensions() >= 2)
+    for(std::size_t i = 0; i < witnessed.table(1).size(); ++i)
+      if(witnessed.number_at(1, i) > 0) edges.number(witnessed.table(1).vertices(Witnessed_simplices::Table::Index(i)), 2, 0.);
+  return flag_filtration(edges, landmarks, max_dimension).complex();
+}
+
+// The list size each kind needs: d + 2 for the weak and strong conditions,
+// three times d + 1 once relaxed.
+inline std::size_t multiscale_list_size(int max_dimension, const Multiscale_options& o)
+{
+  const std::size_t d = std::size_t(max_dimension);
+  if(o.complex == Multiscale_complex::lazy) return o.relaxation > 0 ? 3 * (d + 1) : std::size_t((std::max)(o.lazy_nu, 2));
+  return o.relaxation > 0 ? 3 * (d + 1) : d + 2;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgWitnessComplexRef
+
+The complex the multi-scale reconstruction has after the first `landmarks`
+landmarks of `table`'s order, at relaxation `value`, computed from scratch
+from nearest-landmark lists of the size the reconstruction uses.
+*/
+template <class Metric>
+Simplicial_complex_d::Abstract_simplicial_complex
+multiscale_complex_from_scratch(const Metric& metric, const std::vector<std::size_t>& landmarks, int max_dimension,
+                                const Multiscale_options& o, double value)
+{
+  Nearest_landmark_table<Metric> table(metric, internal::multiscale_list_size(max_dimension, o));
+  for(std::size_t l : landmarks) table.insert(l);
+  internal::Witnessed_simplices witnessed;
+  auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
+  for(std::size_t w = 0; w < table.number_of_witnesses(); ++w)
+    internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, o, value,
+                                   [&](std::size_t size, const std::vector<Simplicial_complex_d::Vertex_id>& s, double) {
+                                     witnessed.number(s.data(), size, 0.) += 1;
+                                   });
+  std::vector<Simplicial_complex_d::Vertex_id> vertices(landmarks.begin(), landmarks.end());
+  return internal::multiscale_complex_of(witnessed, vertices, max_dimension, o);
+}
+
+/*!
+\ingroup PkgWitnessComplexRef
 
 The multi-scale reconstruction of Guibas and Oudot: landmarks are inserted
 one at a time by furthest-point sampling (from point 0), the witness complex
-of dimension `max_dimension` is kept up to date, and its Z/2 Betti numbers in
-dimensions 0 to `max_dimension - 1` are recorded: at every insertion when
-`growth` is 0, otherwise each time the number of landmarks has grown by the
-factor `1 + growth`. With `relaxation` 0 the complex is the weak witness
-complex, and only the witnesses whose nearest landmarks change are looked at.
-With `relaxation` rho > 0 it is the relaxed witness complex
-(`relaxed_witness_complex()`) with `nu = rho` times the present insertion
-radius, rebuilt from the nearest-landmark lists (of `3 (max_dimension + 1)`
-landmarks) at each recorded step: on surfaces and above, the weak witness
-complex keeps holes that a relaxation of a tenth of the scale fills. The
-plateau is the longest run of equal Betti numbers in scale; its complex is
-the reconstruction.
+(`options.complex`) of dimension `max_dimension` is kept up to date, and its
+Z/2 Betti numbers in dimensions 0 to `max_dimension - 1` are recorded (see
+`Multiscale_options::growth`). At a step of insertion radius `r` the
+relaxation is `options.relaxation * r`: on surfaces and above, the weak
+witness complex keeps holes that a relaxation of a tenth of the scale fills.
+
+The update is local: only the witnesses whose nearest landmarks changed, and
+those that witnessed a simplex only thanks to a relaxation larger than the
+present one (a heap of the largest value each witness used), are looked at
+again; each simplex keeps the count of its witnesses. The plateau is the
+longest run of equal Betti numbers in scale; its complex, rebuilt from its
+landmarks, is the reconstruction.
 \tparam Metric a model of `WitnessComplexTraits`.
-\throws std::invalid_argument when `max_dimension < 1`, `growth < 0` or `relaxation < 0`.
+\throws std::invalid_argument when `max_dimension < 1`, a setting is out of range, or there are no points.
 */
 template <class Metric>
-Multiscale_result multiscale_weak_witness_reconstruction(const Metric& metric, std::size_t max_landmarks,
-                                                         int max_dimension, double growth = 0, double relaxation = 0)
+Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::size_t max_landmarks, int max_dimension,
+                                                    const Multiscale_options& options = Multiscale_options())
 {
   if(max_dimension < 1) throw std::invalid_argument("max_dimension must be at least 1, got " + std::to_string(max_dimension));
-  if(!(growth >= 0)) throw std::invalid_argument("growth must be at least 0, got " + std::to_string(growth));
-  if(!(relaxation >= 0)) throw std::invalid_argument("the relaxation must be at least 0, got " + std::to_string(relaxation));
+  if(!(options.growth >= 0)) throw std::invalid_argument("growth must be at least 0, got " + std::to_string(options.growth));
+  internal::check_relaxation(options.relaxation);
+  if(options.complex == Multiscale_complex::strong && !(options.relaxation > 0))
+    throw std::invalid_argument("the strong witness complex needs a relaxation above 0 (without one it has only vertices)");
+  if(options.lazy_nu < 0 || options.lazy_nu > 2)
+    throw std::invalid_argument("the lazy witness complex takes nu = 0, 1 or 2, got " + std::to_string(options.lazy_nu));
   using Vertex = Simplicial_complex_d::Vertex_id;
   const std::size_t n = metric.number_of_points();
   if(n == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
   max_landmarks = (std::min)(max_landmarks, n);
-  const std::size_t list_size = (relaxation > 0 ? 3 : 1) * (std::size_t(max_dimension) + 1);
-  Nearest_landmark_table<Metric> table(metric, list_size);
-  // How many witnesses witness each simplex: changed witness by witness.
-  std::map<std::vector<Vertex>, std::size_t> count;
-  auto change = [&](std::size_t, const std::vector<Landmark_distance>& before, const std::vector<Landmark_distance>& after) {
-    if(relaxation > 0) return;  // rebuilt at each recorded step
-    internal::witnessed_prefixes(before, table.landmarks(), max_dimension, [&](std::size_t, std::vector<Vertex> s) {
-      auto it = count.find(s);
-      if(--it->second == 0) count.erase(it);
-    });
-    internal::witnessed_prefixes(after, table.landmarks(), max_dimension,
-                                 [&](std::size_t, std::vector<Vertex> s) { ++count[std::move(s)]; });
+  Nearest_landmark_table<Metric> table(metric, internal::multiscale_list_size(max_dimension, options));
+  auto vertex_of = [&](std::uint32_t position) { return Vertex(table.landmarks()[position]); };
+
+  internal::Witnessed_simplices witnessed;  // numbers: how many witnesses give each simplex
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> given(n);  // (size, index) a witness gives
+  std::vector<char> dirty(n, 0);
+  std::vector<std::uint32_t> to_update;
+  // Largest value each witness used, to redo it once the relaxation is below.
+  std::priority_queue<std::pair<double, std::uint32_t>> relaxed;
+  std::vector<double> largest(n, 0);
+  auto mark = [&](std::size_t w) {
+    if(!dirty[w]) { dirty[w] = 1; to_update.push_back(std::uint32_t(w)); }
   };
-  auto complex_now = [&](double radius) {
-    if(relaxation > 0) return relaxed_witness_complex(table, max_dimension, relaxation * radius);
-    std::vector<std::vector<std::vector<Vertex>>> witnessed(std::size_t(max_dimension) + 1);
-    for(const auto& entry : count) witnessed[entry.first.size() - 1].push_back(entry.first);
-    return internal::complex_of_witnessed(witnessed);
+  auto redo = [&](std::uint32_t w, double value) {
+    for(const auto& g : given[w]) witnessed.number_at(g.first - 1, g.second) -= 1;
+    given[w].clear();
+    largest[w] = 0;
+    internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, options, value,
+                                   [&](std::size_t size, const std::vector<Vertex>& s, double v) {
+                                     witnessed.number(s.data(), size, 0.) += 1;
+                                     given[w].push_back({std::uint32_t(size), witnessed.table(size - 1).find(s.data())});
+                                     largest[w] = (std::max)(largest[w], v);
+                                   });
+    if(largest[w] > 0) relaxed.push({largest[w], w});
   };
+
   Multiscale_result result;
-  std::vector<double> to_landmarks(n, std::numeric_limits<double>::infinity()), distances(n);
+  std::vector<Vertex> landmark_vertices;
   std::size_t next = 0, recorded_at = 0;
   double radius = std::numeric_limits<double>::infinity();
   while(table.landmarks().size() < max_landmarks && radius > 0) {
-    const std::size_t chosen = next;
     const double chosen_radius = radius;
-    radius = -1;
-    for(std::size_t i = 0; i < n; ++i) {
-      distances[i] = metric.distance(chosen, i);
-      if(distances[i] < to_landmarks[i]) to_landmarks[i] = distances[i];
-      if(to_landmarks[i] > radius) { radius = to_landmarks[i]; next = i; }
-    }
-    table.insert(chosen, distances, change);
+    table.insert(next, [&](std::size_t w, const std::vector<Landmark_distance>&, const std::vector<Landmark_distance>&) { mark(w); });
+    landmark_vertices.push_back(Vertex(next));
+    std::tie(next, radius) = table.farthest();
     const std::size_t m = table.landmarks().size();
-    if(growth == 0 || m == max_landmarks || radius <= 0 || double(m) >= double(recorded_at) * (1 + growth)) {
-      const Simplicial_complex_d::Abstract_simplicial_complex c = complex_now(chosen_radius);
+    if(internal::growth_due(options.growth, m, recorded_at) || m == max_landmarks || radius <= 0) {
+      const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
+      while(!relaxed.empty() && relaxed.top().first > value) {
+        const std::uint32_t w = relaxed.top().second;
+        relaxed.pop();
+        if(largest[w] > value) mark(w);  // an entry of an older use may be stale
+      }
+      for(std::uint32_t w : to_update) { redo(w, value); dirty[w] = 0; }
+      to_update.clear();
+      const Simplicial_complex_d::Abstract_simplicial_complex c =
+          internal::multiscale_complex_of(witnessed, landmark_vertices, max_dimension, options);
       std::vector<std::size_t> betti = Simplicial_complex_d::betti_numbers(c);
       betti.resize(std::size_t(max_dimension), 0);
       result.steps.push_back({m, chosen_radius, c.number_of_simplices(), betti});
+      if(options.on_step) options.on_step(result.steps.back(), c);
       recorded_at = m;
     }
+    if(options.callback && !options.callback(m, max_landmarks)) { result.stopped = m < max_landmarks; break; }
   }
   result.plateau = longest_plateau(result.steps);
-  // The reconstruction: the complex of the plateau's last step, from its landmarks.
-  Nearest_landmark_table<Metric> at_plateau(metric, list_size);
-  for(std::size_t l = 0; l < result.plateau.landmarks_to && l < table.landmarks().size(); ++l)
-    at_plateau.insert(table.landmarks()[l]);
-  result.complex = relaxation > 0 ? relaxed_witness_complex(at_plateau, max_dimension, relaxation * result.plateau.radius_to)
-                                  : weak_witness_complex(at_plateau, max_dimension);
+  const std::vector<std::size_t> at_plateau(table.landmarks().begin(),
+                                            table.landmarks().begin() + std::ptrdiff_t(result.plateau.landmarks_to));
+  const double value = std::isfinite(result.plateau.radius_to) ? options.relaxation * result.plateau.radius_to : 0.;
+  result.complex = multiscale_complex_from_scratch(metric, at_plateau, max_dimension, options, value);
   return result;
 }
 
