@@ -20,3 +20,5 @@ mr_add_benchmark(benchmark_homology Simplicial_complex_d/benchmark_homology.cpp 
 mr_add_benchmark(benchmark_tangential_complex Tangential_complex_reconstruction/benchmark_tangential_complex.cpp
                  CGAL::Tangential_complex_reconstruction)
 target_compile_definitions(benchmark_tangential_complex PRIVATE MR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+mr_add_benchmark(benchmark_witness_complex Witness_complex/benchmark_witness_complex.cpp CGAL::Witness_complex)

@@ -5,7 +5,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_dependencies.sh" libgudhi-dev
 "$root/scripts/configure.sh" -DMANIFOLD_RECONSTRUCTION_BUILD_BENCHMARKS=ON
-# Usage: scripts/run_benchmarks.sh [homology|tangential] [arguments of that benchmark]
+# Usage: scripts/run_benchmarks.sh [homology|tangential|witness] [arguments of that benchmark]
 which=${1:-all}
 [ $# -gt 0 ] && shift
 echo "== $(date -u +%F) on $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
@@ -16,4 +16,8 @@ fi
 if [ "$which" = all ] || [ "$which" = tangential ]; then
   cmake --build "$root/build" --target benchmark_tangential_complex -j "$(nproc)"
   "$root/build/bin/benchmark_tangential_complex" "$@"
+fi
+if [ "$which" = all ] || [ "$which" = witness ]; then
+  cmake --build "$root/build" --target benchmark_witness_complex -j "$(nproc)"
+  "$root/build/bin/benchmark_witness_complex" "$@"
 fi

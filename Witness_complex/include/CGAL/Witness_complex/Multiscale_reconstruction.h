@@ -187,13 +187,25 @@ void multiscale_witnessed(const std::vector<Landmark_distance>& list, const Vert
         e[0] = vertex_of(list[a].landmark);
         e[1] = vertex_of(list[b].landmark);
         if(e[1] < e[0]) std::swap(e[0], e[1]);
-        out(2, e, v);
+        out(2, e.data(), v);
       }
     }
     return;
   }
   const Witness_condition c = o.complex == Multiscale_complex::weak ? Witness_condition::guibas_oudot : Witness_condition::strong;
   for_each_witnessed(list, vertex_of, max_dimension, c, Relaxation_measure::distance, value, out);
+}
+
+// How far a witness's landmarks matter at relaxation `value`: a landmark
+// entering its list farther than this changes nothing it gives.
+inline double multiscale_reach(const std::vector<Landmark_distance>& list, std::size_t list_size, int max_dimension,
+                               const Multiscale_options& o, double value)
+{
+  const double infinity = std::numeric_limits<double>::infinity();
+  if(list.size() < list_size) return infinity;
+  if(o.complex == Multiscale_complex::lazy) return lazy_reference(list, o.lazy_nu) + value;
+  const std::size_t top = (std::min)(std::size_t(max_dimension) + 1, list.size());
+  return (o.complex == Multiscale_complex::weak ? list[top - 1].distance : list[0].distance) + value;
 }
 
 // The complex of what witnesses give with `count` witnesses or more (1: all).
@@ -211,12 +223,13 @@ multiscale_complex_of(const Witnessed_simplices& witnessed, const std::vector<Si
 }
 
 // The list size each kind needs: d + 2 for the weak and strong conditions,
-// three times d + 1 once relaxed.
+// EXTRA more once relaxed (a relaxation of a fraction of the scale reaches
+// a few landmarks beyond the d + 1 nearest).
 inline std::size_t multiscale_list_size(int max_dimension, const Multiscale_options& o)
 {
-  const std::size_t d = std::size_t(max_dimension);
-  if(o.complex == Multiscale_complex::lazy) return o.relaxation > 0 ? 3 * (d + 1) : std::size_t((std::max)(o.lazy_nu, 2));
-  return o.relaxation > 0 ? 3 * (d + 1) : d + 2;
+  const std::size_t d = std::size_t(max_dimension), extra = 2;
+  if(o.complex == Multiscale_complex::lazy) return o.relaxation > 0 ? d + 2 + extra : std::size_t((std::max)(o.lazy_nu, 2));
+  return o.relaxation > 0 ? d + 2 + extra : d + 2;
 }
 
 } // namespace internal
@@ -239,8 +252,8 @@ multiscale_complex_from_scratch(const Metric& metric, const std::vector<std::siz
   auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
   for(std::size_t w = 0; w < table.number_of_witnesses(); ++w)
     internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, o, value,
-                                   [&](std::size_t size, const std::vector<Simplicial_complex_d::Vertex_id>& s, double) {
-                                     witnessed.number(s.data(), size, 0.) += 1;
+                                   [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double) {
+                                     witnessed.number(s, size, 0.) += 1;
                                    });
   std::vector<Simplicial_complex_d::Vertex_id> vertices(landmarks.begin(), landmarks.end());
   return internal::multiscale_complex_of(witnessed, vertices, max_dimension, o);
@@ -257,10 +270,10 @@ Z/2 Betti numbers in dimensions 0 to `max_dimension - 1` are recorded (see
 relaxation is `options.relaxation * r`: on surfaces and above, the weak
 witness complex keeps holes that a relaxation of a tenth of the scale fills.
 
-The update is local: only the witnesses whose nearest landmarks changed, and
-those that witnessed a simplex only thanks to a relaxation larger than the
-present one (a heap of the largest value each witness used), are looked at
-again; each simplex keeps the count of its witnesses. The plateau is the
+The update is local: each simplex keeps the count of its witnesses; only
+the witnesses whose nearest landmarks changed are looked at again, and as
+the relaxation shrinks, each witness drops what it gave with a larger value
+(a heap of the largest value each witness gives). The plateau is the
 longest run of equal Betti numbers in scale; its complex, rebuilt from its
 landmarks, is the reconstruction.
 \tparam Metric a model of `WitnessComplexTraits`.
@@ -285,44 +298,62 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   auto vertex_of = [&](std::uint32_t position) { return Vertex(table.landmarks()[position]); };
 
   internal::Witnessed_simplices witnessed;  // numbers: how many witnesses give each simplex
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> given(n);  // (size, index) a witness gives
+  // What each witness gives, by increasing value: the relaxation shrinking
+  // drops the last entries, and only a change of its list redoes it.
+  struct Given { std::uint32_t size, index; double value; };
+  std::vector<std::vector<Given>> given(n);
   std::vector<char> dirty(n, 0);
   std::vector<std::uint32_t> to_update;
-  // Largest value each witness used, to redo it once the relaxation is below.
-  std::priority_queue<std::pair<double, std::uint32_t>> relaxed;
-  std::vector<double> largest(n, 0);
+  std::priority_queue<std::pair<double, std::uint32_t>> relaxed;  // (largest value given, witness)
   auto mark = [&](std::size_t w) {
     if(!dirty[w]) { dirty[w] = 1; to_update.push_back(std::uint32_t(w)); }
   };
+  auto remember_largest = [&](std::uint32_t w) {
+    if(!given[w].empty() && given[w].back().value > 0) relaxed.push({given[w].back().value, w});
+  };
+  auto drop_above = [&](std::uint32_t w, double value) {
+    while(!given[w].empty() && given[w].back().value > value) {
+      witnessed.number_at(given[w].back().size - 1, given[w].back().index) -= 1;
+      given[w].pop_back();
+    }
+  };
   auto redo = [&](std::uint32_t w, double value) {
-    for(const auto& g : given[w]) witnessed.number_at(g.first - 1, g.second) -= 1;
-    given[w].clear();
-    largest[w] = 0;
+    drop_above(w, -1.);
     internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, options, value,
-                                   [&](std::size_t size, const std::vector<Vertex>& s, double v) {
-                                     witnessed.number(s.data(), size, 0.) += 1;
-                                     given[w].push_back({std::uint32_t(size), witnessed.table(size - 1).find(s.data())});
-                                     largest[w] = (std::max)(largest[w], v);
+                                   [&](std::size_t size, const Vertex* s, double v) {
+                                     const auto i = witnessed.index(s, size, 0.);
+                                     witnessed.number_at(size - 1, i) += 1;
+                                     given[w].push_back({std::uint32_t(size), i, v});
                                    });
-    if(largest[w] > 0) relaxed.push({largest[w], w});
+    std::sort(given[w].begin(), given[w].end(), [](const Given& a, const Given& b) { return a.value < b.value; });
+    remember_largest(w);
   };
 
   Multiscale_result result;
   std::vector<Vertex> landmark_vertices;
   std::size_t next = 0, recorded_at = 0;
   double radius = std::numeric_limits<double>::infinity();
+  double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
   while(table.landmarks().size() < max_landmarks && radius > 0) {
     const double chosen_radius = radius;
-    table.insert(next, [&](std::size_t w, const std::vector<Landmark_distance>&, const std::vector<Landmark_distance>&) { mark(w); });
+    const std::uint32_t position = std::uint32_t(table.landmarks().size());
+    table.insert(next, [&](std::size_t w, const std::vector<Landmark_distance>& before, const std::vector<Landmark_distance>& after) {
+      if(dirty[w]) return;
+      const double d = std::find_if(after.begin(), after.end(), [&](const Landmark_distance& e) { return e.landmark == position; })->distance;
+      if(d <= internal::multiscale_reach(before, table.list_size(), max_dimension, options, value_now)) mark(w);
+    });
     landmark_vertices.push_back(Vertex(next));
     std::tie(next, radius) = table.farthest();
     const std::size_t m = table.landmarks().size();
     if(internal::growth_due(options.growth, m, recorded_at) || m == max_landmarks || radius <= 0) {
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
+      value_now = value;
       while(!relaxed.empty() && relaxed.top().first > value) {
         const std::uint32_t w = relaxed.top().second;
         relaxed.pop();
-        if(largest[w] > value) mark(w);  // an entry of an older use may be stale
+        if(dirty[w] || given[w].empty() || given[w].back().value <= value) continue;  // stale entry
+        drop_above(w, value);
+        remember_largest(w);
       }
       for(std::uint32_t w : to_update) { redo(w, value); dirty[w] = 0; }
       to_update.clear();

@@ -44,8 +44,8 @@ relaxed_witness_complex(const Nearest_landmark_table<Metric>& table, int max_dim
   for(std::size_t w = 0; w < table.number_of_witnesses(); ++w)
     internal::for_each_witnessed(table.nearest(w), vertex_of, max_dimension, Witness_condition::guibas_oudot,
                                  Relaxation_measure::distance, nu,
-                                 [&](std::size_t size, const std::vector<Simplicial_complex_d::Vertex_id>& s, double) {
-                                   witnessed.number(s.data(), size, 1.);
+                                 [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double) {
+                                   witnessed.number(s, size, 1.);
                                  });
   return witnessed.complex_of(witnessed.largest_complex([](double) { return true; }));
 }

@@ -43,31 +43,42 @@ std::vector<std::vector<Landmark_distance>> landmarks_within(const Metric& metri
   Nearest_landmark_table<Metric> table(metric, first);
   for(std::size_t l : landmarks) table.insert(l);
   const bool triangle = internal::satisfies_triangle_inequality(metric);
-  // Landmarks by distance from one landmark, computed when a cell needs them.
-  std::vector<std::vector<Landmark_distance>> around(landmarks.size());
+  const double infinity = std::numeric_limits<double>::infinity();
   std::vector<std::vector<Landmark_distance>> lists(table.number_of_witnesses());
+  std::vector<double> limit(lists.size(), -1);
+  // How far from each landmark the witnesses of its cell may need landmarks.
+  std::vector<double> cell_radius(landmarks.size(), -1);
+  for(std::size_t w = 0; w < lists.size(); ++w) {
+    lists[w] = table.nearest(w);
+    if(lists[w].size() < first) continue;  // every landmark is there
+    limit[w] = limit_of(lists[w]);
+    if(lists[w].back().distance > limit[w]) continue;
+    double& r = cell_radius[lists[w].front().landmark];
+    r = (std::max)(r, triangle ? (limit[w] + lists[w].front().distance) * (1 + 1e-12) : infinity);
+  }
+  // The landmarks within that radius of each landmark, by distance.
+  std::vector<std::vector<Landmark_distance>> around(landmarks.size());
+  for(std::size_t c = 0; c < landmarks.size(); ++c) {
+    if(cell_radius[c] < 0) continue;
+    for(std::size_t l = 0; l < landmarks.size(); ++l) {
+      const double d = metric.distance(landmarks[c], landmarks[l]);
+      if(d <= cell_radius[c]) around[c].push_back({std::uint32_t(l), d});
+    }
+    std::sort(around[c].begin(), around[c].end());
+  }
   for(std::size_t w = 0; w < lists.size(); ++w) {
     std::vector<Landmark_distance>& list = lists[w];
-    list = table.nearest(w);
-    if(list.size() < first) continue;  // every landmark is there
-    const double limit = limit_of(list);
-    if(list.back().distance > limit) continue;
+    if(limit[w] < 0 || list.back().distance > limit[w]) continue;
     const Landmark_distance nearest = list.front();
-    std::vector<Landmark_distance>& near = around[nearest.landmark];
-    if(near.empty()) {
-      for(std::size_t l = 0; l < landmarks.size(); ++l)
-        near.push_back({std::uint32_t(l), metric.distance(landmarks[nearest.landmark], landmarks[l])});
-      std::sort(near.begin(), near.end());
-    }
-    for(const Landmark_distance& l : near) {
+    for(const Landmark_distance& l : around[nearest.landmark]) {
       // d(w, l) >= d(l, nearest) - d(w, nearest): the rest are too far.
-      if(triangle && l.distance > (limit + nearest.distance) * (1 + 1e-12)) break;
+      if(triangle && l.distance > (limit[w] + nearest.distance) * (1 + 1e-12)) break;
       if(std::find_if(list.begin(), list.begin() + std::ptrdiff_t(first), [&](const Landmark_distance& e) {
            return e.landmark == l.landmark;
          }) != list.begin() + std::ptrdiff_t(first))
         continue;
       const double d = metric.distance(w, landmarks[l.landmark]);
-      if(d <= limit) list.push_back({l.landmark, d});
+      if(d <= limit[w]) list.push_back({l.landmark, d});
     }
     std::sort(list.begin() + std::ptrdiff_t(first), list.end());
   }
@@ -132,8 +143,8 @@ Simplicial_complex_d::Filtration witness_filtration(const Metric& metric, const 
   auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
   for(const std::vector<Landmark_distance>& list : lists)
     internal::for_each_witnessed(list, vertex_of, max_dimension, condition, measure, max_value,
-                                 [&](std::size_t size, const std::vector<Simplicial_complex_d::Vertex_id>& s, double v) {
-                                   double& smallest = witnessed.number(s.data(), size, infinity);
+                                 [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double v) {
+                                   double& smallest = witnessed.number(s, size, infinity);
                                    smallest = (std::min)(smallest, v);
                                  });
   return witnessed.filtration();

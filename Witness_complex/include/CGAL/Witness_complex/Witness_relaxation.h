@@ -8,6 +8,8 @@
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -82,49 +84,47 @@ inline void check_relaxation(double max_value)
 // vertices, value)`. A list must hold every landmark that can qualify (all
 // those within the bound of the largest size) and one more for `weak`, or
 // all the landmarks; a shorter one truncates what its witness witnesses.
+// Depth-first over subsets of list positions in increasing order; a branch
+// stops once no superset can be within the relaxation.
 template <class VertexOf, class Output>
 void for_each_witnessed(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int max_dimension,
                         Witness_condition condition, Relaxation_measure measure, double max_value, Output out)
 {
+  using Vertex = Simplicial_complex_d::Vertex_id;
   const double infinity = std::numeric_limits<double>::infinity();
-  const std::size_t top = (std::min)(std::size_t(max_dimension) + 1, list.size());
-  std::vector<std::size_t> pick;
-  std::vector<Simplicial_complex_d::Vertex_id> vertices;
-  for(std::size_t s = 1; s <= top; ++s) {
-    // The largest reference distance any s-subset can have bounds its vertices.
-    const double widest = condition == Witness_condition::weak
-                              ? (s < list.size() ? list[s].distance : infinity)
-                              : condition == Witness_condition::guibas_oudot ? list[s - 1].distance : list[0].distance;
-    const double limit = measured(widest, measure) + max_value;
-    std::size_t candidates = 0;
-    while(candidates < list.size() && measured(list[candidates].distance, measure) <= limit) ++candidates;
-    if(candidates < s) break;  // strong: the s-th nearest is already too far
-    pick.resize(s);
-    for(std::size_t i = 0; i < s; ++i) pick[i] = i;
-    for(;;) {
-      double reference = widest;
-      if(condition == Witness_condition::weak) {
-        std::size_t first_out = 0;
-        while(first_out < s && pick[first_out] == first_out) ++first_out;
-        if(first_out < s) reference = list[first_out].distance;
+  const std::size_t n = list.size(), top = (std::min)(std::size_t(max_dimension) + 1, n);
+  if(top == 0) return;
+  boost::container::small_vector<double, 32> phi(n);
+  for(std::size_t i = 0; i < n; ++i) phi[i] = measured(list[i].distance, measure);
+  // Guibas-Oudot: the reference of any size is at most that of the largest.
+  const double widest_reference = condition == Witness_condition::strong ? phi[0] : phi[top - 1];
+  boost::container::small_vector<Vertex, 8> chosen, sorted;
+  // `gap`: the first position not chosen (n while the chosen ones are 0, 1, ...).
+  auto visit = [&](auto& self, std::size_t from, std::size_t gap) -> void {
+    const std::size_t size = chosen.size() + 1;
+    for(std::size_t p = from; p < n; ++p) {
+      const std::size_t new_gap = gap < n ? gap : (p == chosen.size() ? n : chosen.size());
+      double reference;
+      if(condition == Witness_condition::weak) reference = new_gap < n ? phi[new_gap] : (size < n ? phi[size] : infinity);
+      else if(condition == Witness_condition::guibas_oudot) reference = phi[size - 1];
+      else reference = phi[0];
+      const double value = reference == infinity ? 0. : (std::max)(0., phi[p] - reference);
+      if(condition == Witness_condition::guibas_oudot) {
+        if(phi[p] - widest_reference > max_value) break;  // nor any larger set
+      } else if(value > max_value) {
+        break;  // the reference stays, the farthest vertex only grows
       }
-      const double far = list[pick[s - 1]].distance;
-      const double value =
-          reference == infinity ? 0. : (std::max)(0., measured(far, measure) - measured(reference, measure));
+      chosen.push_back(vertex_of(list[p].landmark));
       if(value <= max_value) {
-        vertices.clear();
-        for(std::size_t i : pick) vertices.push_back(vertex_of(list[i].landmark));
-        std::sort(vertices.begin(), vertices.end());
-        out(s, vertices, value);
+        sorted.assign(chosen.begin(), chosen.end());
+        std::sort(sorted.begin(), sorted.end());
+        out(size, sorted.data(), value);
       }
-      // Next s-subset of [0, candidates) in lexicographic order.
-      std::size_t i = s;
-      while(i > 0 && pick[i - 1] == candidates - s + i - 1) --i;
-      if(i == 0) break;
-      ++pick[i - 1];
-      for(std::size_t t = i; t < s; ++t) pick[t] = pick[t - 1] + 1;
+      if(size < top) self(self, p + 1, new_gap);
+      chosen.pop_back();
     }
-  }
+  };
+  visit(visit, 0, n);
 }
 
 } // namespace internal

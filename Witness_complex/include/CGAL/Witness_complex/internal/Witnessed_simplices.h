@@ -28,8 +28,8 @@ public:
   using Vertex = Simplicial_complex_d::Vertex_id;
   using Table = Simplicial_complex_d::internal::Simplex_table;
 
-  // The number of the sorted simplex `v` of `size` vertices, inserted with `initial` if new.
-  double& number(const Vertex* v, std::size_t size, double initial)
+  // The index of the sorted simplex `v` of `size` vertices, inserted with number `initial` if new.
+  Table::Index index(const Vertex* v, std::size_t size, double initial)
   {
     while(tables_.size() < size) {
       tables_.emplace_back(tables_.size() + 1);
@@ -37,7 +37,14 @@ public:
     }
     const auto inserted = tables_[size - 1].insert(v);
     if(inserted.second) numbers_[size - 1].push_back(initial);
-    return numbers_[size - 1][inserted.first];
+    return inserted.first;
+  }
+
+  // The number of the sorted simplex `v` of `size` vertices, inserted with `initial` if new.
+  double& number(const Vertex* v, std::size_t size, double initial)
+  {
+    const Table::Index i = index(v, size, initial);
+    return numbers_[size - 1][i];
   }
 
   std::size_t dimensions() const { return tables_.size(); }
