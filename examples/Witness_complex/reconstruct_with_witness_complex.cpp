@@ -12,6 +12,7 @@
 #include "../common/intrinsic_dimension_option.h"
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
+#include "../common/progress_bar.h"
 #include "../common/write_complex_file.h"
 #include "betti_diagram.h"
 
@@ -57,8 +58,8 @@ int main(int argc, char** argv)
     ("input,i", po::value(&input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
     ("intrinsic-dimension,k", po::value(&dimension), "dimension k of the manifold, or 'auto' to estimate it")
     ("max-landmarks,m", po::value(&max_landmarks), "landmarks inserted at most (default 1000)")
-    ("complex", po::value(&complex_kind), "weak (default); strong and lazy are not available yet")
-    ("relaxation", po::value(&relaxation), "nu as a fraction of the scale (default 0.1 for k >= 2, 0 for k = 1)")
+    ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
+    ("relaxation", po::value(&relaxation), "relaxation as a fraction of the scale (default 0.1 for weak and strong with k >= 2, else 0)")
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
     ("weighted", po::bool_switch(&weighted), "weighted witness complex (not available yet)")
     ("report,r", po::value(&report_path), "write a JSON report")
@@ -75,8 +76,10 @@ int main(int argc, char** argv)
     if(vm.count("help")) { std::cout << options; return 0; }
     if(input.empty()) throw po::error("the option '--input' is required");
     k = manifold_tools::parse_intrinsic_dimension(dimension);
-    if(complex_kind != "weak")
-      throw po::error("--complex " + complex_kind + " is not available yet: use weak (with --relaxation)");
+    if(complex_kind != "weak" && complex_kind != "strong" && complex_kind != "lazy")
+      throw po::error("unknown --complex '" + complex_kind + "' (expected weak, strong or lazy)");
+    if(complex_kind == "strong" && vm.count("relaxation") && !(relaxation > 0))
+      throw po::error("--complex strong needs --relaxation above 0 (without one it has only vertices)");
     if(weighted) throw po::error("--weighted is not available yet");
     if(max_landmarks < 2) throw po::error("--max-landmarks must be at least 2");
     if(vm.count("relaxation") && !(relaxation >= 0)) throw po::error("--relaxation must be at least 0");
@@ -102,19 +105,25 @@ int main(int argc, char** argv)
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
     }
     if(!output.empty()) manifold_tools::check_output_extension(output, k);
-    if(relaxation < 0) relaxation = k >= 2 ? 0.1 : 0.;
+    if(relaxation < 0) relaxation = complex_kind == "strong" || (complex_kind == "weak" && k >= 2) ? 0.1 : 0.;
     auto t = std::chrono::steady_clock::now();
     const WC::Euclidean_metric metric(points);
     WC::Multiscale_options settings;
+    settings.complex = complex_kind == "strong" ? WC::Multiscale_complex::strong
+                       : complex_kind == "lazy" ? WC::Multiscale_complex::lazy : WC::Multiscale_complex::weak;
     settings.growth = growth;
     settings.relaxation = relaxation;
+    manifold_tools::Progress_bar bar(!quiet);
+    settings.callback = bar.callback();
     const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
     const double reconstruction_seconds = since(t);
+    bar.done();
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
     const SC::Abstract_simplicial_complex& complex = r.complex;
     const std::vector<std::size_t> betti = SC::betti_numbers(complex);
-    report["complex"] = {{"kind", relaxation > 0 ? "relaxed" : "weak"}, {"relaxation", relaxation}, {"max_dimension", k + 1}};
+    report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}};
+    if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
     report["seed"] = seed;
     report["landmarks"] = r.steps.empty() ? 0 : r.steps.back().landmarks;
     nlohmann::json scales = nlohmann::json::array();

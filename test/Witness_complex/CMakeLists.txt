@@ -7,9 +7,19 @@ add_test(NAME witness_tool_sphere_report
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere.json;--betti-csv;${wc_out}/sphere.csv;--betti-plot;${wc_out}/sphere.svg;--output;${wc_out}/sphere.txt"
           -DREPORT=${wc_out}/sphere.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=relaxed;reconstruction/betti_numbers_z2/2=1"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2/2=1"
           "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# The strong and lazy complexes on the same sphere: the same plateau.
+foreach(kind strong lazy)
+  add_test(NAME witness_tool_sphere_${kind}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+            "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--complex;${kind};--relaxation;0.1;--report;${wc_out}/sphere_${kind}.json"
+            -DREPORT=${wc_out}/sphere_${kind}.json
+            "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];complex/kind=${kind};reconstruction/betti_numbers_z2/2=1"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+  set_tests_properties(witness_tool_sphere_${kind} PROPERTIES LABELS fast)
+endforeach()
 add_test(NAME witness_tool_output_reads_back COMMAND analyze_complex --input ${wc_out}/sphere.txt)
 set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_tool_sphere_report
   PASS_REGULAR_EXPRESSION "Betti numbers \\(Z/2\\): 1 0 1")
@@ -22,8 +32,10 @@ function(wc_tool_error name expected)
             -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
   set_tests_properties(witness_tool_error_${name} PROPERTIES LABELS fast)
 endfunction()
-wc_tool_error(strong "--complex strong is not available yet: use weak (with --relaxation) (see --help)"
-              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex strong)
+wc_tool_error(unknown_complex "unknown --complex 'alpha' (expected weak, strong or lazy) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex alpha)
+wc_tool_error(strong_unrelaxed "--complex strong needs --relaxation above 0 (without one it has only vertices) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex strong --relaxation 0)
 wc_tool_error(weighted "--weighted is not available yet (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --weighted)
 wc_tool_error(missing_input "the option '--input' is required (see --help)" -k 2)

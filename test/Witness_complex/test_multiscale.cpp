@@ -156,15 +156,24 @@ TEST(Multiscale, StrongAndLazyPlateauOnTheSphere)
   }
 }
 
-// The callback sees every insertion and can stop the reconstruction.
+// The callback hears about a hundred times of the insertions and can stop the reconstruction.
 TEST(Multiscale, CallbackStops)
 {
   const SC::Point_cloud_d circle = SC::sample_circle(1000, 1., 3);
   WC::Multiscale_options o = settings(0);
   std::size_t calls = 0;
-  o.callback = [&](std::size_t landmarks, std::size_t max) { ++calls; EXPECT_EQ(max, 300u); return landmarks < 50; };
+  o.callback = [&](const SC::Progress& p) {
+    ++calls;
+    EXPECT_STREQ(p.phase, "landmarks");
+    EXPECT_EQ(p.total, 300u);
+    return p.done < 50;
+  };
   const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, o);
-  EXPECT_EQ(calls, 50u);
+  EXPECT_EQ(calls, 17u);  // at 3, 6, ..., 51 landmarks
   EXPECT_TRUE(r.stopped);
-  EXPECT_EQ(r.steps.size(), 50u);
+  EXPECT_EQ(r.steps.size(), 51u);
+  calls = 0;
+  o.callback = [&](const SC::Progress&) { ++calls; return true; };
+  EXPECT_FALSE(WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, o).stopped);
+  EXPECT_EQ(calls, 100u);
 }

@@ -12,6 +12,7 @@
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
 
 #include <CGAL/Simplicial_complex_d/Homology.h>
+#include <CGAL/Simplicial_complex_d/Progress.h>
 
 #include <cmath>
 #include <limits>
@@ -160,10 +161,10 @@ struct Multiscale_options
   double growth = 0;
   /// `nu` of the lazy witness complex (0, 1 or 2).
   int lazy_nu = 2;
-  /// Called after each insertion with the number of landmarks and the
-  /// maximum; returning `false` stops the reconstruction (the steps so far
-  /// are kept).
-  std::function<bool(std::size_t, std::size_t)> callback;
+  /// Called with the progress of the phase `"landmarks"` (landmarks
+  /// inserted, out of the maximum) about a hundred times; returning `false`
+  /// stops the reconstruction, the steps so far kept.
+  Simplicial_complex_d::Progress_callback callback;
   /// Called at each recorded step with the step and its complex.
   std::function<void(const Scale_step&, const Simplicial_complex_d::Abstract_simplicial_complex&)> on_step;
 };
@@ -365,7 +366,11 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       if(options.on_step) options.on_step(result.steps.back(), c);
       recorded_at = m;
     }
-    if(options.callback && !options.callback(m, max_landmarks)) { result.stopped = m < max_landmarks; break; }
+    const bool report = m == max_landmarks || (m * 100) / max_landmarks != ((m - 1) * 100) / max_landmarks;
+    if(options.callback && report && !options.callback({"landmarks", m, max_landmarks})) {
+      result.stopped = m < max_landmarks;
+      break;
+    }
   }
   result.plateau = longest_plateau(result.steps);
   const std::vector<std::size_t> at_plateau(table.landmarks().begin(),
