@@ -20,6 +20,13 @@ foreach(kind strong lazy)
             -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
   set_tests_properties(witness_tool_sphere_${kind} PROPERTIES LABELS fast)
 endforeach()
+# The 3-sphere (2000 points in R^4): the strong complex relaxed by 0.6 of the scale.
+add_test(NAME witness_tool_three_sphere_strong
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;3;--max-landmarks;300;--growth;0.02;--quiet;--complex;strong;--relaxation;0.6;--report;${wc_out}/s3.json"
+          -DREPORT=${wc_out}/s3.json "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];complex/kind=strong"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+set_tests_properties(witness_tool_three_sphere_strong PROPERTIES LABELS fast)
 add_test(NAME witness_tool_output_reads_back COMMAND analyze_complex --input ${wc_out}/sphere.txt)
 set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_tool_sphere_report
   PASS_REGULAR_EXPRESSION "Betti numbers \\(Z/2\\): 1 0 1")

@@ -89,7 +89,8 @@ TEST(Multiscale, RelaxedPlateauOnSurfaces)
 {
   struct Case { const char* name; SC::Point_cloud_d points; std::size_t landmarks; Betti betti; };
   std::vector<Case> cases{{"sphere", SC::sample_sphere(10000, 2, 1., 2), 200, {1, 0, 1}},
-                          {"torus", SC::sample_torus_of_revolution(15000, 2., 0.8, 3), 500, {1, 2, 1}}};
+                          {"torus", SC::sample_torus_of_revolution(15000, 2., 0.8, 3), 500, {1, 2, 1}},
+                          {"flat torus in R^4", SC::sample_flat_torus(10000, 2, 1., 4), 200, {1, 2, 1}}};
   for(const Case& c : cases) {
     const WC::Euclidean_metric metric(c.points);
     const WC::Multiscale_result weak = WC::multiscale_witness_reconstruction(metric, c.landmarks, 3, settings(0.02));
