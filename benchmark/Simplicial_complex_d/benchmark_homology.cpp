@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../common/run_in_child.h"
+#include "../../examples/common/seconds_since.h"
 
 namespace SC = CGAL::Simplicial_complex_d;
 
@@ -34,10 +35,7 @@ struct Measure
   std::size_t bars = 0;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using manifold_tools::since;
 
 using Simplices = std::vector<std::vector<SC::Vertex_id>>;
 
@@ -59,16 +57,16 @@ Measure ours(const Simplices& triangles, SC::Vertex_id m)
   auto t = std::chrono::steady_clock::now();
   SC::Abstract_simplicial_complex c;
   for(const auto& tri : triangles) c.insert(tri);
-  r.build = seconds_since(t);
+  r.build = since(t);
   r.simplices = c.number_of_simplices();
   t = std::chrono::steady_clock::now();
   copy_betti(SC::betti_numbers(c), r);
-  r.betti = seconds_since(t);
+  r.betti = since(t);
   t = std::chrono::steady_clock::now();
   SC::Filtration f;
   for(const auto& tri : triangles) f.insert(tri, height(tri, m));
   r.bars = SC::persistence_barcode(f).size();
-  r.persistence = seconds_since(t);
+  r.persistence = since(t);
   return r;
 }
 
@@ -81,7 +79,7 @@ Measure gudhi(const Simplices& triangles, SC::Vertex_id m)
   auto t = std::chrono::steady_clock::now();
   ST st;
   for(const auto& tri : triangles) st.insert_simplex_and_subfaces(tri, 0.);
-  r.build = seconds_since(t);
+  r.build = since(t);
   r.simplices = st.num_simplices();
   t = std::chrono::steady_clock::now();
   {
@@ -92,7 +90,7 @@ Measure gudhi(const Simplices& triangles, SC::Vertex_id m)
     std::vector<int> b = pcoh.betti_numbers();
     copy_betti(std::vector<std::size_t>(b.begin(), b.end()), r);
   }
-  r.betti = seconds_since(t);
+  r.betti = since(t);
   t = std::chrono::steady_clock::now();
   ST filtered;
   for(const auto& tri : triangles) filtered.insert_simplex_and_subfaces(tri, height(tri, m));
@@ -101,7 +99,7 @@ Measure gudhi(const Simplices& triangles, SC::Vertex_id m)
   pcoh.init_coefficients(2);
   pcoh.compute_persistent_cohomology();
   r.bars = pcoh.get_persistent_pairs().size();
-  r.persistence = seconds_since(t);
+  r.persistence = since(t);
   return r;
 }
 #endif

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "../common/run_in_child.h"
+#include "../../examples/common/seconds_since.h"
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace TC = CGAL::Tangential_complex_reconstruction;
@@ -50,10 +51,7 @@ struct Measure
   long peak_kb = 0;
 };
 
-double since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using manifold_tools::since;
 
 // Betti numbers and manifoldness of a complex, into the measure (fixed size: it crosses a pipe).
 void describe(const SC::Abstract_simplicial_complex& c, int k, Measure& r)

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "../common/run_in_child.h"
+#include "../../examples/common/seconds_since.h"
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace WC = CGAL::Witness_complex;
@@ -47,10 +48,7 @@ struct Measure
   long peak_kb = 0;
 };
 
-double since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using manifold_tools::since;
 
 Measure ours(const SC::Point_cloud_d& points, std::size_t L, double alpha2, int dimension)
 {

@@ -16,6 +16,7 @@
 #include "../common/peak_memory.h"
 #include "../common/progress_bar.h"
 #include "../common/write_complex_file.h"
+#include "../common/seconds_since.h"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -61,10 +62,7 @@ double sparsification_radius(const std::string& text, const SC::Point_cloud_d& p
   return r;
 }
 
-double since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using manifold_tools::since;
 
 template <class Concurrency>
 std::unique_ptr<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>

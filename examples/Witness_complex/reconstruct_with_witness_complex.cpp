@@ -15,6 +15,7 @@
 #include "../common/progress_bar.h"
 #include "../common/write_complex_file.h"
 #include "betti_diagram.h"
+#include "../common/seconds_since.h"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -30,10 +31,7 @@ namespace {
 
 const char* tool = "reconstruct_with_witness_complex";
 
-double since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using manifold_tools::since;
 
 // The simplices of dimension at most k: the reconstruction of a k-manifold.
 SC::Abstract_simplicial_complex skeleton(const SC::Abstract_simplicial_complex& c, int k)

@@ -27,6 +27,28 @@ inline double lazy_reference(const std::vector<Landmark_distance>& list, int nu)
   return nu == 0 ? 0. : list[std::size_t(nu) - 1].distance;
 }
 
+// The edges witness `list` gives in the lazy witness complex with value at
+// most `max_value`: `out(2, sorted vertices, value)`.
+template <class VertexOf, class Output>
+void for_each_lazy_edge(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int nu,
+                        Relaxation_measure measure, double max_value, Output out)
+{
+  if(list.size() < std::size_t(nu)) return;
+  const double reference = measured(lazy_reference(list, nu), measure);
+  Simplicial_complex_d::Vertex_id e[2];
+  for(std::size_t b = 1; b < list.size(); ++b) {
+    // Sorted by distance: b is the farther vertex of [a, b] for every a before it.
+    const double value = (std::max)(0., measured(list[b].distance, measure) - reference);
+    if(value > max_value) break;
+    for(std::size_t a = 0; a < b; ++a) {
+      e[0] = vertex_of(list[a].landmark);
+      e[1] = vertex_of(list[b].landmark);
+      if(e[1] < e[0]) std::swap(e[0], e[1]);
+      out(2, e, value);
+    }
+  }
+}
+
 // The flag filtration of the edges (sorted pairs, by number) on the vertices
 // `vertices` at value 0, up to `max_dimension`: a clique enters at its largest edge value.
 inline Simplicial_complex_d::Filtration flag_filtration(const Witnessed_simplices& edges,
@@ -108,22 +130,13 @@ Simplicial_complex_d::Filtration lazy_witness_filtration(const Metric& metric, c
   });
   internal::Witnessed_simplices edges;
   const double infinity = std::numeric_limits<double>::infinity();
-  for(const std::vector<Landmark_distance>& list : lists) {
-    if(list.size() < std::size_t(nu)) continue;
-    const double reference = internal::measured(internal::lazy_reference(list, nu), measure);
-    for(std::size_t b = 1; b < list.size(); ++b) {
-      // Sorted by distance: b is the farther vertex of [a, b] for every a before it.
-      const double value = (std::max)(0., internal::measured(list[b].distance, measure) - reference);
-      if(value > max_value) break;
-      for(std::size_t a = 0; a < b; ++a) {
-        Simplicial_complex_d::Vertex_id e[2] = {Simplicial_complex_d::Vertex_id(landmarks[list[a].landmark]),
-                                                Simplicial_complex_d::Vertex_id(landmarks[list[b].landmark])};
-        if(e[1] < e[0]) std::swap(e[0], e[1]);
-        double& smallest = edges.number(e, 2, infinity);
-        smallest = (std::min)(smallest, value);
-      }
-    }
-  }
+  auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
+  for(const std::vector<Landmark_distance>& list : lists)
+    internal::for_each_lazy_edge(list, vertex_of, nu, measure, max_value,
+                                 [&](std::size_t, const Simplicial_complex_d::Vertex_id* e, double value) {
+                                   double& smallest = edges.number(e, 2, infinity);
+                                   smallest = (std::min)(smallest, value);
+                                 });
   std::vector<Simplicial_complex_d::Vertex_id> vertices;
   for(std::size_t l : landmarks) vertices.push_back(Simplicial_complex_d::Vertex_id(l));
   return internal::flag_filtration(edges, vertices, max_dimension);

@@ -5,8 +5,6 @@
 #define CGAL_WITNESS_COMPLEX_MULTISCALE_RECONSTRUCTION_H
 
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
-#include <CGAL/Witness_complex/Relaxed_witness_complex.h>
-#include <CGAL/Witness_complex/Weak_witness_complex.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
@@ -14,9 +12,11 @@
 #include <CGAL/Simplicial_complex_d/Homology.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -178,19 +178,7 @@ void multiscale_witnessed(const std::vector<Landmark_distance>& list, const Vert
                           const Multiscale_options& o, double value, Output out)
 {
   if(o.complex == Multiscale_complex::lazy) {
-    if(list.size() < std::size_t(o.lazy_nu)) return;
-    const double reference = lazy_reference(list, o.lazy_nu);
-    std::vector<Simplicial_complex_d::Vertex_id> e(2);
-    for(std::size_t b = 1; b < list.size(); ++b) {
-      const double v = (std::max)(0., list[b].distance - reference);
-      if(v > value) break;
-      for(std::size_t a = 0; a < b; ++a) {
-        e[0] = vertex_of(list[a].landmark);
-        e[1] = vertex_of(list[b].landmark);
-        if(e[1] < e[0]) std::swap(e[0], e[1]);
-        out(2, e.data(), v);
-      }
-    }
+    for_each_lazy_edge(list, vertex_of, o.lazy_nu, Relaxation_measure::distance, value, out);
     return;
   }
   const Witness_condition c = o.complex == Multiscale_complex::weak ? Witness_condition::guibas_oudot : Witness_condition::strong;
