@@ -110,7 +110,10 @@ TEST(Multiscale, RelaxedPlateauOnSurfaces)
 }
 
 // The complex kept up to date insertion after insertion equals the one
-// computed from scratch at every recorded step, for every kind.
+// computed from scratch at every recorded step, for every kind; the Betti
+// numbers and sizes the steps record (found from the counts, without
+// building a complex) are those of that complex; the plateau's complex,
+// kept from its last step, is the one rebuilt there.
 TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
 {
   const SC::Point_cloud_d sphere = SC::sample_sphere(3000, 2, 1., 7);
@@ -122,6 +125,10 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
       WC::Multiscale_options o = settings(0, relaxation, kind);
       std::size_t checked = 0;
       o.on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
+        Betti b = SC::betti_numbers(c);
+        b.resize(3, 0);
+        ASSERT_EQ(step.betti_numbers, b) << WC::complex_name(kind) << ", " << relaxation << ", step " << step.landmarks;
+        ASSERT_EQ(step.simplices, c.number_of_simplices());
         if(step.landmarks % 7 != 3) return;  // every 7th step keeps the test short
         const std::vector<std::size_t> prefix(order.begin(), order.begin() + std::ptrdiff_t(step.landmarks));
         const double value = std::isfinite(step.radius) ? relaxation * step.radius : 0.;
@@ -134,6 +141,11 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
       const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 120, 3, o);
       EXPECT_EQ(checked, 17u);
       EXPECT_EQ(r.steps.size(), 120u);
+      const std::vector<std::size_t> at_plateau(order.begin(), order.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
+      const SC::Abstract_simplicial_complex rebuilt =
+          WC::multiscale_complex_from_scratch(metric, at_plateau, 3, o, relaxation * r.plateau.radius_to);
+      EXPECT_EQ(r.complex.f_vector(), rebuilt.f_vector()) << WC::complex_name(kind) << ", " << relaxation;
+      EXPECT_GT(r.plateau.landmarks_to, r.plateau.landmarks_from);
     }
 }
 

@@ -7,6 +7,8 @@
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Witness_contributions.h>
+#include <CGAL/Witness_complex/internal/Witness_counts.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
 
 #include <CGAL/Simplicial_complex_d/Homology.h>
@@ -17,7 +19,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -197,17 +198,15 @@ inline double multiscale_reach(const std::vector<Landmark_distance>& list, std::
   return (o.complex == Multiscale_complex::weak ? list[top - 1].distance : list[0].distance) + value;
 }
 
-// The complex of what witnesses give with `count` witnesses or more (1: all).
+// The complex of the counted simplices: for the lazy complex, the flag
+// complex of the counted edges on all landmarks.
 inline Simplicial_complex_d::Abstract_simplicial_complex
-multiscale_complex_of(const Witnessed_simplices& witnessed, const std::vector<Simplicial_complex_d::Vertex_id>& landmarks,
+multiscale_complex_of(const Witness_counts& counts, const std::vector<Simplicial_complex_d::Vertex_id>& landmarks,
                       int max_dimension, const Multiscale_options& o)
 {
-  if(o.complex != Multiscale_complex::lazy)
-    return witnessed.complex_of(witnessed.largest_complex([](double count) { return count > 0; }));
+  if(o.complex != Multiscale_complex::lazy) return counts.complex();
   Witnessed_simplices edges;
-  if(witnessed.dimensions() >= 2)
-    for(std::size_t i = 0; i < witnessed.table(1).size(); ++i)
-      if(witnessed.number_at(1, i) > 0) edges.number(witnessed.table(1).vertices(Witnessed_simplices::Table::Index(i)), 2, 0.);
+  for(const auto& e : counts.counted_edges()) edges.number(e.data(), 2, 0.);
   return flag_filtration(edges, landmarks, max_dimension).complex();
 }
 
@@ -237,15 +236,16 @@ multiscale_complex_from_scratch(const Metric& metric, const std::vector<std::siz
 {
   Nearest_landmark_table<Metric> table(metric, internal::multiscale_list_size(max_dimension, o));
   for(std::size_t l : landmarks) table.insert(l);
-  internal::Witnessed_simplices witnessed;
+  internal::Witness_counts counts;
   auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
   for(std::size_t w = 0; w < table.number_of_witnesses(); ++w)
     internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, o, value,
                                    [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double) {
-                                     witnessed.number(s, size, 0.) += 1;
+                                     counts.add(size, counts.index(s, size), 1);
                                    });
+  counts.update_complex();
   std::vector<Simplicial_complex_d::Vertex_id> vertices(landmarks.begin(), landmarks.end());
-  return internal::multiscale_complex_of(witnessed, vertices, max_dimension, o);
+  return internal::multiscale_complex_of(counts, vertices, max_dimension, o);
 }
 
 /*!
@@ -260,13 +260,15 @@ relaxation is `options.relaxation * r`: on surfaces and above, the weak
 witness complex keeps holes that a relaxation of a tenth of the scale fills.
 
 The update is local: each simplex keeps the count of its witnesses; only
-the witnesses whose nearest landmarks changed are looked at again, and as
-the relaxation shrinks, each witness drops what it gave with a larger value
-(a heap of the largest value each witness gives). The plateau is the
-longest run of equal Betti numbers in scale; its complex, rebuilt from its
-landmarks, is the reconstruction.
+the witnesses whose nearest landmarks changed are looked at again, and of
+what they give only the new simplices are looked up; as the relaxation
+shrinks, each witness drops what it gave with a larger value (a heap of the
+largest value each witness gives). Each step finds its complex and Betti
+numbers from the simplices counted now, through stored facet indices. The
+plateau is the longest run of equal Betti numbers in scale; its complex,
+kept from its last step, is the reconstruction.
 \tparam Metric a model of `WitnessComplexTraits`.
-\throws std::invalid_argument when `max_dimension < 1`, a setting is out of range, or there are no points.
+\throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range, or there are no points.
 */
 template <class Metric>
 Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::size_t max_landmarks, int max_dimension,
@@ -282,44 +284,24 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   using Vertex = Simplicial_complex_d::Vertex_id;
   const std::size_t n = metric.number_of_points();
   if(n == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
+  if(internal::multiscale_list_size(max_dimension, options) > 32)
+    throw std::invalid_argument("multi-scale reconstruction goes up to max_dimension 28, got " + std::to_string(max_dimension));
   max_landmarks = (std::min)(max_landmarks, n);
   Nearest_landmark_table<Metric> table(metric, internal::multiscale_list_size(max_dimension, options));
   auto vertex_of = [&](std::uint32_t position) { return Vertex(table.landmarks()[position]); };
 
-  internal::Witnessed_simplices witnessed;  // numbers: how many witnesses give each simplex
-  // What each witness gives, by increasing value: the relaxation shrinking
-  // drops the last entries, and only a change of its list redoes it.
-  struct Given { std::uint32_t size, index; double value; };
-  std::vector<std::vector<Given>> given(n);
-  std::vector<char> dirty(n, 0);
-  std::vector<std::uint32_t> to_update;
-  std::priority_queue<std::pair<double, std::uint32_t>> relaxed;  // (largest value given, witness)
-  auto mark = [&](std::size_t w) {
-    if(!dirty[w]) { dirty[w] = 1; to_update.push_back(std::uint32_t(w)); }
-  };
-  auto remember_largest = [&](std::uint32_t w) {
-    if(!given[w].empty() && given[w].back().value > 0) relaxed.push({given[w].back().value, w});
-  };
-  auto drop_above = [&](std::uint32_t w, double value) {
-    while(!given[w].empty() && given[w].back().value > value) {
-      witnessed.number_at(given[w].back().size - 1, given[w].back().index) -= 1;
-      given[w].pop_back();
-    }
-  };
-  auto redo = [&](std::uint32_t w, double value) {
-    drop_above(w, -1.);
-    internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, options, value,
-                                   [&](std::size_t size, const Vertex* s, double v) {
-                                     const auto i = witnessed.index(s, size, 0.);
-                                     witnessed.number_at(size - 1, i) += 1;
-                                     given[w].push_back({std::uint32_t(size), i, v});
-                                   });
-    std::sort(given[w].begin(), given[w].end(), [](const Given& a, const Given& b) { return a.value < b.value; });
-    remember_largest(w);
-  };
+  internal::Witness_counts counts;  // how many witnesses give each simplex
+  internal::Witness_contributions contributions(n, table.list_size());
 
   Multiscale_result result;
   std::vector<Vertex> landmark_vertices;
+  // The complex at the last step of the longest plateau so far (kept, not
+  // rebuilt): runs of equal Betti numbers, the first of the longest winning.
+  std::size_t run_first = 0;
+  double longest_finished = -1;
+  std::size_t kept_step = std::size_t(-1);
+  internal::Witness_counts::Members kept_members;
+  Simplicial_complex_d::Abstract_simplicial_complex kept_complex;
   std::size_t next = 0, recorded_at = 0;
   double radius = std::numeric_limits<double>::infinity();
   double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
@@ -327,9 +309,9 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     const double chosen_radius = radius;
     const std::uint32_t position = std::uint32_t(table.landmarks().size());
     table.insert(next, [&](std::size_t w, const std::vector<Landmark_distance>& before, const std::vector<Landmark_distance>& after) {
-      if(dirty[w]) return;
+      if(contributions.marked(w)) return;
       const double d = std::find_if(after.begin(), after.end(), [&](const Landmark_distance& e) { return e.landmark == position; })->distance;
-      if(d <= internal::multiscale_reach(before, table.list_size(), max_dimension, options, value_now)) mark(w);
+      if(d <= internal::multiscale_reach(before, table.list_size(), max_dimension, options, value_now)) contributions.mark(w);
     });
     landmark_vertices.push_back(Vertex(next));
     std::tie(next, radius) = table.farthest();
@@ -337,22 +319,35 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     if(internal::growth_due(options.growth, m, recorded_at) || m == max_landmarks || radius <= 0) {
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
       value_now = value;
-      while(!relaxed.empty() && relaxed.top().first > value) {
-        const std::uint32_t w = relaxed.top().second;
-        relaxed.pop();
-        if(dirty[w] || given[w].empty() || given[w].back().value <= value) continue;  // stale entry
-        drop_above(w, value);
-        remember_largest(w);
-      }
-      for(std::uint32_t w : to_update) { redo(w, value); dirty[w] = 0; }
-      to_update.clear();
-      const Simplicial_complex_d::Abstract_simplicial_complex c =
-          internal::multiscale_complex_of(witnessed, landmark_vertices, max_dimension, options);
-      std::vector<std::size_t> betti = Simplicial_complex_d::betti_numbers(c);
+      contributions.shrink(value, counts);
+      contributions.redo_marked([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
+                                vertex_of, [&](std::uint32_t w, auto out) {
+                                  internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, options, value, out);
+                                }, counts);
+      counts.update_complex();
+      const bool lazy = options.complex == Multiscale_complex::lazy;
+      Simplicial_complex_d::Abstract_simplicial_complex c;
+      if(lazy || options.on_step) c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
+      std::vector<std::size_t> betti = lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers();
       betti.resize(std::size_t(max_dimension), 0);
-      result.steps.push_back({m, chosen_radius, c.number_of_simplices(), betti});
+      result.steps.push_back({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(), betti});
       if(options.on_step) options.on_step(result.steps.back(), c);
       recorded_at = m;
+      const std::size_t k = result.steps.size() - 1;
+      if(std::isfinite(chosen_radius)) {
+        if(!std::isfinite(result.steps[run_first].radius) || result.steps[run_first].betti_numbers != betti) {
+          if(k > 0 && std::isfinite(result.steps[run_first].radius))
+            longest_finished = (std::max)(longest_finished, std::log(result.steps[run_first].radius / result.steps[k - 1].radius));
+          run_first = k;
+        }
+        if(std::log(result.steps[run_first].radius / chosen_radius) > longest_finished) {
+          kept_step = k;
+          if(lazy) kept_complex = std::move(c);
+          else kept_members = counts.members();
+        }
+      } else {
+        run_first = k + 1;
+      }
     }
     const bool report = m == max_landmarks || (m * 100) / max_landmarks != ((m - 1) * 100) / max_landmarks;
     if(options.callback && report && !options.callback({"landmarks", m, max_landmarks})) {
@@ -361,10 +356,14 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     }
   }
   result.plateau = longest_plateau(result.steps);
-  const std::vector<std::size_t> at_plateau(table.landmarks().begin(),
-                                            table.landmarks().begin() + std::ptrdiff_t(result.plateau.landmarks_to));
-  const double value = std::isfinite(result.plateau.radius_to) ? options.relaxation * result.plateau.radius_to : 0.;
-  result.complex = multiscale_complex_from_scratch(metric, at_plateau, max_dimension, options, value);
+  if(kept_step == result.plateau.last_step && !result.steps.empty()) {
+    result.complex = options.complex == Multiscale_complex::lazy ? std::move(kept_complex) : counts.complex(kept_members);
+  } else {
+    const std::vector<std::size_t> at_plateau(table.landmarks().begin(),
+                                              table.landmarks().begin() + std::ptrdiff_t(result.plateau.landmarks_to));
+    const double value = std::isfinite(result.plateau.radius_to) ? options.relaxation * result.plateau.radius_to : 0.;
+    result.complex = multiscale_complex_from_scratch(metric, at_plateau, max_dimension, options, value);
+  }
   return result;
 }
 

@@ -1,0 +1,167 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What each witness gives to the multi-scale complex (simplices of its
+// nearest landmarks, each with the relaxation it needs), kept so that the
+// counts of `Witness_counts` follow the witnesses' lists and the shrinking
+// relaxation with as little work as possible:
+// - a witness whose list changed is redone, but the simplices it gave and
+//   still gives keep their counts: only the new ones are looked up (a
+//   simplex is named by the set of its positions in the witness's list);
+// - as the relaxation shrinks, each witness drops its entries above it,
+//   found through a heap of the largest value each witness gives.
+
+#ifndef CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
+#define CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
+
+#include <CGAL/Witness_complex/Nearest_landmarks.h>
+#include <CGAL/Witness_complex/internal/Witness_counts.h>
+
+#include <boost/container/small_vector.hpp>
+
+#include <algorithm>
+#include <bitset>
+#include <cstdint>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Witness_complex {
+namespace internal {
+
+class Witness_contributions
+{
+public:
+  using Vertex = Simplicial_complex_d::Vertex_id;
+
+  // `list_size` at most 32 (a simplex is a bit set of list positions).
+  Witness_contributions(std::size_t witnesses, std::size_t list_size)
+    : given_(witnesses), listed_(witnesses * list_size, none), list_size_(list_size), dirty_(witnesses, 0)
+  { CGAL_precondition(list_size <= 32); }
+
+  // Notes that witness `w` must be redone.
+  void mark(std::size_t w)
+  {
+    if(!dirty_[w]) { dirty_[w] = 1; to_redo_.push_back(std::uint32_t(w)); }
+  }
+  bool marked(std::size_t w) const { return dirty_[w] != 0; }
+
+  // Drops, from every witness, what needs more than `value`.
+  void shrink(double value, Witness_counts& counts)
+  {
+    while(!largest_.empty() && largest_.top().first > value) {
+      const std::uint32_t w = largest_.top().second;
+      largest_.pop();
+      if(dirty_[w] || given_[w].empty() || given_[w].back().value <= value) continue;  // stale entry
+      drop_above(w, value, counts);
+      remember_largest(w);
+    }
+  }
+
+  // Redoes every marked witness: `enumerate(w, out)` calls `out(size, sorted
+  // vertices, value)` for what `w` gives now, from its list `list(w)`, and
+  // `vertex_of(position)` is the vertex of the landmark at that position.
+  template <class List, class VertexOf, class Enumerate>
+  void redo_marked(const List& list, const VertexOf& vertex_of, const Enumerate& enumerate, Witness_counts& counts)
+  {
+    for(std::uint32_t w : to_redo_) {
+      redo(w, list(w), vertex_of, enumerate, counts);
+      dirty_[w] = 0;
+    }
+    to_redo_.clear();
+  }
+
+private:
+  static constexpr std::uint32_t none = ~std::uint32_t(0);
+  struct Given { Witness_counts::Index index; std::uint32_t positions; double value; };
+
+  template <class VertexOf, class Enumerate>
+  void redo(std::uint32_t w, const std::vector<Landmark_distance>& list, const VertexOf& vertex_of,
+            const Enumerate& enumerate, Witness_counts& counts)
+  {
+    // Where the landmarks of the list last seen are now; the new ones.
+    std::uint32_t* seen = listed_.data() + std::size_t(w) * list_size_;
+    std::uint32_t moved[32], fresh = 0;
+    for(std::size_t k = 0; k < list_size_; ++k) moved[k] = none;
+    for(std::size_t j = 0; j < list.size(); ++j) {
+      std::size_t k = 0;
+      while(k < list_size_ && seen[k] != list[j].landmark) ++k;
+      if(k < list_size_) moved[k] = std::uint32_t(j);
+      else fresh |= std::uint32_t(1) << j;
+    }
+    // What the witness gave, renamed to positions in the new list.
+    boost::container::small_vector<std::pair<std::uint32_t, Witness_counts::Index>, 64> kept;
+    for(const Given& g : given_[w]) {
+      std::uint32_t now = 0;
+      bool gone = false;
+      for(std::uint32_t b = g.positions; b; b &= b - 1) {
+        const std::uint32_t k = moved[count_trailing_zeros(b)];
+        if(k == none) { gone = true; break; }
+        now |= std::uint32_t(1) << k;
+      }
+      if(gone) counts.add(popcount(g.positions), g.index, -1);
+      else kept.push_back({now, g.index});
+    }
+    std::sort(kept.begin(), kept.end());
+    boost::container::small_vector<char, 64> reused(kept.size(), 0);
+    given_[w].clear();
+    Vertex ids[32];
+    for(std::size_t j = 0; j < list.size(); ++j) ids[j] = vertex_of(list[j].landmark);
+    enumerate(w, [&](std::size_t size, const Vertex* s, double value) {
+      std::uint32_t positions = 0;
+      for(std::size_t i = 0; i < size; ++i)
+        positions |= std::uint32_t(1) << std::size_t(std::find(ids, ids + list.size(), s[i]) - ids);
+      if(!(positions & fresh)) {
+        const auto it = std::lower_bound(kept.begin(), kept.end(), std::make_pair(positions, Witness_counts::Index(0)));
+        if(it != kept.end() && it->first == positions && !reused[std::size_t(it - kept.begin())]) {
+          reused[std::size_t(it - kept.begin())] = 1;
+          given_[w].push_back({it->second, positions, value});
+          return;
+        }
+      }
+      const Witness_counts::Index i = counts.index(s, size);
+      counts.add(size, i, 1);
+      given_[w].push_back({i, positions, value});
+    });
+    for(std::size_t r = 0; r < kept.size(); ++r)
+      if(!reused[r]) counts.add(popcount(kept[r].first), kept[r].second, -1);
+    for(std::size_t k = 0; k < list_size_; ++k) seen[k] = k < list.size() ? list[k].landmark : none;
+    std::sort(given_[w].begin(), given_[w].end(), [](const Given& a, const Given& b) { return a.value < b.value; });
+    remember_largest(w);
+  }
+
+  void drop_above(std::uint32_t w, double value, Witness_counts& counts)
+  {
+    while(!given_[w].empty() && given_[w].back().value > value) {
+      counts.add(popcount(given_[w].back().positions), given_[w].back().index, -1);
+      given_[w].pop_back();
+    }
+  }
+
+  void remember_largest(std::uint32_t w)
+  {
+    if(!given_[w].empty() && given_[w].back().value > 0) largest_.push({given_[w].back().value, w});
+  }
+
+  static std::size_t popcount(std::uint32_t b) { return std::bitset<32>(b).count(); }
+  static std::size_t count_trailing_zeros(std::uint32_t b)
+  {
+    std::size_t k = 0;
+    while(!(b & 1)) { b >>= 1; ++k; }
+    return k;
+  }
+
+  std::vector<std::vector<Given>> given_;  // by increasing value
+  std::vector<std::uint32_t> listed_;     // each witness's list when last redone (`list_size_` entries)
+  std::size_t list_size_;
+  std::vector<char> dirty_;
+  std::vector<std::uint32_t> to_redo_;
+  std::priority_queue<std::pair<double, std::uint32_t>> largest_;  // (largest value given, witness)
+};
+
+} // namespace internal
+} // namespace Witness_complex
+} // namespace CGAL
+
+#endif // CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
