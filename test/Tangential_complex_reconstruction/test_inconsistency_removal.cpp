@@ -4,7 +4,7 @@
 #include <CGAL/Tangential_complex_reconstruction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Skyline.h>
+#include <CGAL/Simplicial_complex_d/internal/Skyline.h>
 
 #include <CGAL/Simplicial_complex_d.h>
 #include <CGAL/Simplicial_complex_d/Local_pca_smoothing.h>
@@ -58,7 +58,7 @@ std::vector<std::vector<std::vector<SC::Vertex_id>>> all_stars(const TC::Tangent
 
 TEST(Skyline, HandMadeIntervals)
 {
-  using TC::internal::highest_point_of_skyline;
+  using CGAL::Simplicial_complex_d::internal::highest_point_of_skyline;
   // Nothing forbidden: the middle of the range.
   auto c = highest_point_of_skyline({}, 1.);
   EXPECT_DOUBLE_EQ(c.weight, 0.5);

@@ -13,6 +13,7 @@
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
+#include <CGAL/Witness_complex/Weighted_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
 

@@ -31,6 +31,46 @@ struct Simplex_shape
   double radius_edge_ratio = 0;
 };
 
+namespace internal {
+
+// j! vol = sqrt(det G) for the Gram matrix G of the j edge vectors from one
+// vertex; the regular simplex of edge L has j! vol = L^j sqrt(j + 1) / 2^(j/2).
+inline double thickness_of_gram(const Eigen::MatrixXd& G, double longest)
+{
+  const double j = double(G.rows());
+  if(!(longest > 0)) return 0;
+  const double det = (std::max)(0., G.determinant());
+  return (std::min)(1., std::sqrt(det) * std::pow(2., j / 2) / (std::pow(longest, j) * std::sqrt(j + 1)));
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSimplicialComplexDRef
+The thickness (as in `Simplex_shape`) of a `j`-simplex known only by its
+edge lengths, `distance(a, b)` for vertices `a` and `b` in `[0, j]`: the
+Gram matrix of the edges from vertex 0 follows from the lengths, so no
+coordinates are needed. In a metric space that is not Euclidean the
+lengths may fit no Euclidean simplex; the value is then clamped to `[0, 1]`.
+\pre `j >= 1`.
+*/
+template <class Distance>
+double thickness_from_distances(std::size_t j, const Distance& distance)
+{
+  CGAL_precondition(j >= 1);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j));
+  double longest = 0;
+  for(std::size_t a = 0; a <= j; ++a)
+    for(std::size_t b = a + 1; b <= j; ++b) longest = (std::max)(longest, double(distance(a, b)));
+  for(std::size_t a = 1; a <= j; ++a)
+    for(std::size_t b = a; b <= j; ++b) {
+      const double d0a = distance(0, a), d0b = distance(0, b), dab = a == b ? 0. : double(distance(a, b));
+      G(Eigen::Index(a - 1), Eigen::Index(b - 1)) = G(Eigen::Index(b - 1), Eigen::Index(a - 1)) =
+          0.5 * (d0a * d0a + d0b * d0b - dab * dab);
+    }
+  return internal::thickness_of_gram(G, longest);
+}
+
 /*!
 \ingroup PkgSimplicialComplexDRef
 The shape of the simplex whose vertices are the points `ids[0..j]` of `points`.
@@ -58,10 +98,7 @@ Simplex_shape simplex_shape(const Point_cloud_d& points, IdIterator first, IdIte
   Simplex_shape shape;
   const Eigen::MatrixXd G = E.transpose() * E;
   // j! vol = sqrt(det G); the regular simplex of edge L: j! vol = L^j sqrt(j + 1) / 2^(j/2).
-  const double det = (std::max)(0., G.determinant());
-  if(longest > 0)
-    shape.thickness = (std::min)(1., std::sqrt(det) * std::pow(2., double(j) / 2) /
-                                       (std::pow(longest, double(j)) * std::sqrt(double(j + 1))));
+  shape.thickness = internal::thickness_of_gram(G, longest);
   // Circumcentre v0 + E a with 2 G a = diag(G).
   Eigen::FullPivLU<Eigen::MatrixXd> lu(G);
   lu.setThreshold(1e-12);

@@ -5,14 +5,14 @@
 // candidate configurations from the stars around it, each with the interval
 // of p's weights over which the stars of its vertices disagree about it
 // (internal/Flip_weight.h), and the highest point of their skyline
-// (internal/Skyline.h).
+// (Simplicial_complex_d/internal/Skyline.h).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_SKYLINE_WEIGHTS_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_SKYLINE_WEIGHTS_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Skyline.h>
+#include <CGAL/Simplicial_complex_d/internal/Skyline.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
@@ -86,7 +86,7 @@ inline double skyline_weight(const Weighted_stars& w, std::uint32_t p, double ra
 {
   const std::vector<std::uint32_t> taus = configurations_around(w, p);
   const std::size_t D = w.points.dimension(), tau_width = std::size_t(w.k) + 2;
-  std::vector<Weight_interval> intervals;
+  std::vector<Simplicial_complex_d::internal::Weight_interval> intervals;
   for(std::size_t t = 0; t < taus.size(); t += tau_width) {
     const std::uint32_t* tau = taus.data() + t;
     double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -101,7 +101,7 @@ inline double skyline_weight(const Weighted_stars& w, std::uint32_t p, double ra
     if(low < high)
       intervals.push_back({low, high, Simplicial_complex_d::simplex_shape(w.points, tau, tau + tau_width).thickness});
   }
-  return highest_point_of_skyline(intervals, range).weight;
+  return Simplicial_complex_d::internal::highest_point_of_skyline(intervals, range).weight;
 }
 
 } // namespace internal

@@ -1,21 +1,22 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The skyline of Boissonnat and Ghosh's weight assignment: over the range
+// The skyline of a weight assignment (Boissonnat and Ghosh for the tangential
+// complex, Boissonnat, Guibas and Oudot for the witness complex): over the range
 // [0, W] of one point's squared weight, each candidate configuration is
 // present on an interval of weights and has a quality (its thickness, small
 // for a sliver); the skyline at w is the lowest quality of the configurations
 // present at w (1 where none is). The chosen weight is the middle of the
 // widest stretch where the skyline is highest.
 
-#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_SKYLINE_H
-#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_SKYLINE_H
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_SKYLINE_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_SKYLINE_H
 
 #include <algorithm>
 #include <vector>
 
 namespace CGAL {
-namespace Tangential_complex_reconstruction {
+namespace Simplicial_complex_d {
 namespace internal {
 
 struct Weight_interval
@@ -72,7 +73,7 @@ inline Skyline_choice highest_point_of_skyline(const std::vector<Weight_interval
 }
 
 } // namespace internal
-} // namespace Tangential_complex_reconstruction
+} // namespace Simplicial_complex_d
 } // namespace CGAL
 
-#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_SKYLINE_H
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_SKYLINE_H
