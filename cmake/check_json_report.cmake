@@ -1,6 +1,8 @@
 # Runs COMMAND with ARGS (which write the JSON report REPORT), checks exit 0,
 # then checks each "path=value" of CHECKS (path: JSON keys joined by '/',
-# value as string(JSON GET) prints it: booleans as ON and OFF) and that each file of FILES exists.
+# value as string(JSON GET) prints it: booleans as ON and OFF), each
+# "path<path" of LESS (two integer entries of the report, the first
+# smaller) and that each file of FILES exists.
 file(REMOVE ${REPORT})
 execute_process(COMMAND ${COMMAND} ${ARGS} RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
 if(NOT code EQUAL 0)
@@ -20,6 +22,25 @@ foreach(check IN LISTS CHECKS)
   string(REGEX REPLACE "[ \n]" "" actual "${actual}")
   if(NOT actual STREQUAL expected)
     message(FATAL_ERROR "report ${path} is [${actual}], expected [${expected}]")
+  endif()
+endforeach()
+function(report_entry path out)
+  string(REPLACE "/" ";" keys "${path}")
+  string(JSON value ERROR_VARIABLE json_error GET "${json}" ${keys})
+  if(json_error)
+    message(FATAL_ERROR "report has no ${path}: ${json_error}")
+  endif()
+  set(${out} "${value}" PARENT_SCOPE)
+endfunction()
+foreach(check IN LISTS LESS)
+  string(FIND "${check}" "<" lt)
+  string(SUBSTRING "${check}" 0 ${lt} left)
+  math(EXPR start "${lt} + 1")
+  string(SUBSTRING "${check}" ${start} -1 right)
+  report_entry("${left}" a)
+  report_entry("${right}" b)
+  if(NOT a LESS b)
+    message(FATAL_ERROR "report ${left} is ${a}, not less than ${right}, ${b}")
   endif()
 endforeach()
 foreach(f IN LISTS FILES)

@@ -20,7 +20,9 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -59,7 +61,7 @@ int main(int argc, char** argv)
     ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
     ("relaxation", po::value(&relaxation), "relaxation as a fraction of the scale (default 0.1 for weak and strong with k >= 2, else 0)")
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
-    ("weighted", po::bool_switch(&weighted), "weighted witness complex (not available yet)")
+    ("weighted", po::bool_switch(&weighted), "reconstruct with the weighted witness complex at the plateau's landmarks, weights removing slivers (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
     ("betti-plot", po::value(&plot), "write the Betti diagram as SVG")
     ("betti-csv", po::value(&csv), "write the Betti diagram as CSV")
@@ -78,7 +80,8 @@ int main(int argc, char** argv)
       throw po::error("unknown --complex '" + complex_kind + "' (expected weak, strong or lazy)");
     if(complex_kind == "strong" && vm.count("relaxation") && !(relaxation > 0))
       throw po::error("--complex strong needs --relaxation above 0 (without one it has only vertices)");
-    if(weighted) throw po::error("--weighted is not available yet");
+    if(weighted && complex_kind != "weak")
+      throw po::error("--weighted goes with --complex weak (the weighted witness complex is a relaxed weak one)");
     if(max_landmarks < 2) throw po::error("--max-landmarks must be at least 2");
     if(vm.count("relaxation") && !(relaxation >= 0)) throw po::error("--relaxation must be at least 0");
     if(!(growth >= 0)) throw po::error("--growth must be at least 0");
@@ -114,14 +117,31 @@ int main(int argc, char** argv)
     manifold_tools::Progress_bar bar(!quiet);
     settings.callback = bar.callback();
     const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
+    // The weighted complex at the plateau's end. Its relaxation is on power
+    // distances: d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
+    WC::Weighted_witness_result w;
+    WC::Weighted_witness_options weighting;
+    if(weighted) {
+      const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
+      weighting.relaxation = (std::pow(1 + relaxation, 2) - 1) * std::pow(r.plateau.radius_to, 2);
+      weighting.callback = bar.callback();
+      w = WC::weighted_witness_complex(metric, at_plateau, k, weighting);
+    }
     const double reconstruction_seconds = since(t);
     bar.done();
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
-    const SC::Abstract_simplicial_complex& complex = r.complex;
+    const SC::Abstract_simplicial_complex& complex = weighted ? w.complex : r.complex;
     const std::vector<std::size_t> betti = SC::betti_numbers(complex);
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
+    report["complex"]["weighted"] = weighted;
+    if(weighted)
+      report["weighted"] = {{"landmarks", r.plateau.landmarks_to}, {"relaxation_squared", weighting.relaxation},
+                            {"max_relative_weight", weighting.max_relative_weight}, {"sliver_bound", weighting.sliver_bound},
+                            {"passes", weighting.passes}, {"slivers_without_weights", w.slivers_without_weights},
+                            {"slivers", w.slivers}, {"landmarks_left_with_slivers", w.landmarks_left_with_slivers},
+                            {"largest_weight", w.weights.empty() ? 0. : *std::max_element(w.weights.begin(), w.weights.end())}};
     report["seed"] = seed;
     report["landmarks"] = r.steps.empty() ? 0 : r.steps.back().landmarks;
     nlohmann::json scales = nlohmann::json::array();
@@ -146,7 +166,10 @@ int main(int argc, char** argv)
       for(std::size_t b : r.plateau.betti_numbers) std::cout << ' ' << b;
       std::cout << ", landmarks " << r.plateau.landmarks_from << " to " << r.plateau.landmarks_to << ", length "
                 << r.plateau.length << "\n";
-      std::cout << "complex of the plateau: " << complex.number_of_simplices() << " simplices, Betti numbers (Z/2)";
+      if(weighted)
+        std::cout << "weights: slivers " << w.slivers_without_weights << " without, " << w.slivers << " with\n";
+      std::cout << (weighted ? "weighted complex" : "complex") << " of the plateau: " << complex.number_of_simplices()
+                << " simplices, Betti numbers (Z/2)";
       for(std::size_t b : betti) std::cout << ' ' << b;
       std::cout << "\n";
       std::cout << "time: " << since(start) << " s\n";

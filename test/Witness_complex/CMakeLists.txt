@@ -11,6 +11,16 @@ add_test(NAME witness_tool_sphere_report
           "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2/2=1"
           "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# The weighted complex at the sphere's plateau: its landmarks, fewer slivers
+# than without weights, and the file written is that complex.
+add_test(NAME witness_tool_sphere_weighted
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--weighted;--report;${wc_out}/sphere_weighted.json;--output;${wc_out}/sphere_weighted.txt"
+          -DREPORT=${wc_out}/sphere_weighted.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];complex/weighted=ON;weighted/passes=3;plateau/landmarks_to=119;weighted/landmarks=119;reconstruction/f_vector/0=119"
+          "-DLESS=weighted/slivers<weighted/slivers_without_weights"
+          "-DFILES=${wc_out}/sphere_weighted.txt"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 # The strong and lazy complexes on the same sphere: the same plateau.
 foreach(kind strong lazy)
   add_test(NAME witness_tool_sphere_${kind}
@@ -44,8 +54,8 @@ wc_tool_error(unknown_complex "unknown --complex 'alpha' (expected weak, strong 
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex alpha)
 wc_tool_error(strong_unrelaxed "--complex strong needs --relaxation above 0 (without one it has only vertices) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex strong --relaxation 0)
-wc_tool_error(weighted "--weighted is not available yet (see --help)"
-              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --weighted)
+wc_tool_error(weighted_strong "--weighted goes with --complex weak (the weighted witness complex is a relaxed weak one) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --weighted --complex strong --relaxation 0.1)
 wc_tool_error(missing_input "the option '--input' is required (see --help)" -k 2)
 wc_tool_error(bad_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off:4: coordinate 'nan' is not finite"
               --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off -k 2)

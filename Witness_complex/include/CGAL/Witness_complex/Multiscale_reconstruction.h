@@ -82,6 +82,9 @@ struct Multiscale_result
   Betti_plateau plateau;
   /// The witness complex at the last step of the plateau: the reconstruction.
   Simplicial_complex_d::Abstract_simplicial_complex complex;
+  /// The landmarks inserted, as point indices, in order (the complex at a
+  /// step of `m` landmarks has the first `m` as vertices).
+  std::vector<std::size_t> landmarks;
   /// Whether the callback stopped the insertions before `max_landmarks`.
   bool stopped = false;
 };
@@ -356,6 +359,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     }
   }
   result.plateau = longest_plateau(result.steps);
+  result.landmarks = table.landmarks();
   if(kept_step == result.plateau.last_step && !result.steps.empty()) {
     result.complex = options.complex == Multiscale_complex::lazy ? std::move(kept_complex) : counts.complex(kept_members);
   } else {
