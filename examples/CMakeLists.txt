@@ -17,3 +17,8 @@ target_link_libraries(tangential_complex_of_a_torus PRIVATE CGAL::Tangential_com
 add_executable(reconstruct_with_witness_complex Witness_complex/reconstruct_with_witness_complex.cpp)
 target_link_libraries(reconstruct_with_witness_complex PRIVATE CGAL::Witness_complex
                       Boost::program_options nlohmann_json::nlohmann_json)
+
+foreach(example multiscale_reconstruction_of_a_torus witness_complex_of_a_distance_matrix)
+  add_executable(${example} Witness_complex/${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL::Witness_complex)
+endforeach()

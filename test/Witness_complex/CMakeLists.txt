@@ -61,3 +61,11 @@ wc_tool_error(bad_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_inpu
               --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off -k 2)
 wc_tool_error(bad_relaxation "--relaxation must be at least 0 (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --relaxation -1)
+
+# The reference examples print what the manual says they print.
+add_test(NAME multiscale_reconstruction_of_a_torus COMMAND multiscale_reconstruction_of_a_torus)
+set_tests_properties(multiscale_reconstruction_of_a_torus PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "steps up to 500 landmarks\nplateau: Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks\ncomplex: 1 2 1\n")
+add_test(NAME witness_complex_of_a_distance_matrix COMMAND witness_complex_of_a_distance_matrix)
+set_tests_properties(witness_complex_of_a_distance_matrix PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "40 landmarks.*\nweak witness complex: 40 edges, Betti numbers 1 1\nweighted witness complex: slivers 28 without weights, 3 with; Betti numbers 1 1 0\n")
