@@ -38,6 +38,13 @@ add_test(NAME witness_tool_three_sphere_strong
           -DREPORT=${wc_out}/s3.json "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];complex/kind=strong"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 set_tests_properties(witness_tool_three_sphere_strong PROPERTIES LABELS fast)
+# SO(3) = RP^3 in R^9: the relaxed weak complex (the default) finds Betti numbers 1 1 1 1.
+add_test(NAME witness_tool_so3
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--max-landmarks;500;--growth;0.02;--quiet;--report;${wc_out}/so3.json"
+          -DREPORT=${wc_out}/so3.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];input/ambient_dimension=9;reconstruction/betti_numbers_z2/3=1;reconstruction/betti_numbers_z2/2=1"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 add_test(NAME witness_tool_output_reads_back COMMAND analyze_complex --input ${wc_out}/sphere.txt)
 set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_tool_sphere_report
   PASS_REGULAR_EXPRESSION "Betti numbers \\(Z/2\\): 1 0 1")
