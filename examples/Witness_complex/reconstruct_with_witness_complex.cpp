@@ -52,7 +52,7 @@ int main(int argc, char** argv)
   std::size_t max_landmarks = 1000;
   double relaxation = -1, growth = 0;
   unsigned seed = 0;
-  bool weighted = false, quiet = false;
+  bool weighted = false, quiet = false, landmarks_given = false;
   po::options_description options("Usage: reconstruct_with_witness_complex --input FILE --intrinsic-dimension K|auto [options]");
   options.add_options()("help,h", "show this help")
     ("input,i", po::value(&input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
@@ -74,6 +74,7 @@ int main(int argc, char** argv)
     po::store(po::parse_command_line(argc, argv, options), vm);
     po::notify(vm);
     if(vm.count("help")) { std::cout << options; return 0; }
+    landmarks_given = vm.count("max-landmarks") > 0;
     if(input.empty()) throw po::error("the option '--input' is required");
     k = manifold_tools::parse_intrinsic_dimension(dimension);
     if(complex_kind != "weak" && complex_kind != "strong" && complex_kind != "lazy")
@@ -105,7 +106,16 @@ int main(int argc, char** argv)
     } else {
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
     }
+    if(std::size_t(k) >= points.dimension())
+      throw std::invalid_argument("the intrinsic dimension k = " + std::to_string(k) +
+                                  " must be smaller than the ambient dimension D = " + std::to_string(points.dimension()));
     if(!output.empty()) manifold_tools::check_output_extension(output, k);
+    if(max_landmarks > points.size()) {
+      if(landmarks_given)
+        std::cerr << tool << ": warning: --max-landmarks " << max_landmarks << " is more than the " << points.size()
+                << " points: at most " << points.size() << " landmarks\n";
+      max_landmarks = points.size();
+    }
     if(relaxation < 0) relaxation = complex_kind == "strong" || (complex_kind == "weak" && k >= 2) ? 0.1 : 0.;
     auto t = std::chrono::steady_clock::now();
     const WC::Euclidean_metric metric(points);

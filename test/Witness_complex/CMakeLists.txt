@@ -63,6 +63,22 @@ wc_tool_error(strong_unrelaxed "--complex strong needs --relaxation above 0 (wit
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex strong --relaxation 0)
 wc_tool_error(weighted_strong "--weighted goes with --complex weak (the weighted witness complex is a relaxed weak one) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --weighted --complex strong --relaxation 0.1)
+# Degenerate input: a specific error each, never an empty result.
+set(wc_bad ${CMAKE_CURRENT_SOURCE_DIR}/degenerate_input)
+wc_tool_error(all_identical "all 5 points are at distance 0 from each other (identical, or too close for squared distances in double precision): nothing to reconstruct"
+              --input ${wc_bad}/all_identical.off -k 1)
+wc_tool_error(tiny_coordinates "all 4 points are at distance 0 from each other (identical, or too close for squared distances in double precision): nothing to reconstruct"
+              --input ${wc_bad}/tiny_coordinates.off -k 2)
+wc_tool_error(huge_coordinates "point 0 has the coordinate 1e+300: squared distances overflow beyond 5.7735e+149; rescale the points"
+              --input ${wc_bad}/huge_coordinates.off -k 2)
+wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 3)
+add_test(NAME witness_tool_more_landmarks_than_points
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;-m;5000;--growth;0.05;--quiet" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\n"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
 wc_tool_error(missing_input "the option '--input' is required (see --help)" -k 2)
 wc_tool_error(bad_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off:4: coordinate 'nan' is not finite"
               --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off -k 2)

@@ -190,3 +190,30 @@ TEST(Multiscale, CallbackStops)
   EXPECT_FALSE(WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, o).stopped);
   EXPECT_EQ(calls, 100u);
 }
+
+// Degenerate input gets a specific error, not an empty reconstruction.
+TEST(Multiscale, DegenerateInput)
+{
+  SC::Point_cloud_d same(3);
+  for(int i = 0; i < 6; ++i) same.push_back(std::vector<double>{0.5, 0.5, 0.5});
+  try {
+    WC::multiscale_witness_reconstruction(WC::Euclidean_metric(same), 10, 2);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "all 6 points are at distance 0 from each other (identical, or too close for squared "
+                           "distances in double precision): nothing to reconstruct");
+  }
+  SC::Point_cloud_d huge(4);
+  huge.push_back(std::vector<double>{0, 0, 0, 0});
+  huge.push_back(std::vector<double>{0, -6e149, 0, 0});
+  try {
+    WC::Euclidean_metric metric(huge);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "point 1 has the coordinate -6e+149: squared distances overflow beyond 5e+149; rescale the points");
+  }
+  // One point is a reconstruction: a vertex.
+  SC::Point_cloud_d one(2);
+  one.push_back(std::vector<double>{1, 2});
+  EXPECT_EQ(WC::multiscale_witness_reconstruction(WC::Euclidean_metric(one), 10, 2).complex.number_of_simplices(), 1u);
+}

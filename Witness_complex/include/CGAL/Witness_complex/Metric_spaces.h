@@ -6,7 +6,9 @@
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -27,7 +29,21 @@ class Euclidean_metric
 {
 public:
   /// Keeps a reference to `points`, which must outlive the metric.
-  explicit Euclidean_metric(const Simplicial_complex_d::Point_cloud_d& points) : points_(points) {}
+  /// \throws std::invalid_argument when a coordinate is so large that
+  /// squared distances would overflow (beyond `1e150 / sqrt(D)` in absolute value).
+  explicit Euclidean_metric(const Simplicial_complex_d::Point_cloud_d& points) : points_(points)
+  {
+    const double limit = 1e150 / std::sqrt(double((std::max)(std::size_t(1), points.dimension())));
+    for(std::size_t i = 0; i < points.size(); ++i)
+      for(std::size_t c = 0; c < points.dimension(); ++c)
+        if(!(std::fabs(points.point(i)[c]) <= limit)) {
+          char v[32], l[32];
+          std::snprintf(v, sizeof v, "%g", points.point(i)[c]);
+          std::snprintf(l, sizeof l, "%g", limit);
+          throw std::invalid_argument("point " + std::to_string(i) + " has the coordinate " + v +
+                                      ": squared distances overflow beyond " + l + "; rescale the points");
+        }
+  }
   /// Not from a temporary.
   explicit Euclidean_metric(Simplicial_complex_d::Point_cloud_d&&) = delete;
 

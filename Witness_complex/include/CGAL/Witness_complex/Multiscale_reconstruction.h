@@ -101,8 +101,8 @@ inline bool growth_due(double g, std::size_t m, std::size_t recorded_at)
 
 /*!
 \ingroup PkgWitnessComplexRef
-The longest plateau of `steps` (at least two steps with finite radii; the
-first step, of radius infinite, is skipped).
+The longest plateau of `steps`. The first step, of radius infinite, is
+skipped, unless it is the only one (one landmark: a plateau of length 0).
 */
 inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps)
 {
@@ -110,10 +110,11 @@ inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps)
   best.length = -1;
   std::size_t i = 0;
   while(i < steps.size() && !std::isfinite(steps[i].radius)) ++i;
+  if(i == steps.size() && !steps.empty()) i = 0;  // one landmark: its step, of length 0
   while(i < steps.size()) {
     std::size_t j = i;
     while(j + 1 < steps.size() && steps[j + 1].betti_numbers == steps[i].betti_numbers) ++j;
-    const double length = std::log(steps[i].radius / steps[j].radius);
+    const double length = j == i ? 0. : std::log(steps[i].radius / steps[j].radius);
     if(length > best.length) {
       best.betti_numbers = steps[i].betti_numbers;
       best.first_step = i;
@@ -271,7 +272,8 @@ numbers from the simplices counted now, through stored facet indices. The
 plateau is the longest run of equal Betti numbers in scale; its complex,
 kept from its last step, is the reconstruction.
 \tparam Metric a model of `WitnessComplexTraits`.
-\throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range, or there are no points.
+\throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range, there
+are no points, or all points are at distance 0 from each other.
 */
 template <class Metric>
 Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::size_t max_landmarks, int max_dimension,
@@ -318,6 +320,9 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     });
     landmark_vertices.push_back(Vertex(next));
     std::tie(next, radius) = table.farthest();
+    if(position == 0 && n > 1 && radius <= 0)
+      throw std::invalid_argument("all " + std::to_string(n) + " points are at distance 0 from each other (identical, or "
+                                  "too close for squared distances in double precision): nothing to reconstruct");
     const std::size_t m = table.landmarks().size();
     if(internal::growth_due(options.growth, m, recorded_at) || m == max_landmarks || radius <= 0) {
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
