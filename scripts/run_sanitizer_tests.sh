@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# A second build, with AddressSanitizer and UndefinedBehaviorSanitizer, in
+# build-sanitizers/, that runs the fast tests (CTest label `fast`); any
+# report fails the run. Extra arguments go to ctest.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/install_dependencies.sh"
+flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S "$root" -B "$root/build-sanitizers" -DCMAKE_BUILD_TYPE=None -DBUILD_TESTING=ON \
+      "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+      "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
+cmake --build "$root/build-sanitizers" -j "$(nproc)"
+cd "$root/build-sanitizers"
+export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --output-on-failure -j "$(nproc)" -L fast "$@"
