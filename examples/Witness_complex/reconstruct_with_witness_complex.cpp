@@ -50,7 +50,7 @@ int main(int argc, char** argv)
 {
   std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output;
   std::size_t max_landmarks = 1000;
-  double relaxation = -1, growth = 0;
+  double relaxation = -1, growth = 0, time_limit = 0;
   unsigned seed = 0;
   bool weighted = false, quiet = false, landmarks_given = false;
   po::options_description options("Usage: reconstruct_with_witness_complex --input FILE --intrinsic-dimension K|auto [options]");
@@ -61,6 +61,7 @@ int main(int argc, char** argv)
     ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
     ("relaxation", po::value(&relaxation), "relaxation as a fraction of the scale (default 0.1 for weak and strong with k >= 2, else 0)")
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
+    ("time-limit", po::value(&time_limit), "stop inserting landmarks (and weighting them) after this many seconds, checked at each percent of the work; the steps so far give the plateau (default 0: none)")
     ("weighted", po::bool_switch(&weighted), "reconstruct with the weighted witness complex at the plateau's landmarks, weights removing slivers (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
     ("betti-plot", po::value(&plot), "write the Betti diagram as SVG")
@@ -86,6 +87,7 @@ int main(int argc, char** argv)
     if(max_landmarks < 2) throw po::error("--max-landmarks must be at least 2");
     if(vm.count("relaxation") && !(relaxation >= 0)) throw po::error("--relaxation must be at least 0");
     if(!(growth >= 0)) throw po::error("--growth must be at least 0");
+    if(!(time_limit >= 0) || !std::isfinite(time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
     return 2;
@@ -125,7 +127,14 @@ int main(int argc, char** argv)
     settings.growth = growth;
     settings.relaxation = relaxation;
     manifold_tools::Progress_bar bar(!quiet);
-    settings.callback = bar.callback();
+    // The bar, and the time limit: a phase stopped by it keeps what it did.
+    bool time_limit_reached = false;
+    const SC::Progress_callback limited = [&, draw = bar.callback()](const SC::Progress& p) {
+      draw(p);
+      if(time_limit > 0 && since(start) > time_limit) time_limit_reached = true;
+      return !time_limit_reached;
+    };
+    settings.callback = limited;
     const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
     // The weighted complex at the plateau's end. Its relaxation is on power
     // distances: d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
@@ -134,7 +143,7 @@ int main(int argc, char** argv)
     if(weighted) {
       const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
       weighting.relaxation = (std::pow(1 + relaxation, 2) - 1) * std::pow(r.plateau.radius_to, 2);
-      weighting.callback = bar.callback();
+      weighting.callback = limited;
       w = WC::weighted_witness_complex(metric, at_plateau, k, weighting);
     }
     const double reconstruction_seconds = since(t);
@@ -162,6 +171,7 @@ int main(int argc, char** argv)
                          {"landmarks_to", r.plateau.landmarks_to}, {"radius_from", r.plateau.radius_from},
                          {"radius_to", r.plateau.radius_to}, {"length", r.plateau.length}};
     report["reconstruction"] = {{"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}};
+    report["time_limit"] = {{"seconds", time_limit}, {"reached", time_limit_reached}};
     report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};
     report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
     if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);
@@ -171,7 +181,8 @@ int main(int argc, char** argv)
     if(!report_path.empty()) manifold_tools::write_json_report(report_path, report);
     if(!quiet) {
       std::cout << input << ": " << points.size() << " points in R^" << points.dimension() << ", k = " << k << "\n"
-                << "landmarks: " << report["landmarks"].get<std::size_t>() << ", " << r.steps.size() << " steps recorded\n"
+                << "landmarks: " << report["landmarks"].get<std::size_t>() << ", " << r.steps.size() << " steps recorded"
+                << (time_limit_reached ? " (time limit reached)" : "") << "\n"
                 << "plateau: Betti numbers (Z/2)";
       for(std::size_t b : r.plateau.betti_numbers) std::cout << ' ' << b;
       std::cout << ", landmarks " << r.plateau.landmarks_from << " to " << r.plateau.landmarks_to << ", length "

@@ -79,6 +79,29 @@ add_test(NAME witness_tool_more_landmarks_than_points
           "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
+wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --time-limit -1)
+# The time limit stops the insertions; the steps so far give the plateau and the files.
+add_test(NAME witness_tool_time_limit
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--max-landmarks;10000;--time-limit;1;--quiet;--report;${wc_out}/so3_limited.json;--output;${wc_out}/so3_limited.txt"
+          -DREPORT=${wc_out}/so3_limited.json "-DCHECKS=time_limit/reached=ON;time_limit/seconds=1.0"
+          "-DLESS=landmarks<input/points" "-DFILES=${wc_out}/so3_limited.txt"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# The same input gives byte-identical files, run to run.
+foreach(run a b)
+  add_test(NAME witness_tool_determinism_${run}
+    COMMAND reconstruct_with_witness_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 -m 300
+            --weighted --quiet --output ${wc_out}/torus_${run}.txt --betti-csv ${wc_out}/torus_${run}.csv)
+endforeach()
+add_test(NAME witness_tool_determinism_same_complex
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${wc_out}/torus_a.txt ${wc_out}/torus_b.txt)
+add_test(NAME witness_tool_determinism_same_diagram
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${wc_out}/torus_a.csv ${wc_out}/torus_b.csv)
+set_tests_properties(witness_tool_determinism_same_complex witness_tool_determinism_same_diagram PROPERTIES
+  DEPENDS "witness_tool_determinism_a;witness_tool_determinism_b")
+set_tests_properties(witness_tool_time_limit witness_tool_determinism_a witness_tool_determinism_b
+  witness_tool_determinism_same_complex witness_tool_determinism_same_diagram PROPERTIES LABELS fast)
 wc_tool_error(missing_input "the option '--input' is required (see --help)" -k 2)
 wc_tool_error(bad_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off:4: coordinate 'nan' is not finite"
               --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_nan.off -k 2)
