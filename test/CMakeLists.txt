@@ -13,6 +13,7 @@ endfunction()
 add_subdirectory(Simplicial_complex_d)
 add_subdirectory(Tangential_complex_reconstruction)
 add_subdirectory(Witness_complex)
+add_subdirectory(fuzz)
 
 # cmake --install, then find_package(Manifold_reconstruction) from a user's project.
 add_test(NAME install_and_find_package

@@ -89,7 +89,18 @@ case('ply_absurd_count.ply', ply(['format binary_little_endian 1.0', 'element ve
      'the header announces 4000000000 vertices, more than the 12 bytes after the header can hold')
 case('ply_truncated_ascii.ply', ply(['format ascii 1.0'] + xyz,
                                     b'0.000000000 0.000000000 0.000000000\n1.000000000 0.000000000 0.000000000\n'), 0,
-     'the PLY data do not match the header: read 2 of the 3 vertices it announces, then the data stopped making sense')
+     "the file ends after 2 of the 3 'vertex' rows the header announces")
+# Found by fuzzing: CGAL's reader reads values across line ends, so a short
+# row shifted the rest and a face came out empty.
+case('ply_ragged_ascii.ply', ply(['format ascii 1.0'] + xyz + ['element face 1',
+                                                               'property list uchar int vertex_indices'],
+                                 b'0 0 0\n1e0 0\n0 1 0\n3 0 \xd1 2\n'), 11,
+     "a 'vertex' row has 2 values, too few for its properties")
+case('ply_face_empty.ply', ply(['format ascii 1.0'] + xyz + ['element face 1',
+                                                             'property list uchar int vertex_indices'],
+                               b'0 0 0\n1 0 0\n0 1 0\n0\n'), 13, 'a face needs at least one vertex')
+case('ply_non_numeric_ascii.ply', ply(['format ascii 1.0'] + xyz, b'0 0 0\n1 zero 0\n0 1 0\n'), 9,
+     "expected a number, found 'zero'")
 case('ply_nan_binary.ply', ply(['format binary_little_endian 1.0'] + xyz,
                                struct.pack('<9f', 0, 0, 0, 1, float('nan'), 0, 0, 1, 0)), 0,
      'vertex 1 has a coordinate that is not finite')

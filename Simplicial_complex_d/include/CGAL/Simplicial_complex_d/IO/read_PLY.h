@@ -43,8 +43,42 @@ struct Ply_element_header
   std::string name;
   std::uint64_t count = 0;
   std::vector<std::string> properties;
+  std::vector<char> lists;             // whether each property is a list
   std::uint64_t min_binary_bytes = 0;  // of one item
 };
+
+// The ASCII body, row by row: each row of an element has exactly the values
+// its properties need, all numbers (CGAL's reader reads values across line
+// ends, so that a short row would silently shift everything after it), and
+// each face at least one vertex.
+inline void check_ply_ascii_rows(Line_reader& r, const std::vector<Ply_element_header>& elements)
+{
+  for(const Ply_element_header& e : elements)
+    for(std::uint64_t row = 0; row < e.count; ++row) {
+      if(!r.next())
+        r.fail_file("the file ends after " + std::to_string(row) + " of the " + std::to_string(e.count) + " '" + e.name +
+                    "' rows the header announces");
+      const auto& t = r.tokens();
+      std::size_t at = 0;
+      for(std::size_t p = 0; p < e.properties.size(); ++p) {
+        if(at >= t.size()) r.fail("a '" + e.name + "' row has " + std::to_string(t.size()) + " values, too few for its properties");
+        if(!e.lists[p]) {
+          if(!Line_reader::is_number(t[at])) r.fail("expected a number, found " + quote_token(t[at]));
+          ++at;
+          continue;
+        }
+        const std::uint64_t n = r.count(at, "the length of list '" + e.properties[p] + "'", t.size());
+        if(e.name == "face" && n == 0) r.fail("a face needs at least one vertex");
+        for(std::uint64_t k = 1; k <= n; ++k)
+          if(at + k >= t.size() || !Line_reader::is_number(t[at + k]))
+            r.fail(at + k >= t.size() ? "a '" + e.name + "' row has " + std::to_string(t.size()) + " values, too few for its list"
+                                      : "expected a number, found " + quote_token(t[at + k]));
+        at += std::size_t(n) + 1;
+      }
+      if(at != t.size())
+        r.fail("a '" + e.name + "' row has " + std::to_string(t.size()) + " values, its properties need " + std::to_string(at));
+    }
+}
 
 // Checks the header thoroughly (CGAL's reader skips unknown types silently,
 // which misaligns the data) and that the announced items can fit in the file.
@@ -68,7 +102,7 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
     if(t[0] == "comment" || t[0] == "obj_info") continue;
     if(t[0] == "element") {
       if(t.size() != 3) r.fail("expected 'element NAME COUNT'");
-      elements.push_back({std::string(t[1]), r.count(2, "the element count", (std::numeric_limits<Vertex_id>::max)()), {}, 0});
+      elements.push_back({std::string(t[1]), r.count(2, "the element count", (std::numeric_limits<Vertex_id>::max)()), {}, {}, 0});
     } else if(t[0] == "property") {
       if(elements.empty()) r.fail("a property comes before any element");
       bool list = t.size() == 5 && t[1] == "list";
@@ -76,6 +110,7 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
       for(std::size_t k = 1; k + 1 < t.size(); ++k)
         if(t[k] != "list" && ply_type_size(std::string(t[k])) == 0) r.fail("unknown PLY type " + quote_token(t[k]));
       elements.back().properties.push_back(std::string(t.back()));
+      elements.back().lists.push_back(list);
       elements.back().min_binary_bytes += ply_type_size(std::string(t[list ? 2 : 1]));
     } else {
       r.fail("unexpected header line starting with " + quote_token(t[0]));
@@ -95,6 +130,7 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
   if(header_bytes + needed > file_size + 1)
     r.fail_file("the header announces " + std::to_string(vertex->count) + " vertices, more than the " +
                 std::to_string(file_size - header_bytes) + " bytes after the header can hold");
+  if(format == "ascii") check_ply_ascii_rows(r, elements);
   return elements;
 }
 
@@ -149,6 +185,7 @@ inline Point_file_content read_PLY(const std::string& path)
     result.points.push_back(p);
   }
   for(const auto& polygon : polygons) {
+    if(polygon.empty()) throw Read_error(path, 0, "a face needs at least one vertex");
     std::vector<Vertex_id> face;
     for(std::size_t v : polygon) {
       if(v >= points.size())
