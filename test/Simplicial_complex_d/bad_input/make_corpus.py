@@ -99,6 +99,15 @@ case('ply_ragged_ascii.ply', ply(['format ascii 1.0'] + xyz + ['element face 1',
 case('ply_face_empty.ply', ply(['format ascii 1.0'] + xyz + ['element face 1',
                                                              'property list uchar int vertex_indices'],
                                b'0 0 0\n1 0 0\n0 1 0\n0\n'), 13, 'a face needs at least one vertex')
+# Found by fuzzing: a binary list length read from the data made CGAL's
+# reader allocate gigabytes.
+case('ply_binary_list_too_long.ply', ply(['format binary_little_endian 1.0'] + xyz + ['element face 1',
+                                                                                   'property list uint int vertex_indices'],
+                                         struct.pack('<9f', 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack('<I', 4000000000)
+                                         + struct.pack('<3i', 0, 1, 2)), 0,
+     "a 'face' row's list 'vertex_indices' announces 4000000000 entries, more than the 12 bytes left can hold")
+case('ply_binary_truncated.ply', ply(['format binary_little_endian 1.0'] + xyz, struct.pack('<7f', 0, 0, 0, 1, 0, 0, 0)), 0,
+     'the header announces 3 vertices, more than the 28 bytes after the header can hold')
 case('ply_non_numeric_ascii.ply', ply(['format ascii 1.0'] + xyz, b'0 0 0\n1 zero 0\n0 1 0\n'), 9,
      "expected a number, found 'zero'")
 case('ply_nan_binary.ply', ply(['format binary_little_endian 1.0'] + xyz,

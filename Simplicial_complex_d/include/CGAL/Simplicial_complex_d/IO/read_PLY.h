@@ -45,7 +45,54 @@ struct Ply_element_header
   std::vector<std::string> properties;
   std::vector<char> lists;             // whether each property is a list
   std::uint64_t min_binary_bytes = 0;  // of one item
+  std::vector<std::string> count_types;  // of each list property ("" for a scalar)
+  std::vector<std::size_t> sizes;        // bytes of each scalar, or of each list entry
 };
+
+// The binary body, walked without reading it: each list length must fit in
+// the bytes left, so that no length read from the data makes CGAL's reader
+// allocate more than the file could hold, and each face needs a vertex.
+inline void check_ply_binary_rows(std::istream& in, const std::string& name, const std::vector<Ply_element_header>& elements,
+                                  bool big_endian, std::uint64_t file_size)
+{
+  std::uint64_t at = std::uint64_t(in.tellg());
+  auto ends = [&](const Ply_element_header& e) {
+    throw Read_error(name, 0, "the file ends in the middle of the '" + e.name + "' rows the header announces");
+  };
+  for(const Ply_element_header& e : elements) {
+    if(std::find(e.lists.begin(), e.lists.end(), char(1)) == e.lists.end()) {
+      if(e.count > 0 && e.min_binary_bytes > (file_size - at) / e.count) ends(e);
+      at += e.count * e.min_binary_bytes;
+      continue;
+    }
+    for(std::uint64_t row = 0; row < e.count; ++row)
+      for(std::size_t p = 0; p < e.properties.size(); ++p) {
+        if(!e.lists[p]) {
+          if(e.sizes[p] > file_size - at) ends(e);
+          at += e.sizes[p];
+          continue;
+        }
+        const std::size_t c = ply_type_size(e.count_types[p]);
+        if(c > file_size - at) ends(e);
+        unsigned char b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        in.clear();
+        in.seekg(std::streamoff(at));
+        in.read(reinterpret_cast<char*>(b), std::streamsize(c));
+        at += c;
+        std::uint64_t n = 0;
+        for(std::size_t k = 0; k < c; ++k) n |= std::uint64_t(b[big_endian ? c - 1 - k : k]) << (8 * k);
+        const std::string& t = e.count_types[p];
+        const bool is_signed = t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
+        if(is_signed && (n >> (8 * c - 1)) != 0)
+          throw Read_error(name, 0, "a '" + e.name + "' row has a negative length for its list '" + e.properties[p] + "'");
+        if(e.name == "face" && n == 0) throw Read_error(name, 0, "a face needs at least one vertex");
+        if(n > (file_size - at) / e.sizes[p])
+          throw Read_error(name, 0, "a '" + e.name + "' row's list '" + e.properties[p] + "' announces " + std::to_string(n) +
+                                        " entries, more than the " + std::to_string(file_size - at) + " bytes left can hold");
+        at += n * e.sizes[p];
+      }
+  }
+}
 
 // The ASCII body, row by row: each row of an element has exactly the values
 // its properties need, all numbers (CGAL's reader reads values across line
@@ -102,7 +149,7 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
     if(t[0] == "comment" || t[0] == "obj_info") continue;
     if(t[0] == "element") {
       if(t.size() != 3) r.fail("expected 'element NAME COUNT'");
-      elements.push_back({std::string(t[1]), r.count(2, "the element count", (std::numeric_limits<Vertex_id>::max)()), {}, {}, 0});
+      elements.push_back({std::string(t[1]), r.count(2, "the element count", (std::numeric_limits<Vertex_id>::max)()), {}, {}, 0, {}, {}});
     } else if(t[0] == "property") {
       if(elements.empty()) r.fail("a property comes before any element");
       bool list = t.size() == 5 && t[1] == "list";
@@ -111,6 +158,8 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
         if(t[k] != "list" && ply_type_size(std::string(t[k])) == 0) r.fail("unknown PLY type " + quote_token(t[k]));
       elements.back().properties.push_back(std::string(t.back()));
       elements.back().lists.push_back(list);
+      elements.back().count_types.push_back(list ? std::string(t[2]) : std::string());
+      elements.back().sizes.push_back(ply_type_size(std::string(t[list ? 3 : 1])));
       elements.back().min_binary_bytes += ply_type_size(std::string(t[list ? 2 : 1]));
     } else {
       r.fail("unexpected header line starting with " + quote_token(t[0]));
@@ -131,6 +180,7 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
     r.fail_file("the header announces " + std::to_string(vertex->count) + " vertices, more than the " +
                 std::to_string(file_size - header_bytes) + " bytes after the header can hold");
   if(format == "ascii") check_ply_ascii_rows(r, elements);
+  else check_ply_binary_rows(in, name, elements, format == "binary_big_endian", file_size);
   return elements;
 }
 
