@@ -162,7 +162,7 @@ int main(int argc, char** argv)
                             {"slivers", w.slivers}, {"landmarks_left_with_slivers", w.landmarks_left_with_slivers},
                             {"largest_weight", w.weights.empty() ? 0. : *std::max_element(w.weights.begin(), w.weights.end())}};
     report["seed"] = seed;
-    report["landmarks"] = r.steps.empty() ? 0 : r.steps.back().landmarks;
+    report["landmarks"] = r.landmarks.size();
     nlohmann::json scales = nlohmann::json::array();
     for(const auto& s : r.steps)
       scales.push_back({{"landmarks", s.landmarks}, {"radius", s.radius}, {"simplices", s.simplices}, {"betti_numbers_z2", s.betti_numbers}});

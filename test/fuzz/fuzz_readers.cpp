@@ -4,6 +4,7 @@
 // sanitizer report, another exception, a hang) is a finding.
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>

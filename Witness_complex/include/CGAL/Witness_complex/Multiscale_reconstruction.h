@@ -300,10 +300,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
 
   Multiscale_result result;
   std::vector<Vertex> landmark_vertices;
-  // The complex at the last step of the longest plateau so far (kept, not
-  // rebuilt): runs of equal Betti numbers, the first of the longest winning.
-  std::size_t run_first = 0;
-  double longest_finished = -1;
+  // The complex at the last step of the longest plateau so far (kept, not rebuilt).
   std::size_t kept_step = std::size_t(-1);
   internal::Witness_counts::Members kept_members;
   Simplicial_complex_d::Abstract_simplicial_complex kept_complex;
@@ -341,20 +338,12 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       result.steps.push_back({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(), betti});
       if(options.on_step) options.on_step(result.steps.back(), c);
       recorded_at = m;
-      const std::size_t k = result.steps.size() - 1;
-      if(std::isfinite(chosen_radius)) {
-        if(!std::isfinite(result.steps[run_first].radius) || result.steps[run_first].betti_numbers != betti) {
-          if(k > 0 && std::isfinite(result.steps[run_first].radius))
-            longest_finished = (std::max)(longest_finished, std::log(result.steps[run_first].radius / result.steps[k - 1].radius));
-          run_first = k;
-        }
-        if(std::log(result.steps[run_first].radius / chosen_radius) > longest_finished) {
-          kept_step = k;
-          if(lazy) kept_complex = std::move(c);
-          else kept_members = counts.members();
-        }
-      } else {
-        run_first = k + 1;
+      // The last step of the longest plateau so far is the final plateau's
+      // last step, if that plateau ends here: keep this complex.
+      if(longest_plateau(result.steps).last_step == result.steps.size() - 1) {
+        kept_step = result.steps.size() - 1;
+        if(lazy) kept_complex = std::move(c);
+        else kept_members = counts.members();
       }
     }
     const bool report = m == max_landmarks || (m * 100) / max_landmarks != ((m - 1) * 100) / max_landmarks;

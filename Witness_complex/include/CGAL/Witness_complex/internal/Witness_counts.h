@@ -57,8 +57,7 @@ public:
         std::copy(v + drop + 1, v + size, facet.begin() + std::ptrdiff_t(drop));
         facets[drop] = index(facet.data(), size - 1);
       }
-      Level& same = levels_[size - 1];  // the recursion may have added levels below only
-      same.facets.insert(same.facets.end(), facets.begin(), facets.begin() + std::ptrdiff_t(size));
+      level.facets.insert(level.facets.end(), facets.begin(), facets.begin() + std::ptrdiff_t(size));
     }
     return inserted.first;
   }
