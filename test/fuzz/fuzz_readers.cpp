@@ -33,7 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for(auto v : face)
         if(std::size_t(v) >= content.points.size()) __builtin_trap();
     (void)CGAL::Simplicial_complex_d::IO::complex_of_faces(content);
-  } catch(const CGAL::Simplicial_complex_d::IO::Read_error&) {
+  } catch(const CGAL::Simplicial_complex_d::IO::Read_error& e) {
+    // A CGAL assertion turned into a read error would crash a release build.
+    if(std::string(e.what()).find("CGAL ERROR") != std::string::npos) __builtin_trap();
   }
   return 0;
 }

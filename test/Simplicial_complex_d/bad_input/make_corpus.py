@@ -108,6 +108,26 @@ case('ply_binary_list_too_long.ply', ply(['format binary_little_endian 1.0'] + x
      "a 'face' row's list 'vertex_indices' announces 4000000000 entries, more than the 12 bytes left can hold")
 case('ply_binary_truncated.ply', ply(['format binary_little_endian 1.0'] + xyz, struct.pack('<7f', 0, 0, 0, 1, 0, 0, 0)), 0,
      'the header announces 3 vertices, more than the 28 bytes after the header can hold')
+# Found by fuzzing: '#' is no comment in PLY, and CGAL's reader, reading on
+# past 'end_header#', took binary data for header lines.
+case('ply_end_header_suffix.ply', b'ply\nformat binary_little_endian 1.0\n' + '\n'.join(xyz).encode() +
+     b'\nend_header#\n' + struct.pack('<9f', 0, 0, 0, 1, 0, 0, 0, 1, 0), 7,
+     "unexpected header line starting with 'end_header#'")
+# Found by fuzzing: CGAL's reader asserts (or, without assertions,
+# dereferences a null pointer) when a property it reads has another type.
+case('ply_integer_coordinates.ply', ply(['format ascii 1.0', 'element vertex 3', 'property int x', 'property float y',
+                                         'property float z'], b'0 0 0\n1 0 0\n0 1 0\n'), 0,
+     "the 'vertex' property 'x' is of type 'int': CGAL's PLY reader needs a float or a double")
+case('ply_vertices_list_coordinate.ply', ply(['format ascii 1.0', 'element vertices 1', 'property float x',
+                                              'property list uchar float y', 'property float z'], b'0 1 0 0\n'), 0,
+     "the 'vertices' property 'y' is a list: CGAL's PLY reader needs a float or a double")
+case('ply_colour_types.ply', ply(['format ascii 1.0'] + xyz + ['property uchar red', 'property float green',
+                                                               'property uchar g', 'property uchar blue'],
+                                 b'0 0 0 1 0.5 1 1\n1 0 0 1 0.5 1 1\n0 1 0 1 0.5 1 1\n'), 0,
+     "the 'vertex' property 'green' is of type 'float': CGAL's PLY reader needs a uchar")
+case('ply_face_index_type.ply', ply(['format ascii 1.0'] + xyz + ['element face 1', 'property list uchar float vertex_indices'],
+                                    b'0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'), 0,
+     "the 'face' element has no list 'vertex_indices' of int or uint: CGAL's PLY reader needs one")
 case('ply_non_numeric_ascii.ply', ply(['format ascii 1.0'] + xyz, b'0 0 0\n1 zero 0\n0 1 0\n'), 9,
      "expected a number, found 'zero'")
 case('ply_nan_binary.ply', ply(['format binary_little_endian 1.0'] + xyz,

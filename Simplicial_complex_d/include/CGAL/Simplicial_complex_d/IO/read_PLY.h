@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <istream>
 #include <limits>
 #include <map>
@@ -46,8 +47,74 @@ struct Ply_element_header
   std::vector<char> lists;             // whether each property is a list
   std::uint64_t min_binary_bytes = 0;  // of one item
   std::vector<std::string> count_types;  // of each list property ("" for a scalar)
+  std::vector<std::string> types;        // of each scalar, or of each list entry
   std::vector<std::size_t> sizes;        // bytes of each scalar, or of each list entry
+
+  // Index of the first property named `p` (the one CGAL's reader uses), or -1.
+  std::ptrdiff_t find(const std::string& p) const
+  {
+    auto it = std::find(properties.begin(), properties.end(), p);
+    return it == properties.end() ? -1 : it - properties.begin();
+  }
+  // Whether the first property named `p` is a scalar of one of `types`.
+  bool scalar_of(const std::string& p, std::initializer_list<const char*> allowed) const
+  {
+    const std::ptrdiff_t i = find(p);
+    if(i < 0 || lists[std::size_t(i)]) return false;
+    for(const char* t : allowed)
+      if(types[std::size_t(i)] == t) return true;
+    return false;
+  }
 };
+
+// The element names CGAL's PLY reader gives a meaning to.
+inline bool is_ply_vertex_element(const std::string& name) { return name == "vertex" || name == "vertices"; }
+inline bool is_ply_face_element(const std::string& name) { return name == "face" || name == "faces"; }
+
+// CGAL's reader takes properties by the types it expects, and asserts (or,
+// without assertions, dereferences a null pointer) when a property of that
+// name has another type: refuse those headers first, as it would decide.
+inline void check_ply_property_types(const Line_reader& r, const Ply_element_header& e)
+{
+  auto wrong = [&](const std::string& p, const std::string& wanted) {
+    const std::ptrdiff_t i = e.find(p);
+    const std::string found = e.lists[std::size_t(i)] ? "a list" : "of type '" + e.types[std::size_t(i)] + "'";
+    r.fail_file("the '" + e.name + "' property '" + p + "' is " + found + ": CGAL's PLY reader needs " + wanted);
+  };
+  const std::initializer_list<const char*> uchar = {"uchar", "uint8"};
+  if(is_ply_vertex_element(e.name))
+    for(const char* p : {"x", "y", "z"}) {
+      if(e.find(p) < 0) r.fail_file("the " + e.name + " element has no property '" + p + "'");
+      if(!e.scalar_of(p, {"float", "float32", "double", "float64"})) wrong(p, "a float or a double");
+    }
+  if(is_ply_vertex_element(e.name) || is_ply_face_element(e.name)) {
+    // Colours, read when red (or r), green (or g) and blue (or b) are all uchar.
+    const bool colours = (e.scalar_of("red", uchar) || e.scalar_of("r", uchar)) &&
+                         (e.scalar_of("green", uchar) || e.scalar_of("g", uchar)) &&
+                         (e.scalar_of("blue", uchar) || e.scalar_of("b", uchar));
+    static const char* const long_names[] = {"red", "green", "blue"};
+    static const char* const short_names[] = {"r", "g", "b"};
+    if(colours)
+      for(const char* p : e.scalar_of("red", uchar) ? long_names : short_names)
+        if(!e.scalar_of(p, uchar)) {
+          if(e.find(p) < 0) r.fail_file("the '" + e.name + "' element has colours without a property '" + p + "'");
+          wrong(p, "a uchar");
+        }
+  }
+  if(is_ply_face_element(e.name)) {
+    auto index_list = [&](const char* p) {
+      const std::ptrdiff_t i = e.find(p);
+      if(i < 0 || !e.lists[std::size_t(i)]) return false;
+      const std::string& t = e.types[std::size_t(i)];
+      return t == "int" || t == "int32" || t == "uint" || t == "uint32";
+    };
+    if(!index_list("vertex_indices") && !index_list("vertex_index"))
+      r.fail_file("the '" + e.name + "' element has no list 'vertex_indices' of int or uint: CGAL's PLY reader needs one");
+  }
+  if(e.name == "halfedge")
+    for(const char* p : {"source", "target"})
+      if(e.find(p) >= 0 && !e.scalar_of(p, {"uint", "uint32"})) wrong(p, "a uint");
+}
 
 // The binary body, walked without reading it: each list length must fit in
 // the bytes left, so that no length read from the data makes CGAL's reader
@@ -85,7 +152,7 @@ inline void check_ply_binary_rows(std::istream& in, const std::string& name, con
         const bool is_signed = t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
         if(is_signed && (n >> (8 * c - 1)) != 0)
           throw Read_error(name, 0, "a '" + e.name + "' row has a negative length for its list '" + e.properties[p] + "'");
-        if(e.name == "face" && n == 0) throw Read_error(name, 0, "a face needs at least one vertex");
+        if(is_ply_face_element(e.name) && n == 0) throw Read_error(name, 0, "a face needs at least one vertex");
         if(n > (file_size - at) / e.sizes[p])
           throw Read_error(name, 0, "a '" + e.name + "' row's list '" + e.properties[p] + "' announces " + std::to_string(n) +
                                         " entries, more than the " + std::to_string(file_size - at) + " bytes left can hold");
@@ -115,7 +182,7 @@ inline void check_ply_ascii_rows(Line_reader& r, const std::vector<Ply_element_h
           continue;
         }
         const std::uint64_t n = r.count(at, "the length of list '" + e.properties[p] + "'", t.size());
-        if(e.name == "face" && n == 0) r.fail("a face needs at least one vertex");
+        if(is_ply_face_element(e.name) && n == 0) r.fail("a face needs at least one vertex");
         for(std::uint64_t k = 1; k <= n; ++k)
           if(at + k >= t.size() || !Line_reader::is_number(t[at + k]))
             r.fail(at + k >= t.size() ? "a '" + e.name + "' row has " + std::to_string(t.size()) + " values, too few for its list"
@@ -132,7 +199,7 @@ inline void check_ply_ascii_rows(Line_reader& r, const std::vector<Ply_element_h
 inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const std::string& name,
                                                         std::uint64_t file_size)
 {
-  Line_reader r(in, name);
+  Line_reader r(in, name, false, false);
   if(!r.next()) r.fail_file("the file is empty");
   if(r.tokens()[0] != "ply" || r.line_number() != 1 || r.tokens().size() != 1)
     r.fail("expected 'ply' alone on the first line");
@@ -159,25 +226,30 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
       elements.back().properties.push_back(std::string(t.back()));
       elements.back().lists.push_back(list);
       elements.back().count_types.push_back(list ? std::string(t[2]) : std::string());
+      elements.back().types.push_back(std::string(t[list ? 3 : 1]));
       elements.back().sizes.push_back(ply_type_size(std::string(t[list ? 3 : 1])));
       elements.back().min_binary_bytes += ply_type_size(std::string(t[list ? 2 : 1]));
     } else {
       r.fail("unexpected header line starting with " + quote_token(t[0]));
     }
   }
-  auto vertex = std::find_if(elements.begin(), elements.end(),
-                             [](const Ply_element_header& e) { return e.name == "vertex"; });
-  if(vertex == elements.end()) r.fail_file("the header declares no 'vertex' element");
-  for(const char* p : {"x", "y", "z"})
-    if(std::find(vertex->properties.begin(), vertex->properties.end(), p) == vertex->properties.end())
-      r.fail_file(std::string("the vertex element has no property '") + p + "'");
-  if(vertex->count == 0) r.fail_file("the header announces no vertices");
+  std::uint64_t vertices = 0;
+  bool has_vertex_element = false;
+  for(const Ply_element_header& e : elements) {
+    check_ply_property_types(r, e);
+    if(is_ply_vertex_element(e.name)) {
+      has_vertex_element = true;
+      vertices += e.count;
+    }
+  }
+  if(!has_vertex_element) r.fail_file("the header declares no 'vertex' element");
+  if(vertices == 0) r.fail_file("the header announces no vertices");
   // No allocation on the header's word alone: the items must fit in the bytes left.
   std::uint64_t header_bytes = std::uint64_t(in.tellg()), needed = 0;
   for(const auto& e : elements)
     needed += e.count * (format == "ascii" ? 2 * e.properties.size() : e.min_binary_bytes);
   if(header_bytes + needed > file_size + 1)
-    r.fail_file("the header announces " + std::to_string(vertex->count) + " vertices, more than the " +
+    r.fail_file("the header announces " + std::to_string(vertices) + " vertices, more than the " +
                 std::to_string(file_size - header_bytes) + " bytes after the header can hold");
   if(format == "ascii") check_ply_ascii_rows(r, elements);
   else check_ply_binary_rows(in, name, elements, format == "binary_big_endian", file_size);
@@ -218,7 +290,7 @@ inline Point_file_content read_PLY(const std::string& path)
   }
   std::uint64_t expected = 0;
   for(const auto& e : elements)
-    if(e.name == "vertex") expected = e.count;
+    if(internal::is_ply_vertex_element(e.name)) expected += e.count;
   if(!ok || points.size() != expected)
     throw Read_error(path, 0, "the PLY data do not match the header: read " + std::to_string(points.size()) +
                                   " of the " + std::to_string(expected) + " vertices it announces" +

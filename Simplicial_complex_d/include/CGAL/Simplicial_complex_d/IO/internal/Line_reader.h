@@ -46,9 +46,11 @@ inline std::string quote_token(std::string_view token)
 class Line_reader
 {
 public:
-  // With `commas_separate`, ',' and ';' separate tokens like white space.
-  Line_reader(std::istream& in, std::string file, bool commas_separate = false)
-    : in_(in), file_(std::move(file)), commas_(commas_separate) {}
+  // With `commas_separate`, ',' and ';' separate tokens like white space;
+  // without `hash_comments`, '#' is an ordinary character (PLY has no such
+  // comments, and CGAL's PLY reader must see the same header as our check).
+  Line_reader(std::istream& in, std::string file, bool commas_separate = false, bool hash_comments = true)
+    : in_(in), file_(std::move(file)), commas_(commas_separate), hash_comments_(hash_comments) {}
 
   // Moves to the next line holding a token; false at the end of the input.
   bool next()
@@ -129,7 +131,7 @@ private:
   {
     tokens_.clear();
     std::string_view s(line_);
-    std::size_t hash = s.find('#');
+    std::size_t hash = hash_comments_ ? s.find('#') : std::string_view::npos;
     if(hash != std::string_view::npos) s = s.substr(0, hash);
     std::size_t i = 0;
     while(i < s.size()) {
@@ -148,6 +150,7 @@ private:
   std::istream& in_;
   std::string file_;
   bool commas_;
+  bool hash_comments_;
   std::string line_;
   std::vector<std::string_view> tokens_;
   std::size_t number_ = 0;
