@@ -98,6 +98,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
   double quality_seconds = since(t);
   bar.done();
   const SC::Point_cloud_d& points = tc->points();  // the kept points, as the removal left them
+  manifold_tools::throw_if_interrupted("reconstruction");
   if(!o.output.empty()) manifold_tools::write_complex_file(o.output, points, complex);
   const TC::Statistics& s = tc->statistics();
   report["strategy"] = o.strategy;
@@ -202,6 +203,7 @@ int main(int argc, char** argv)
     return 2;
   }
 
+  manifold_tools::catch_interrupts();
   try {
     auto start = std::chrono::steady_clock::now();
     SC::IO::Point_file_content content = SC::IO::read_point_file(o.input);
@@ -241,6 +243,9 @@ int main(int argc, char** argv)
     report["threads"] = 1;
 #endif
     return run<CGAL::Sequential_tag>(o, points, k, radius, report, bar, read_seconds, start);
+  } catch(const SC::Cancelled& e) {
+    std::cerr << tool << ": interrupted (" << e.what() << "): nothing written\n";
+    return manifold_tools::interrupted_exit_code;
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << '\n';
     return 2;

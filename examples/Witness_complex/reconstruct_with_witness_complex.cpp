@@ -92,6 +92,7 @@ int main(int argc, char** argv)
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
     return 2;
   }
+  manifold_tools::catch_interrupts();
   try {
     const auto start = std::chrono::steady_clock::now();
     SC::IO::Point_file_content content = SC::IO::read_point_file(input);
@@ -130,7 +131,7 @@ int main(int argc, char** argv)
     // The bar, and the time limit: a phase stopped by it keeps what it did.
     bool time_limit_reached = false;
     const SC::Progress_callback limited = [&, draw = bar.callback()](const SC::Progress& p) {
-      draw(p);
+      if(!draw(p)) return false;  // interrupted
       if(time_limit > 0 && since(start) > time_limit) time_limit_reached = true;
       return !time_limit_reached;
     };
@@ -174,6 +175,7 @@ int main(int argc, char** argv)
     report["time_limit"] = {{"seconds", time_limit}, {"reached", time_limit_reached}};
     report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};
     report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
+    manifold_tools::throw_if_interrupted("reconstruction");  // a stopped computation returned what it did
     if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);
     if(!plot.empty()) manifold_tools::write_betti_svg(plot, r);
     if(!output.empty())
@@ -196,6 +198,9 @@ int main(int argc, char** argv)
       std::cout << "time: " << since(start) << " s\n";
     }
     return 0;
+  } catch(const SC::Cancelled& e) {
+    std::cerr << tool << ": interrupted (" << e.what() << "): nothing written\n";
+    return manifold_tools::interrupted_exit_code;
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << '\n';
     return 2;

@@ -3,6 +3,8 @@
 #ifndef MANIFOLD_RECONSTRUCTION_EXAMPLES_PROGRESS_BAR_H
 #define MANIFOLD_RECONSTRUCTION_EXAMPLES_PROGRESS_BAR_H
 
+#include "interrupt.h"
+
 #include <CGAL/Simplicial_complex_d/Progress.h>
 
 #include <chrono>
@@ -18,12 +20,12 @@ public:
   explicit Progress_bar(bool enabled) : enabled_(enabled && isatty(fileno(stderr))) {}
   ~Progress_bar() { done(); }
 
-  // A callback that draws the bar and never cancels.
+  // A callback that draws the bar and cancels once the tool is interrupted.
   CGAL::Simplicial_complex_d::Progress_callback callback()
   {
     return [this](const CGAL::Simplicial_complex_d::Progress& p) {
       draw(p);
-      return true;
+      return !interrupted();
     };
   }
 

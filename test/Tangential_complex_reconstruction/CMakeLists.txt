@@ -77,6 +77,26 @@ tc_tool_error(smooth_without_k "--smooth needs the intrinsic dimension: give -k"
 tc_tool_error(off_for_3_manifold "--output ${tc_out}/s3.off: OFF and PLY files hold complexes of dimension at most 2, not 3: use .txt (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off -k 3 --quiet --output ${tc_out}/s3.off)
 
+# Hostile and degenerate input: a specific error, or the right result.
+set(tc_bad ${PROJECT_SOURCE_DIR}/test/degenerate_input)
+tc_tool_error(empty_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_empty.off: the file is empty or holds only comments"
+              --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_empty.off -k 2)
+tc_tool_error(all_identical "all 5 points are identical: nothing to reconstruct" --input ${tc_bad}/all_identical.off -k 2)
+tc_tool_error(duplicates "points 4 and 12 are identical: remove duplicate points first" --input ${tc_bad}/duplicates.off -k 2)
+tc_tool_error(collinear "the points are collinear: their affine span has dimension 1, smaller than the intrinsic dimension k = 2"
+              --input ${tc_bad}/collinear.off -k 2)
+tc_tool_error(tiny_coordinates "points 0 and 1 differ, but their squared distance underflows to 0 in double precision: rescale the points"
+              --input ${tc_bad}/tiny_coordinates.off -k 2)
+tc_tool_error(huge_coordinates "point 0 has the coordinate 1e+300: squared distances overflow beyond 5.7735e+149; rescale the points"
+              --input ${tc_bad}/huge_coordinates.off -k 2)
+tc_tool_report(collinear_curve "--input;${tc_bad}/collinear.off;-k;1"
+  "betti_numbers_z2=[1,0];is_manifold=ON;inconsistent_simplices=0;f_vector=[30,29]" "")
+# Every square of the grid is cocircular; the disk has a boundary, outside the
+# theory, where the removal moves points (the report's quality says how far).
+tc_tool_report(planar_grid "--input;${tc_bad}/planar_grid.off;-k;2"
+  "betti_numbers_z2=[1,0,0];is_manifold=ON;inconsistent_simplices=0;f_vector/0=64" "")
+set_tests_properties(tangential_tool_collinear_curve tangential_tool_planar_grid PROPERTIES LABELS fast)
+
 add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
 set_tests_properties(tangential_tool_klein_removal tangential_tool_sparsified_sphere tangential_tool_smoothed_sphere tangential_tool_sparsify_keeps_fewer_points
   PROPERTIES LABELS fast)
@@ -98,3 +118,9 @@ set_tests_properties(tangential_tool_threads_give_identical_files PROPERTIES
   DEPENDS "tangential_tool_one_thread;tangential_tool_two_threads")
 set_tests_properties(tangential_tool_one_thread tangential_tool_two_threads
   tangential_tool_threads_give_identical_files PROPERTIES LABELS fast)
+
+# Ctrl-C stops a run cleanly and writes nothing (the run takes several seconds).
+add_test(NAME tangential_tool_interrupted
+  COMMAND ${PROJECT_SOURCE_DIR}/cmake/check_interrupted_run.sh 1 "${tc_out}/so3_interrupted.txt;${tc_out}/so3_interrupted.json"
+          ${tc_tool} --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet --threads 1 --time-limit 0
+          --output ${tc_out}/so3_interrupted.txt --report ${tc_out}/so3_interrupted.json)

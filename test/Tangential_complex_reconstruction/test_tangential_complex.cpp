@@ -257,6 +257,74 @@ TEST(TangentialComplex, BadArguments)
             "points 9 and 50 are identical: remove duplicate points first");
 }
 
+// Hostile input: each gets a result equal to the well-scaled one, or a specific error.
+TEST(TangentialComplex, DegenerateAndExtremeInput)
+{
+  auto message = [](auto&& run) -> std::string {
+    try {
+      run();
+    } catch(const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  auto build = [](const SC::Point_cloud_d& points, int k) {
+    TC::Tangential_complex<> tc(points, k);
+    tc.compute_tangential_complex();
+  };
+  auto cloud = [](std::size_t D, const std::vector<std::vector<double>>& rows) {
+    SC::Point_cloud_d c(D);
+    for(const auto& r : rows) c.push_back(r);
+    return c;
+  };
+  std::vector<std::vector<double>> same(10, {1., 1., 1.}), line, flat, tiny;
+  for(int t = 0; t < 30; ++t) line.push_back({double(t), 2. * t, 3. * t});
+  for(int t = 0; t < 30; ++t) flat.push_back({double(t % 6), double(t / 6), 0., 0.});
+  SC::Point_cloud_d sphere = SC::sample_sphere(400, 2, 1., 21);
+  for(std::size_t i = 0; i < 20; ++i) tiny.push_back({sphere.point(i)[0] * 1e-300, sphere.point(i)[1] * 1e-300, sphere.point(i)[2] * 1e-300});
+  EXPECT_EQ(message([&] { build(cloud(3, same), 2); }), "all 10 points are identical: nothing to reconstruct");
+  EXPECT_EQ(message([&] { build(cloud(3, line), 2); }),
+            "the points are collinear: their affine span has dimension 1, smaller than the intrinsic dimension k = 2");
+  EXPECT_EQ(message([&] { build(cloud(4, flat), 3); }),
+            "their affine span has dimension 2, smaller than the intrinsic dimension k = 3");
+  const std::string underflow = message([&] { build(cloud(3, tiny), 2); });
+  EXPECT_EQ(underflow.substr(0, 11), "points 0 an");
+  EXPECT_NE(underflow.find(" differ, but their squared distance underflows to 0 in double precision: rescale the points"),
+            std::string::npos) << underflow;
+  SC::Point_cloud_d huge = sphere;
+  huge.point_data(5)[2] = -1e300;
+  EXPECT_EQ(message([&] { build(huge, 2); }),
+            "point 5 has the coordinate -1e+300: squared distances overflow beyond 5.7735e+149; rescale the points");
+  // A planar grid (every square cocircular) is a disk; a line for k = 1 is fine.
+  std::vector<std::vector<double>> grid;
+  for(int i = 0; i < 8; ++i)
+    for(int j = 0; j < 8; ++j) grid.push_back({double(i), double(j), 0.});
+  TC::Tangential_complex<> disk(cloud(3, grid), 2);
+  disk.compute_tangential_complex();
+  disk.remove_inconsistencies();
+  EXPECT_EQ(disk.number_of_inconsistent_simplices(), 0u);
+  EXPECT_EQ(SC::betti_numbers(disk.complex()), (Betti{1, 0, 0}));
+  TC::Tangential_complex<> segment(cloud(3, line), 1);
+  segment.compute_tangential_complex();
+  EXPECT_EQ(segment.number_of_inconsistent_simplices(), 0u);
+  EXPECT_EQ(segment.complex().f_vector(), (std::vector<std::size_t>{30, 29}));
+  // Scaled by 1e100 and 1e-100, the sphere has the same stars.
+  auto stars = [](const SC::Point_cloud_d& points) {
+    TC::Tangential_complex<> tc(points, 2);
+    tc.compute_tangential_complex();
+    std::vector<decltype(tc.star(0))> all;
+    for(std::size_t i = 0; i < tc.number_of_points(); ++i) all.push_back(tc.star(i));
+    return all;
+  };
+  const auto reference = stars(sphere);
+  for(double scale : {1e100, 1e-100}) {
+    SC::Point_cloud_d scaled(3);
+    for(std::size_t i = 0; i < sphere.size(); ++i)
+      scaled.push_back(std::vector<double>{sphere.point(i)[0] * scale, sphere.point(i)[1] * scale, sphere.point(i)[2] * scale});
+    EXPECT_EQ(stars(scaled), reference) << "scale " << scale;
+  }
+}
+
 TEST(IntrinsicDimension, EstimatedOnTheSampleManifolds)
 {
   struct Case { const char* name; SC::Point_cloud_d points; int k; };

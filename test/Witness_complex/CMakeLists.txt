@@ -64,7 +64,7 @@ wc_tool_error(strong_unrelaxed "--complex strong needs --relaxation above 0 (wit
 wc_tool_error(weighted_strong "--weighted goes with --complex weak (the weighted witness complex is a relaxed weak one) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --weighted --complex strong --relaxation 0.1)
 # Degenerate input: a specific error each, never an empty result.
-set(wc_bad ${CMAKE_CURRENT_SOURCE_DIR}/degenerate_input)
+set(wc_bad ${PROJECT_SOURCE_DIR}/test/degenerate_input)
 wc_tool_error(all_identical "all 5 points are at distance 0 from each other (identical, or too close for squared distances in double precision): nothing to reconstruct"
               --input ${wc_bad}/all_identical.off -k 1)
 wc_tool_error(tiny_coordinates "all 4 points are at distance 0 from each other (identical, or too close for squared distances in double precision): nothing to reconstruct"
@@ -115,3 +115,11 @@ set_tests_properties(multiscale_reconstruction_of_a_torus PROPERTIES LABELS fast
 add_test(NAME witness_complex_of_a_distance_matrix COMMAND witness_complex_of_a_distance_matrix)
 set_tests_properties(witness_complex_of_a_distance_matrix PROPERTIES LABELS fast
   PASS_REGULAR_EXPRESSION "40 landmarks.*\nweak witness complex: 40 edges, Betti numbers 1 1\nweighted witness complex: slivers 28 without weights, 3 with; Betti numbers 1 1 0\n")
+
+# Ctrl-C stops a run cleanly and writes nothing (the run takes several seconds).
+add_test(NAME witness_tool_interrupted
+  COMMAND ${PROJECT_SOURCE_DIR}/cmake/check_interrupted_run.sh 1
+          "${wc_out}/so3_interrupted.txt;${wc_out}/so3_interrupted.json;${wc_out}/so3_interrupted.csv;${wc_out}/so3_interrupted.svg"
+          ${wc_tool} --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --max-landmarks 1000 --quiet
+          --output ${wc_out}/so3_interrupted.txt --report ${wc_out}/so3_interrupted.json
+          --betti-csv ${wc_out}/so3_interrupted.csv --betti-plot ${wc_out}/so3_interrupted.svg)

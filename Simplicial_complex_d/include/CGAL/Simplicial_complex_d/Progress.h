@@ -73,6 +73,14 @@ public:
 
   bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
 
+  // Calls the callback again with the progress so far, so that a long step
+  // that advances nothing can still be cancelled; false once cancelled.
+  bool poll()
+  {
+    report(done_.load(std::memory_order_relaxed));
+    return !cancelled();
+  }
+
   // Reports the end of the phase; throws Cancelled if it was cancelled.
   void finish()
   {

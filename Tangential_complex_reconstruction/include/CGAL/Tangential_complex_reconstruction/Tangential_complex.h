@@ -14,14 +14,17 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
+#include <CGAL/Simplicial_complex_d/Coordinate_checks.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
+#include <CGAL/Simplicial_complex_d/internal/Affine_dimension.h>
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -97,8 +100,12 @@ public:
   \cgalNamedParamsEnd
 
   \throws std::invalid_argument when `k < 1`, `k >= D`, there are fewer than
-  `k + 2` points, points have different dimensions or non-finite coordinates,
-  or the given tangent spaces do not span `k` dimensions.
+  `k + 2` points, points have different dimensions, coordinates that are not
+  finite or so large that squared distances overflow
+  (`Simplicial_complex_d::check_coordinates_for_squared_distances()`), the
+  points lie in an affine subspace of dimension smaller than `k` (all
+  identical, or collinear for `k = 2`), or the given tangent spaces do not
+  span `k` dimensions.
   */
   template <class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Tangential_complex(const PointRange& points, int k, const NamedParameters& np = CGAL::parameters::default_values())
@@ -124,10 +131,15 @@ public:
                                   std::to_string(k + 2) + " points, got " + std::to_string(n));
     if(n > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
       throw std::invalid_argument("too many points for 32-bit vertex ids");
-    for(std::size_t i = 0; i < n; ++i)
-      for(std::size_t j = 0; j < D; ++j)
-        if(!std::isfinite(points_.coordinate(i, j)))
-          throw std::invalid_argument("point " + std::to_string(i) + " has a coordinate that is not finite");
+    Simplicial_complex_d::check_coordinates_for_squared_distances(points_);
+    // Points in a flat thinner than k would be projected onto planes they do
+    // not span, and rounding noise would make the stars.
+    const std::size_t flat = Simplicial_complex_d::internal::affine_dimension(points_, std::size_t(k));
+    if(flat == 0) throw std::invalid_argument("all " + std::to_string(n) + " points are identical: nothing to reconstruct");
+    if(flat < std::size_t(k))
+      throw std::invalid_argument(std::string(flat == 1 ? "the points are collinear: " : "") +
+                                  "their affine span has dimension " + std::to_string(flat) +
+                                  ", smaller than the intrinsic dimension k = " + std::to_string(k));
     std::size_t default_pca = k == 1 ? 10 : k == 2 ? 25 : 100;
     pca_neighbors_ = choose_parameter(get_parameter(np, internal_np::number_of_neighbors_for_pca), default_pca);
     if(pca_neighbors_ < std::size_t(k))
@@ -169,7 +181,8 @@ public:
   Computes the tangent spaces (unless given), the stars and their
   inconsistencies. On cancellation by the callback it throws
   `Simplicial_complex_d::Cancelled` and leaves the object as it was.
-  \throws std::invalid_argument when two points are identical.
+  \throws std::invalid_argument when two points are identical, or so close
+  that their squared distance underflows to 0.
   */
   void compute_tangential_complex()
   {
@@ -440,9 +453,13 @@ private:
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t).count();
     for(std::size_t i = 0; i < n; ++i)  // the first duplicate, whatever the thread schedule
-      if(out[i].duplicate_of != std::uint32_t(-1))
-        throw std::invalid_argument("points " + std::to_string(i) + " and " + std::to_string(out[i].duplicate_of) +
-                                    " are identical: remove duplicate points first");
+      if(out[i].duplicate_of != std::uint32_t(-1)) {
+        const std::string pair = "points " + std::to_string(i) + " and " + std::to_string(out[i].duplicate_of);
+        const double *a = points_.point(i), *b = points_.point(out[i].duplicate_of);
+        if(std::equal(a, a + points_.dimension(), b))
+          throw std::invalid_argument(pair + " are identical: remove duplicate points first");
+        throw std::invalid_argument(pair + " differ, but their squared distance underflows to 0 in double precision: rescale the points");
+      }
     double neighbor = 0, tangent = 0, star = 0;
     for(std::size_t i = 0; i < n; ++i) {
       max_squared_radius[i] = out[i].star.max_squared_radius;

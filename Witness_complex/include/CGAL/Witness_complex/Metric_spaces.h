@@ -4,11 +4,11 @@
 #ifndef CGAL_WITNESS_COMPLEX_METRIC_SPACES_H
 #define CGAL_WITNESS_COMPLEX_METRIC_SPACES_H
 
+#include <CGAL/Simplicial_complex_d/Coordinate_checks.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -29,20 +29,11 @@ class Euclidean_metric
 {
 public:
   /// Keeps a reference to `points`, which must outlive the metric.
-  /// \throws std::invalid_argument when a coordinate is so large that
-  /// squared distances would overflow (beyond `1e150 / sqrt(D)` in absolute value).
+  /// \throws std::invalid_argument when a coordinate is not finite or so large
+  /// that squared distances would overflow (see `Simplicial_complex_d::check_coordinates_for_squared_distances()`).
   explicit Euclidean_metric(const Simplicial_complex_d::Point_cloud_d& points) : points_(points)
   {
-    const double limit = 1e150 / std::sqrt(double((std::max)(std::size_t(1), points.dimension())));
-    for(std::size_t i = 0; i < points.size(); ++i)
-      for(std::size_t c = 0; c < points.dimension(); ++c)
-        if(!(std::fabs(points.point(i)[c]) <= limit)) {
-          char v[32], l[32];
-          std::snprintf(v, sizeof v, "%g", points.point(i)[c]);
-          std::snprintf(l, sizeof l, "%g", limit);
-          throw std::invalid_argument("point " + std::to_string(i) + " has the coordinate " + v +
-                                      ": squared distances overflow beyond " + l + "; rescale the points");
-        }
+    Simplicial_complex_d::check_coordinates_for_squared_distances(points);
   }
   /// Not from a temporary.
   explicit Euclidean_metric(Simplicial_complex_d::Point_cloud_d&&) = delete;

@@ -89,7 +89,7 @@ public:
     counts_.push_back(s_.inconsistent.size() / width);
     double last_round_seconds = 0;
     while(!s_.inconsistent.empty() && outcome.rounds < settings_.max_rounds) {
-      if(progress_.cancelled()) throw Simplicial_complex_d::Cancelled("inconsistencies");
+      if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");  // rounds may remove nothing
       // Stop when another round as long as the last one would pass the limit.
       const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
       if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > settings_.time_limit_seconds) {
@@ -233,8 +233,9 @@ private:
     in.squared_weights = &s_.squared_weights;
     in.max_squared_weight = max_weight_;
     std::vector<Star_pass_output> out(subset.size());
-    Simplicial_complex_d::internal::Progress_reporter quiet(no_callback_, "stars", subset.size());
+    Simplicial_complex_d::internal::Progress_reporter quiet(poll_, "stars", subset.size());
     star_pass<ConcurrencyTag>(in, &subset, s_.bases, out, quiet);  // tangent spaces given: bases not written
+    if(quiet.cancelled()) throw Simplicial_complex_d::Cancelled("inconsistencies");
     for(std::size_t j = 0; j < subset.size(); ++j) {
       s_.stars[subset[j]] = std::move(out[j].star.simplices);
       s_.max_squared_radius[subset[j]] = out[j].star.max_squared_radius;
@@ -281,7 +282,8 @@ private:
   bool moving_ = false;                            // the automatic strategy moves points
   std::size_t reported_ = 0;                       // progress: inconsistent simplices removed
   std::unique_ptr<Snapshot> best_;  // the best state since the automatic strategy began to move points
-  Simplicial_complex_d::Progress_callback no_callback_;  // recomputations report through the rounds
+  // Recomputations report through the rounds, but ask whether to go on.
+  Simplicial_complex_d::Progress_callback poll_ = [this](const Simplicial_complex_d::Progress&) { return progress_.poll(); };
 };
 
 } // namespace internal
