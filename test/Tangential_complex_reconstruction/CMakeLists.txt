@@ -112,12 +112,19 @@ add_test(NAME tangential_tool_one_thread
 add_test(NAME tangential_tool_two_threads
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
           --threads 2 --max-rounds 6 --time-limit 0 --output ${tc_out}/so3_2.txt)
+add_test(NAME tangential_tool_four_threads  # more threads than this machine's cores
+  COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
+          --threads 4 --max-rounds 6 --time-limit 0 --output ${tc_out}/so3_4.txt)
 add_test(NAME tangential_tool_threads_give_identical_files
   COMMAND ${CMAKE_COMMAND} -E compare_files ${tc_out}/so3_1.txt ${tc_out}/so3_2.txt)
+add_test(NAME tangential_tool_four_threads_give_identical_files
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${tc_out}/so3_1.txt ${tc_out}/so3_4.txt)
 set_tests_properties(tangential_tool_threads_give_identical_files PROPERTIES
   DEPENDS "tangential_tool_one_thread;tangential_tool_two_threads")
-set_tests_properties(tangential_tool_one_thread tangential_tool_two_threads
-  tangential_tool_threads_give_identical_files PROPERTIES LABELS fast)
+set_tests_properties(tangential_tool_four_threads_give_identical_files PROPERTIES
+  DEPENDS "tangential_tool_one_thread;tangential_tool_four_threads")
+set_tests_properties(tangential_tool_one_thread tangential_tool_two_threads tangential_tool_four_threads
+  tangential_tool_threads_give_identical_files tangential_tool_four_threads_give_identical_files PROPERTIES LABELS fast)
 
 # Ctrl-C stops a run cleanly and writes nothing (the run takes several seconds).
 add_test(NAME tangential_tool_interrupted

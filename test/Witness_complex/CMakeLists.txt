@@ -71,6 +71,22 @@ wc_tool_error(tiny_coordinates "all 4 points are at distance 0 from each other (
               --input ${wc_bad}/tiny_coordinates.off -k 2)
 wc_tool_error(huge_coordinates "point 0 has the coordinate 1e+300: squared distances overflow beyond 5.7735e+149; rescale the points"
               --input ${wc_bad}/huge_coordinates.off -k 2)
+wc_tool_error(empty_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_empty.off: the file is empty or holds only comments"
+              --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_empty.off -k 2)
+wc_tool_error(k_zero "--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '0' (see --help)"
+              --input ${wc_bad}/duplicates.off -k 0)
+# Only distances matter: collinear points, a planar grid (every square
+# cocircular) and duplicates give contractible plateaus, a duplicate is
+# never a second landmark.
+function(wc_tool_degenerate name file checks)
+  add_test(NAME witness_tool_degenerate_${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool} "-DARGS=--input;${wc_bad}/${file};-k;2;--quiet;--report;${wc_out}/degenerate_${name}.json"
+            -DREPORT=${wc_out}/degenerate_${name}.json "-DCHECKS=${checks}" -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+  set_tests_properties(witness_tool_degenerate_${name} PROPERTIES LABELS fast)
+endfunction()
+wc_tool_degenerate(collinear collinear.off "plateau/betti_numbers_z2=[1,0,0];landmarks=30")
+wc_tool_degenerate(planar_grid planar_grid.off "plateau/betti_numbers_z2=[1,0,0];landmarks=64")
+wc_tool_degenerate(duplicates duplicates.off "plateau/betti_numbers_z2=[1,0,0];landmarks=12;input/points=13")
 wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 3)
 add_test(NAME witness_tool_more_landmarks_than_points
