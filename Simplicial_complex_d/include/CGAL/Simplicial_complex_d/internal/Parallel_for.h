@@ -3,7 +3,11 @@
 //
 // One loop over [0, n) that runs sequentially or with TBB by concurrency tag.
 // Each index must write only to its own slot, so that the result does not
-// depend on the scheduling.
+// depend on the scheduling. With CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS the
+// parallel loop runs on std::threads instead of TBB's scheduler (as many as
+// TBB's max_allowed_parallelism): for ThreadSanitizer, which cannot see the
+// synchronisation inside the uninstrumented libtbb and would report every
+// hand-over of work as a race.
 
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H
@@ -15,7 +19,14 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <vector>
+#endif
 #endif
 
 namespace CGAL {
@@ -28,6 +39,19 @@ void parallel_for(std::size_t n, F&& f, std::size_t grain = 64)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+#ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
+    const std::size_t threads = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for(std::size_t begin; (begin = next.fetch_add(grain)) < n;)
+        for(std::size_t i = begin; i < (std::min)(n, begin + grain); ++i) f(i);
+    };
+    std::vector<std::thread> pool;
+    for(std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for(std::thread& t : pool) t.join();
+    return;
+#endif
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
       for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
     });
