@@ -152,7 +152,10 @@ int main(int argc, char** argv)
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
     const SC::Abstract_simplicial_complex& complex = weighted ? w.complex : r.complex;
-    const std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    // Betti numbers 0 to k: the (k+1)-simplices are there to bound k-cycles,
+    // and nothing bounds their own cycles, so b_{k+1} would mean nothing.
+    std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    if(betti.size() > std::size_t(k) + 1) betti.resize(std::size_t(k) + 1);
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
     report["complex"]["weighted"] = weighted;

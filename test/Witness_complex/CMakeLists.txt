@@ -8,7 +8,7 @@ add_test(NAME witness_tool_sphere_report
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere.json;--betti-csv;${wc_out}/sphere.csv;--betti-plot;${wc_out}/sphere.svg;--output;${wc_out}/sphere.txt"
           -DREPORT=${wc_out}/sphere.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2/2=1"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2=[1,0,1]"
           "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 # The weighted complex at the sphere's plateau: its landmarks, fewer slivers
@@ -43,7 +43,7 @@ add_test(NAME witness_tool_so3
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--max-landmarks;500;--growth;0.02;--quiet;--report;${wc_out}/so3.json"
           -DREPORT=${wc_out}/so3.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];input/ambient_dimension=9;reconstruction/betti_numbers_z2/3=1;reconstruction/betti_numbers_z2/2=1"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];input/ambient_dimension=9;reconstruction/betti_numbers_z2=[1,1,1,1]"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 add_test(NAME witness_tool_output_reads_back COMMAND analyze_complex --input ${wc_out}/sphere.txt)
 set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_tool_sphere_report

@@ -98,6 +98,9 @@ Reconstruction_quality reconstruction_quality(const Simplicial_complex_d::Point_
   if(q.simplices == 0) { q.min_thickness = 0; return q; }
   q.mean_thickness /= double(q.simplices);
   q.mean_radius_edge_ratio /= double(q.simplices);
+  // Input points that are the vertices are at distance 0 from the complex
+  // (each is a vertex of it): no search needed, the common case.
+  if(&input == &vertices || input.coordinates() == vertices.coordinates()) return q;
   // Input points against the simplices around their nearest vertex, found
   // among the neighbours of the point in the cloud of vertices and input points.
   const std::size_t m = vertices.size();
