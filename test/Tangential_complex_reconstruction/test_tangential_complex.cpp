@@ -22,6 +22,18 @@ const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
 
 SC::Point_cloud_d read(const std::string& name) { return SC::IO::read_point_file(data_dir + name).points; }
 
+// The message of the std::invalid_argument that `run` throws, or "no error".
+template <class F>
+std::string message(F&& run)
+{
+  try {
+    run();
+  } catch(const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 // Angles on a jittered hexagonal lattice, n columns and an even number of
 // rows: a well-spaced sample of the flat torus of R^4 without the
 // cocircular quadruples of a square grid.
@@ -225,14 +237,6 @@ TEST(TangentialComplex, CancellationLeavesTheObjectValid)
 
 TEST(TangentialComplex, BadArguments)
 {
-  auto message = [](auto&& make) -> std::string {
-    try {
-      make();
-    } catch(const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   SC::Point_cloud_d sphere = SC::sample_sphere(50, 2, 1., 13);
   EXPECT_EQ(message([&] { TC::Tangential_complex<> tc(sphere, 3); }),
             "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3");
@@ -260,14 +264,6 @@ TEST(TangentialComplex, BadArguments)
 // Hostile input: each gets a result equal to the well-scaled one, or a specific error.
 TEST(TangentialComplex, DegenerateAndExtremeInput)
 {
-  auto message = [](auto&& run) -> std::string {
-    try {
-      run();
-    } catch(const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   auto build = [](const SC::Point_cloud_d& points, int k) {
     TC::Tangential_complex<> tc(points, k);
     tc.compute_tangential_complex();
