@@ -1,8 +1,9 @@
-// Inconsistency removal: the skyline and flip weights on hand-made input,
+// Inconsistency removal: the skyline, flip weights and hole filling on hand-made input,
 // the strategies on samples whose stars disagree, determinism, parallel
 // against sequential, cancellation, sparsification and quality measures.
 #include <CGAL/Tangential_complex_reconstruction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
 #include <CGAL/Simplicial_complex_d/internal/Skyline.h>
 
@@ -104,6 +105,67 @@ TEST(FlipWeight, FourPointsHaveEqualPowerAtTheReturnedWeight)
   EXPECT_FALSE(bool(TC::internal::flip_weight(line, std::vector<double>(4, 0.), tau, 2, 3, line.point(0), plane)));
 }
 
+TEST(HoleFilling, OctahedronWithTwoTrianglesCutOut)
+{
+  // The octahedron: poles 0 and 1, equator 2 3 4 5; the triangles 0 2 3 and
+  // 0 3 4 are cut out, which leaves the open edges 0-2, 2-3, 3-4 and 4-0.
+  using Key = TC::internal::Simplex_key;
+  std::vector<Key> all;
+  const std::uint32_t equator[4] = {2, 3, 4, 5};
+  for(std::uint32_t pole : {0u, 1u})
+    for(int i = 0; i < 4; ++i) {
+      Key t{pole, equator[i], equator[(i + 1) % 4]};
+      std::sort(t.begin(), t.end());
+      all.push_back(t);
+    }
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {0, 2, 3, 4};
+  for(const Key& t : all)
+    if(t != Key{0, 2, 3} && t != Key{0, 3, 4}) hole.kept.push_back(t);
+  // 1 2 4 would put the kept edges 1-2 and 1-4 in three triangles; 2 3 4
+  // with 0 2 4 closes the hole across the other diagonal.
+  hole.candidates = {Key{1, 2, 4}, Key{2, 3, 4}, Key{0, 2, 4}, Key{0, 2, 3}, Key{0, 3, 4}};
+  hole.vertices.push_back(1);  // 1 2 4 needs vertex 1 in the hole
+  std::sort(hole.vertices.begin(), hole.vertices.end());
+  TC::internal::Hole_filler filler(hole, 100);
+  ASSERT_TRUE(filler.solve());
+  SC::Abstract_simplicial_complex c;
+  for(const Key& t : hole.kept) c.insert(t);
+  std::vector<Key> chosen;
+  for(std::size_t i : filler.chosen()) chosen.push_back(hole.candidates[i]);
+  for(const Key& t : chosen) c.insert(t);
+  EXPECT_EQ(chosen, (std::vector<Key>{Key{2, 3, 4}, Key{0, 2, 4}}));
+  SC::Manifold_report r = SC::manifold_report(c, 2);
+  EXPECT_TRUE(r.is_manifold());
+  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+
+  // Without the triangles of either diagonal the hole cannot be closed.
+  hole.candidates = {Key{1, 2, 4}, Key{0, 2, 3}};
+  TC::internal::Hole_filler stuck(hole, 100);
+  EXPECT_FALSE(stuck.solve());
+  // With the cut-out triangles as the only candidates, the filling puts them back.
+  hole.candidates = {Key{0, 2, 3}, Key{0, 3, 4}};
+  TC::internal::Hole_filler original(hole, 100);
+  ASSERT_TRUE(original.solve());
+  EXPECT_EQ(original.chosen(), (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(HoleFilling, PinchedLinkIsRefused)
+{
+  // Two triangles 0 1 2 and 0 3 4 meeting only at vertex 0, closed by the
+  // other sides of two tetrahedra: every edge is then in two triangles, but
+  // the link of 0 is two circles, so no filling is accepted.
+  using Key = TC::internal::Simplex_key;
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {0, 1, 2, 3, 4, 5, 6};
+  hole.kept = {Key{0, 1, 2}, Key{0, 3, 4}};
+  hole.candidates = {Key{0, 1, 5}, Key{0, 2, 5}, Key{1, 2, 5}, Key{0, 3, 6}, Key{0, 4, 6}, Key{3, 4, 6}};
+  TC::internal::Hole_filler filler(hole, 1000);
+  EXPECT_FALSE(filler.solve());
+}
+
 TEST(SimplexShape, RegularAndDegenerateSimplices)
 {
   SC::Point_cloud_d triangle(3);
@@ -164,14 +226,47 @@ TEST(InconsistencyRemoval, ManifoldsWithTheRightBettiNumbers)
   EXPECT_GT(torus.statistics().initial_inconsistent_simplices, 0u);
   expect_manifold(torus, 2, Betti{1, 2, 1}, "flat torus, 10^4 random points");
   expect_manifold(removed(read(data_dir + "sphere3D_2646.off"), 2), 2, Betti{1, 0, 1}, "sphere3D_2646");
-  // A grid-like Klein bottle in R^5: weights alone stall, moves finish.
+  // A grid-like Klein bottle in R^5: weights alone stall on its exact
+  // degeneracies, the repair (or, without it, moves) finishes.
   auto klein = removed(read(data_dir + "Kl.off"), 2);
   EXPECT_GT(klein.statistics().initial_inconsistent_simplices, 1000u);
+  auto moved_klein = removed(read(data_dir + "Kl.off"), 2, TC::parameters::repair_inconsistencies(false));
+  expect_manifold(moved_klein, 2, Betti{1, 2, 1}, "Kl.off, without repair");
+  EXPECT_EQ(moved_klein.statistics().repair_regions, 0u);
   expect_manifold(klein, 2, Betti{1, 2, 1}, "Kl.off");
   expect_manifold(removed(read(data_dir + "tore3D_1307.off"), 2), 2, Betti{1, 2, 1}, "tore3D_1307");
   expect_manifold(removed(read(data_dir + "S3_in_R4_2k_uniform.off"), 3), 3, Betti{1, 0, 0, 1}, "S3_in_R4_2k_uniform");
   const std::string klein5 = std::string(MR_SHARED_DATA_DIR) + "/gudhi/KleinBottle5D.off";
   if(std::ifstream(klein5)) expect_manifold(removed(read(klein5), 2), 2, Betti{1, 2, 1}, "KleinBottle5D");
+}
+
+TEST(InconsistencyRemoval, RepairWhereWeightsAndMovesFail)
+{
+  // SO(3) as 3 x 3 matrices in R^9 and 2 x 10^4 random points of the flat
+  // 3-torus in R^6: coarse samples, whose stars weights and moves leave
+  // inconsistent (GUDHI's perturbation too). The repair fills the regions.
+  auto so3 = removed(read(data_dir + "SO3_10000.off"), 3);
+  expect_manifold(so3, 3, Betti{1, 1, 1, 1}, "SO3_10000");
+  const TC::Statistics& s = so3.statistics();
+  EXPECT_GT(s.inconsistent_simplices_before_repair, 100u);
+  EXPECT_GT(s.repair_regions, 10u);
+  EXPECT_EQ(s.repaired_regions, s.repair_regions);
+  EXPECT_GT(s.repair_removed_simplices, 0u);
+  // The repair changes only the stars around the inconsistent regions.
+  auto one_round = removed(read(data_dir + "SO3_10000.off"), 3, TC::parameters::number_of_iterations(std::size_t(1))
+                                                                  .repair_inconsistencies(false));
+  EXPECT_GT(one_round.number_of_inconsistent_simplices(), 100u);
+  EXPECT_FALSE(SC::manifold_report(one_round.complex(), 3).is_manifold());
+  auto repaired = removed(read(data_dir + "SO3_10000.off"), 3, TC::parameters::number_of_iterations(std::size_t(1)));
+  expect_manifold(repaired, 3, Betti{1, 1, 1, 1}, "SO3_10000, one round");
+  std::size_t changed = 0;
+  for(std::size_t i = 0; i < one_round.number_of_points(); ++i) changed += repaired.star(i) != one_round.star(i);
+  EXPECT_GT(changed, 0u);
+  EXPECT_LT(changed, one_round.number_of_points() / 5);
+
+  auto torus = removed(SC::sample_flat_torus(20000, 3, 1., 2), 3);
+  expect_manifold(torus, 3, Betti{1, 3, 3, 1}, "flat 3-torus in R^6, 2 x 10^4 random points");
+  EXPECT_GT(torus.statistics().inconsistent_simplices_before_repair, 1000u);
 }
 
 TEST(InconsistencyRemoval, NoisySamplesAfterSmoothing)
@@ -229,16 +324,19 @@ TEST(InconsistencyRemoval, MovesStayWithinTheirBound)
 TEST(InconsistencyRemoval, DeterministicAndParallelEqualsSequential)
 {
   const SC::Point_cloud_d klein = read(data_dir + "Kl.off");
-  auto np = TC::parameters::random_seed(7u).number_of_iterations(std::size_t(12));
-  auto a = removed<CGAL::Parallel_tag>(klein, 2, np);
-  auto b = removed<CGAL::Parallel_tag>(klein, 2, np);
-  auto c = removed<CGAL::Sequential_tag>(klein, 2, np);
-  ASSERT_GT(a.statistics().removal_rounds, 2u);
-  EXPECT_EQ(all_stars(a), all_stars(b));
-  EXPECT_EQ(a.points().coordinates(), c.points().coordinates());
-  for(std::size_t i = 0; i < a.number_of_points(); ++i) {
-    ASSERT_EQ(a.star(i), c.star(i)) << "star " << i;
-    ASSERT_EQ(a.squared_weight(i), c.squared_weight(i)) << "weight " << i;
+  for(bool repair : {false, true}) {
+    auto np = TC::parameters::random_seed(7u).number_of_iterations(std::size_t(12)).repair_inconsistencies(repair);
+    auto a = removed<CGAL::Parallel_tag>(klein, 2, np);
+    auto b = removed<CGAL::Parallel_tag>(klein, 2, np);
+    auto c = removed<CGAL::Sequential_tag>(klein, 2, np);
+    ASSERT_GT(a.statistics().removal_rounds, repair ? 0u : 2u);
+    EXPECT_EQ(a.statistics().repair_regions > 0, repair);
+    EXPECT_EQ(all_stars(a), all_stars(b));
+    EXPECT_EQ(a.points().coordinates(), c.points().coordinates());
+    for(std::size_t i = 0; i < a.number_of_points(); ++i) {
+      ASSERT_EQ(a.star(i), c.star(i)) << "star " << i;
+      ASSERT_EQ(a.squared_weight(i), c.squared_weight(i)) << "weight " << i;
+    }
   }
 }
 

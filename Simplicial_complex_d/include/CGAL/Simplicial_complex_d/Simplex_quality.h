@@ -29,6 +29,8 @@ struct Simplex_shape
   /// Circumradius (of the smallest sphere through the vertices, in their
   /// affine hull) over the shortest edge; infinite for a degenerate simplex.
   double radius_edge_ratio = 0;
+  /// Circumradius alone; infinite for a degenerate simplex.
+  double circumradius = 0;
 };
 
 namespace internal {
@@ -104,9 +106,10 @@ Simplex_shape simplex_shape(const Point_cloud_d& points, IdIterator first, IdIte
   lu.setThreshold(1e-12);
   if(shortest > 0 && lu.isInvertible()) {
     Eigen::VectorXd a = lu.solve(0.5 * G.diagonal());
-    shape.radius_edge_ratio = (E * a).norm() / shortest;
+    shape.circumradius = (E * a).norm();
+    shape.radius_edge_ratio = shape.circumradius / shortest;
   } else {
-    shape.radius_edge_ratio = std::numeric_limits<double>::infinity();
+    shape.radius_edge_ratio = shape.circumradius = std::numeric_limits<double>::infinity();
   }
   return shape;
 }

@@ -17,6 +17,7 @@ enum concurrency_tag_t { concurrency_tag };
 enum inconsistency_removal_strategy_t { inconsistency_removal_strategy };
 enum max_relative_weight_t { max_relative_weight };
 enum sparsification_radius_t { sparsification_radius };
+enum repair_inconsistencies_t { repair_inconsistencies };
 } // namespace internal_np
 
 // CGAL's Named_function_parameters, with chaining members for this
@@ -39,6 +40,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
   CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
   CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -76,6 +78,8 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsis
 CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
 /// The radius of the epsilon-net the points are first thinned to (0: keep all points).
 CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
+/// Whether the inconsistency removal repairs the regions that weights and moves leave inconsistent (a `bool`).
+CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
 /// Seed of the random weights and moves (an `unsigned int`).
 CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
 /// Time limit in seconds of the inconsistency removal (a `double`; 0: none).

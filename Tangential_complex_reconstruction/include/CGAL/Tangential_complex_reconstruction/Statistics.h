@@ -52,6 +52,12 @@ struct Statistics
   bool removal_time_limit_reached = false;
   /// Wall time of the removal.
   double removal_seconds = 0;
+  /// Inconsistent simplices the weights and moves left to the repair (0 when it did not run).
+  std::size_t inconsistent_simplices_before_repair = 0;
+  /// Regions of inconsistent simplices the repair worked on, and those it filled.
+  std::size_t repair_regions = 0, repaired_regions = 0;
+  /// Simplices the repair added (none of the stars had them) and removed.
+  std::size_t repair_added_simplices = 0, repair_removed_simplices = 0;
 };
 
 } // namespace Tangential_complex_reconstruction

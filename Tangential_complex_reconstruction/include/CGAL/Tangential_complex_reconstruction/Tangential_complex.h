@@ -251,6 +251,13 @@ public:
       \cgalParamType{`std::size_t`}
       \cgalParamDefault{1000}
     \cgalParamNEnd
+    \cgalParamNBegin{repair_inconsistencies}
+      \cgalParamDescription{whether the regions that weights and moves leave inconsistent are repaired: cut
+        out and filled with simplices the stars proposed, or new ones on their vertices, so that the stars
+        of their points are their stars in a combinatorial manifold; the stars of all other points are kept}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{progress (inconsistent simplices removed) and cancellation}
       \cgalParamType{`Simplicial_complex_d::Progress_callback`}
@@ -276,6 +283,7 @@ public:
     settings.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     settings.time_limit_seconds = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), 0.);
     settings.max_rounds = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), std::size_t(1000));
+    settings.repair = choose_parameter(get_parameter(np, internal_np::repair_inconsistencies), true);
     if(!(settings.omega > 0 && settings.omega < 0.5))
       throw std::invalid_argument("max_relative_weight must be in (0, 0.5), got " + std::to_string(settings.omega));
     const Simplicial_complex_d::Progress_callback callback =
@@ -303,6 +311,11 @@ public:
     statistics_.removal_recomputed_stars += outcome.recomputed_stars;
     statistics_.removal_time_limit_reached = outcome.time_limit_reached;
     statistics_.removal_seconds += outcome.seconds;
+    statistics_.inconsistent_simplices_before_repair = outcome.inconsistent_before_repair;
+    statistics_.repair_regions = outcome.repair.regions;
+    statistics_.repaired_regions = outcome.repair.repaired_regions;
+    statistics_.repair_added_simplices = outcome.repair.added_simplices;
+    statistics_.repair_removed_simplices = outcome.repair.removed_simplices;
     return inconsistent_.empty();
   }
 

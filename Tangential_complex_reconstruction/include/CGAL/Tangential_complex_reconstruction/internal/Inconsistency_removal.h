@@ -14,6 +14,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Skyline_weights.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Touched_stars.h>
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
@@ -55,6 +56,7 @@ struct Removal_settings
   std::uint64_t seed = 0;
   double time_limit_seconds = 0;  // 0: none
   std::size_t max_rounds = 1000;
+  bool repair = true;  // fill the regions left inconsistent (internal/Star_repair.h)
 };
 
 struct Removal_outcome
@@ -62,6 +64,8 @@ struct Removal_outcome
   std::size_t rounds = 0, changed_points = 0, recomputed_stars = 0;
   bool time_limit_reached = false, moved_points = false;
   double seconds = 0;
+  std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
+  Repair_outcome repair;
 };
 
 template <class ConcurrencyTag>
@@ -90,6 +94,14 @@ public:
     double last_round_seconds = 0;
     while(!s_.inconsistent.empty() && outcome.rounds < settings_.max_rounds) {
       if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");  // rounds may remove nothing
+      // After the first round, and whenever the rounds have halved the
+      // inconsistencies since the last try, a repair that leaves nothing ends
+      // the removal (it fails on regions too large).
+      const std::size_t now = s_.inconsistent.size() / width;
+      if(settings_.repair && outcome.rounds > 0 && 2 * now <= repair_tried_at_) {
+        repair_tried_at_ = now;
+        if(repair(outcome, false)) break;
+      }
       // Stop when another round as long as the last one would pass the limit.
       const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
       if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > settings_.time_limit_seconds) {
@@ -136,6 +148,7 @@ public:
       s_.inconsistent = best_->inconsistent;
       moving_ = best_->moving;
     }
+    if(settings_.repair && !s_.inconsistent.empty()) repair(outcome, true);  // keeps what it could fill
     outcome.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     outcome.moved_points = moving_ || settings_.strategy == Inconsistency_removal_strategy::perturb_positions;
     return outcome;
@@ -166,12 +179,37 @@ private:
   Inconsistency_removal_strategy current_strategy()
   {
     if(settings_.strategy != Inconsistency_removal_strategy::automatic) return settings_.strategy;
-    const std::size_t r = counts_.size();
-    if(!moving_ && r >= 4 && counts_[r - 1] * 10 > counts_[r - 4] * 9) {
+    if(!moving_ && stalled()) {
       moving_ = true;
       best_ = snapshot(false);
     }
     return moving_ ? Inconsistency_removal_strategy::perturb_positions : Inconsistency_removal_strategy::skyline_weights;
+  }
+
+  // The last three rounds removed less than a tenth of the inconsistencies.
+  bool stalled() const
+  {
+    const std::size_t r = counts_.size();
+    return r >= 4 && counts_[r - 1] * 10 > counts_[r - 4] * 9;
+  }
+
+  // Repairs the regions left inconsistent; keeps the result if it leaves
+  // nothing, or if `keep_partial`. Returns whether nothing is left.
+  bool repair(Removal_outcome& outcome, bool keep_partial)
+  {
+    std::vector<std::vector<std::uint32_t>> stars = s_.stars;
+    Star_repair repairer(s_.points, stars, s_.k, [this] { return progress_.poll(); });
+    Repair_outcome result = repairer.run(s_.inconsistent);
+    if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
+    std::vector<std::uint32_t> left = inconsistent_simplices(stars, std::size_t(s_.k) + 1);
+    if(!left.empty() && !keep_partial) return false;
+    outcome.inconsistent_before_repair = s_.inconsistent.size() / (std::size_t(s_.k) + 1);
+    outcome.repair = result;
+    s_.stars.swap(stars);
+    s_.inconsistent.swap(left);
+    const std::size_t removed = counts_.front() - (std::min)(counts_.front(), s_.inconsistent.size() / (std::size_t(s_.k) + 1));
+    if(removed > reported_) { progress_.advance(removed - reported_); reported_ = removed; }
+    return s_.inconsistent.empty();
   }
 
   // Once the automatic strategy moves points, its best state so far is kept:
@@ -280,6 +318,7 @@ private:
   Touched_stars<ConcurrencyTag> touched_;
   std::vector<std::size_t> counts_;                // inconsistent simplices after each round
   bool moving_ = false;                            // the automatic strategy moves points
+  std::size_t repair_tried_at_ = std::size_t(-1);  // inconsistent simplices at the last repair that failed
   std::size_t reported_ = 0;                       // progress: inconsistent simplices removed
   std::unique_ptr<Snapshot> best_;  // the best state since the automatic strategy began to move points
   // Recomputations report through the rounds, but ask whether to go on.

@@ -1,0 +1,218 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Filling a hole of a k-dimensional complex: among candidate k-simplices, in
+// order of preference, choose a set that closes every open (k-1)-face of the
+// hole (a face of a single kept k-simplex, all of whose vertices are in the
+// hole), puts no face in three k-simplices, and gives every vertex of the
+// hole a link that is a (k-1)-sphere. A depth-first search, always on the
+// open face with the fewest usable candidates, with a limit on its nodes.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H
+
+#include <CGAL/assertions.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+using Simplex_key = std::vector<std::uint32_t>;  // sorted vertex ids
+
+struct Hole
+{
+  int k = 0;
+  std::vector<std::uint32_t> vertices;   // sorted: the vertices whose stars may change
+  std::vector<Simplex_key> kept;         // the k-simplices that stay and have a vertex in the hole
+  std::vector<Simplex_key> candidates;   // by decreasing preference, all vertices in the hole, none kept
+};
+
+// The faces of `s` without one of its vertices.
+inline std::vector<Simplex_key> facets_of(const Simplex_key& s)
+{
+  std::vector<Simplex_key> facets;
+  for(std::size_t j = 0; j < s.size(); ++j) {
+    Simplex_key f;
+    for(std::size_t t = 0; t < s.size(); ++t)
+      if(t != j) f.push_back(s[t]);
+    facets.push_back(f);
+  }
+  return facets;
+}
+
+class Hole_filler
+{
+  struct Face
+  {
+    int degree = 0;                        // kept and chosen k-simplices on it
+    std::vector<std::size_t> candidates;   // those that have it
+  };
+
+public:
+  Hole_filler(const Hole& hole, std::size_t node_limit)
+    : hole_(hole), node_limit_(node_limit), chosen_(hole.candidates.size(), 0), facets_(hole.candidates.size())
+  {
+    for(const Simplex_key& s : hole.kept)
+      for(const Simplex_key& f : facets_of(s))
+        if(in_hole(f)) ++faces_[f].degree;
+    for(std::size_t c = 0; c < hole.candidates.size(); ++c)
+      for(const Simplex_key& f : facets_of(hole.candidates[c])) {
+        CGAL_assertion(in_hole(f));
+        auto it = faces_.emplace(f, Face()).first;
+        it->second.candidates.push_back(c);
+        facets_[c].push_back(&*it);
+      }
+    for(const auto& f : faces_)
+      if(f.second.degree == 1) open_.insert(f.first);
+  }
+
+  // Whether a filling was found within the node limit; then `chosen()` has it.
+  bool solve()
+  {
+    nodes_ = 0;
+    return search();
+  }
+
+  std::vector<std::size_t> chosen() const
+  {
+    std::vector<std::size_t> c;
+    for(std::size_t i = 0; i < chosen_.size(); ++i)
+      if(chosen_[i]) c.push_back(i);
+    return c;
+  }
+
+  std::size_t nodes() const { return nodes_; }
+
+private:
+  bool in_hole(const Simplex_key& f) const
+  {
+    for(std::uint32_t v : f)
+      if(!std::binary_search(hole_.vertices.begin(), hole_.vertices.end(), v)) return false;
+    return true;
+  }
+
+  bool usable(std::size_t c) const
+  {
+    if(chosen_[c]) return false;
+    for(const auto* f : facets_[c])
+      if(f->second.degree >= 2) return false;
+    return true;
+  }
+
+  void set_chosen(std::size_t c, bool on)
+  {
+    chosen_[c] = on;
+    for(auto* f : facets_[c]) {
+      int& d = f->second.degree;
+      d += on ? 1 : -1;
+      if(d == 1) open_.insert(f->first);
+      else open_.erase(f->first);
+    }
+  }
+
+  bool search()
+  {
+    if(++nodes_ > node_limit_) return false;
+    if(open_.empty()) return links_are_spheres();
+    // The open face with the fewest usable candidates (the first in key order on ties).
+    std::vector<std::size_t> best;
+    bool found = false;
+    for(const Simplex_key& f : open_) {
+      std::vector<std::size_t> usable_here;
+      for(std::size_t c : faces_.at(f).candidates)
+        if(usable(c)) usable_here.push_back(c);
+      if(!found || usable_here.size() < best.size()) {
+        best.swap(usable_here);
+        found = true;
+        if(best.empty()) return false;
+      }
+    }
+    for(std::size_t c : best) {
+      set_chosen(c, true);
+      if(search()) return true;
+      set_chosen(c, false);
+      if(nodes_ > node_limit_) return false;
+    }
+    return false;
+  }
+
+  // Every vertex of the hole: a nonempty link, connected through its
+  // (k-2)-faces, with the Euler characteristic of the (k-1)-sphere. Every
+  // (k-2)-face of the link is then in exactly two of its simplices (no face
+  // of the complex is open or in three k-simplices), so for k <= 3 the link
+  // is a sphere.
+  bool links_are_spheres() const
+  {
+    std::map<std::uint32_t, std::vector<Simplex_key>> links;
+    auto add = [&](const Simplex_key& s) {
+      for(std::uint32_t v : s)
+        if(std::binary_search(hole_.vertices.begin(), hole_.vertices.end(), v)) {
+          Simplex_key l;
+          for(std::uint32_t w : s)
+            if(w != v) l.push_back(w);
+          links[v].push_back(l);
+        }
+    };
+    for(const Simplex_key& s : hole_.kept) add(s);
+    for(std::size_t c = 0; c < chosen_.size(); ++c)
+      if(chosen_[c]) add(hole_.candidates[c]);
+    if(links.size() != hole_.vertices.size()) return false;  // a vertex would leave the complex
+    for(const auto& l : links)
+      if(!is_sphere(l.second)) return false;
+    return true;
+  }
+
+  bool is_sphere(const std::vector<Simplex_key>& link) const
+  {
+    // Connected through ridges: union-find over the link simplices.
+    std::vector<std::size_t> parent(link.size());
+    for(std::size_t i = 0; i < link.size(); ++i) parent[i] = i;
+    auto root = [&](std::size_t x) {
+      while(parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::map<Simplex_key, std::size_t> ridge_owner;
+    std::set<Simplex_key> faces;  // all nonempty faces of the link, for the Euler characteristic
+    for(std::size_t i = 0; i < link.size(); ++i) {
+      const Simplex_key& s = link[i];
+      for(const Simplex_key& r : facets_of(s)) {
+        if(r.empty()) continue;
+        auto it = ridge_owner.emplace(r, i).first;
+        parent[root(i)] = root(it->second);
+      }
+      const std::size_t m = s.size();
+      for(std::uint32_t mask = 1; mask < (1u << m); ++mask) {
+        Simplex_key f;
+        for(std::size_t t = 0; t < m; ++t)
+          if(mask & (1u << t)) f.push_back(s[t]);
+        faces.insert(f);
+      }
+    }
+    if(hole_.k >= 2)  // S^0 is two points, not connected
+      for(std::size_t i = 0; i < link.size(); ++i)
+        if(root(i) != root(0)) return false;
+    long euler = 0;
+    for(const Simplex_key& f : faces) euler += (f.size() % 2 == 1) ? 1 : -1;
+    const long sphere = (hole_.k - 1) % 2 == 0 ? 2 : 0;  // chi(S^(k-1))
+    return euler == sphere;
+  }
+
+  const Hole& hole_;
+  std::size_t node_limit_, nodes_ = 0;
+  std::vector<char> chosen_;
+  std::map<Simplex_key, Face> faces_;  // the faces with all their vertices in the hole
+  std::vector<std::vector<std::pair<const Simplex_key, Face>*>> facets_;  // of each candidate
+  std::set<Simplex_key> open_;         // faces in exactly one k-simplex
+};
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H

@@ -1,0 +1,275 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Repair of the inconsistencies the weights and moves leave: each region of
+// inconsistent simplices is cut out of the complex, and the hole is filled
+// (internal/Hole_filling.h) with simplices that some of the stars proposed,
+// or, failing that, with new ones on the hole's vertices, or the region is
+// widened by a ring of simplices and tried again. The stars of the hole's
+// vertices become their stars in the filled complex, so they agree, and the
+// stars of all other points are untouched.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
+
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/Simplex_quality.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+struct Repair_outcome
+{
+  std::size_t regions = 0, repaired_regions = 0, added_simplices = 0, removed_simplices = 0;
+};
+
+class Star_repair
+{
+public:
+  Star_repair(const Simplicial_complex_d::Point_cloud_d& points, std::vector<std::vector<std::uint32_t>>& stars, int k,
+              std::function<bool()> go_on)
+    : points_(points), stars_(stars), k_(k), width_(std::size_t(k) + 1), go_on_(std::move(go_on))
+  {}
+
+  // Repairs the regions of the inconsistent simplices `inconsistent` (flat),
+  // one after the other, from the one with the smallest vertex.
+  Repair_outcome run(const std::vector<std::uint32_t>& inconsistent)
+  {
+    Repair_outcome outcome;
+    std::vector<std::vector<std::uint32_t>> regions = seed_regions(inconsistent);
+    std::vector<char> handled(points_.size(), 0);
+    for(const std::vector<std::uint32_t>& seed : regions) {
+      if(std::all_of(seed.begin(), seed.end(), [&](std::uint32_t v) { return handled[v] != 0; })) continue;
+      if(go_on_ && !go_on_()) break;
+      ++outcome.regions;
+      std::vector<std::uint32_t> touched;
+      if(repair(seed, outcome, touched)) ++outcome.repaired_regions;
+      for(std::uint32_t v : touched) handled[v] = 1;
+    }
+    return outcome;
+  }
+
+private:
+  // Fillings found on SO(3), the flat 3-torus and the bunny took at most 300
+  // search nodes; a hole that needs more is rarely filled at all.
+  static constexpr std::size_t node_limit = 2000;
+  static constexpr std::size_t max_hole_vertices = 2000;
+  static constexpr int widenings = 2;
+
+  Simplex_key simplex_at(const std::vector<std::uint32_t>& flat, std::size_t i) const
+  {
+    return Simplex_key(flat.begin() + std::ptrdiff_t(i), flat.begin() + std::ptrdiff_t(i + width_));
+  }
+
+  // Stars (of its vertices) that have s.
+  std::size_t votes(const Simplex_key& s) const
+  {
+    std::size_t n = 0;
+    for(std::uint32_t v : s) n += flat_contains(stars_[v], s.data(), width_) ? 1 : 0;
+    return n;
+  }
+
+  // The vertex sets of the inconsistent simplices, joined where they share a vertex.
+  std::vector<std::vector<std::uint32_t>> seed_regions(const std::vector<std::uint32_t>& inconsistent) const
+  {
+    std::vector<std::uint32_t> parent(points_.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto root = [&](std::uint32_t x) {
+      while(parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for(std::size_t i = 0; i < inconsistent.size(); i += width_)
+      for(std::size_t j = 1; j < width_; ++j) {
+        std::uint32_t a = root(inconsistent[i]), b = root(inconsistent[i + j]);
+        if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
+      }
+    std::vector<std::uint32_t> vertices(inconsistent);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_root;
+    for(std::uint32_t v : vertices) by_root.emplace_back(root(v), v);
+    std::sort(by_root.begin(), by_root.end());
+    std::vector<std::vector<std::uint32_t>> regions;
+    for(std::size_t i = 0; i < by_root.size(); ++i) {
+      if(i == 0 || by_root[i].first != by_root[i - 1].first) regions.emplace_back();
+      regions.back().push_back(by_root[i].second);
+    }
+    std::sort(regions.begin(), regions.end());  // by smallest vertex: a deterministic order
+    return regions;
+  }
+
+  // Tries the region of `seed` with star candidates, then new ones, then
+  // widened; on success, rewrites the stars of the hole's vertices.
+  bool repair(const std::vector<std::uint32_t>& seed, Repair_outcome& outcome, std::vector<std::uint32_t>& touched)
+  {
+    for(int level = 0; level <= widenings + 1; ++level) {
+      std::set<std::uint32_t> vertices(seed.begin(), seed.end());
+      std::set<Simplex_key> removed;
+      Hole hole;
+      if(!cut_out(vertices, removed, level < 2 ? 0 : level - 1, hole)) break;
+      if(level == 0) touched = hole.vertices;
+      std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
+      hole.candidates = by_preference(from_stars);
+      if(level >= 1) {
+        std::vector<Simplex_key> made = new_candidates(hole, removed);
+        hole.candidates.insert(hole.candidates.end(), made.begin(), made.end());
+      }
+      Hole_filler filler(hole, node_limit);
+      if(!filler.solve()) continue;
+      std::vector<Simplex_key> chosen;
+      for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
+      apply(hole, chosen, removed, outcome);
+      touched.insert(touched.end(), hole.vertices.begin(), hole.vertices.end());
+      return true;
+    }
+    return false;
+  }
+
+  // The hole around `vertices`: the simplices of their stars that are
+  // inconsistent, or in `rings` rings around them, are removed, and the
+  // vertices grow until every open face and every removed simplex has all
+  // its vertices in the hole. False when the hole grows too large.
+  bool cut_out(std::set<std::uint32_t>& vertices, std::set<Simplex_key>& removed, int rings, Hole& hole) const
+  {
+    for(int r = 0; r < rings; ++r) {
+      std::vector<std::uint32_t> ring(vertices.begin(), vertices.end());
+      for(std::uint32_t v : ring)
+        for(std::size_t i = 0; i < stars_[v].size(); i += width_) {
+          Simplex_key s = simplex_at(stars_[v], i);
+          removed.insert(s);
+          vertices.insert(s.begin(), s.end());
+        }
+    }
+    std::set<Simplex_key> kept;
+    for(bool grew = true; grew;) {
+      grew = false;
+      if(vertices.size() > max_hole_vertices) return false;
+      kept.clear();
+      for(std::uint32_t v : vertices)
+        for(std::size_t i = 0; i < stars_[v].size(); i += width_) {
+          Simplex_key s = simplex_at(stars_[v], i);
+          if(removed.count(s)) continue;
+          if(votes(s) == width_) {
+            kept.insert(s);
+            continue;
+          }
+          removed.insert(s);
+          for(std::uint32_t w : s) grew |= vertices.insert(w).second;
+        }
+      // Open faces of the kept simplices that reach outside the hole (a face
+      // with a vertex in the hole: all the simplices on it were seen).
+      std::map<Simplex_key, int> degree;
+      for(const Simplex_key& s : kept)
+        for(const Simplex_key& f : facets_of(s))
+          if(std::any_of(f.begin(), f.end(), [&](std::uint32_t w) { return vertices.count(w) != 0; })) ++degree[f];
+      for(const auto& f : degree)
+        if(f.second == 1)
+          for(std::uint32_t w : f.first) grew |= vertices.insert(w).second;
+    }
+    hole.k = k_;
+    hole.vertices.assign(vertices.begin(), vertices.end());
+    hole.kept.assign(kept.begin(), kept.end());
+    return true;
+  }
+
+  // Candidates from the stars: the most votes first, then the smallest circumradius.
+  std::vector<Simplex_key> by_preference(std::vector<Simplex_key> candidates) const
+  {
+    std::vector<std::pair<std::pair<long, double>, std::size_t>> key;
+    for(std::size_t i = 0; i < candidates.size(); ++i)
+      key.push_back({{-long(votes(candidates[i])), circumradius(candidates[i])}, i});
+    std::sort(key.begin(), key.end());
+    std::vector<Simplex_key> sorted;
+    for(const auto& e : key) sorted.push_back(candidates[e.second]);
+    return sorted;
+  }
+
+  double circumradius(const Simplex_key& s) const
+  {
+    return Simplicial_complex_d::simplex_shape(points_, s.begin(), s.end()).circumradius;
+  }
+
+  // New simplices: each open face with each of the hole vertices nearest
+  // to its centroid, smallest circumradius first.
+  std::vector<Simplex_key> new_candidates(const Hole& hole, const std::set<Simplex_key>& known) const
+  {
+    std::map<Simplex_key, int> degree;
+    for(const Simplex_key& s : hole.kept)
+      for(const Simplex_key& f : facets_of(s)) ++degree[f];
+    const std::set<Simplex_key> kept(hole.kept.begin(), hole.kept.end());
+    const std::size_t D = points_.dimension(), apexes = 4 * width_;
+    std::vector<std::pair<double, Simplex_key>> made;
+    std::set<Simplex_key> seen;
+    for(const auto& f : degree) {
+      if(f.second != 1) continue;
+      if(!std::all_of(f.first.begin(), f.first.end(),
+                      [&](std::uint32_t v) { return std::binary_search(hole.vertices.begin(), hole.vertices.end(), v); }))
+        continue;
+      std::vector<double> centroid(D, 0.);
+      for(std::uint32_t v : f.first)
+        for(std::size_t c = 0; c < D; ++c) centroid[c] += points_.coordinate(v, c) / double(f.first.size());
+      std::vector<std::pair<double, std::uint32_t>> near;
+      for(std::uint32_t w : hole.vertices) {
+        if(std::binary_search(f.first.begin(), f.first.end(), w)) continue;
+        double d2 = 0;
+        for(std::size_t c = 0; c < D; ++c) d2 += (points_.coordinate(w, c) - centroid[c]) * (points_.coordinate(w, c) - centroid[c]);
+        near.emplace_back(d2, w);
+      }
+      const std::size_t m = (std::min)(apexes, near.size());
+      std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(m), near.end());
+      for(std::size_t a = 0; a < m; ++a) {
+        Simplex_key s = f.first;
+        s.insert(std::upper_bound(s.begin(), s.end(), near[a].second), near[a].second);
+        if(kept.count(s) || known.count(s) || !seen.insert(s).second) continue;
+        const double r = circumradius(s);
+        if(r < std::numeric_limits<double>::infinity()) made.emplace_back(r, s);
+      }
+    }
+    std::sort(made.begin(), made.end());
+    std::vector<Simplex_key> result;
+    for(auto& e : made) result.push_back(std::move(e.second));
+    return result;
+  }
+
+  void apply(const Hole& hole, const std::vector<Simplex_key>& chosen, const std::set<Simplex_key>& removed,
+             Repair_outcome& outcome)
+  {
+    for(const Simplex_key& s : chosen) outcome.added_simplices += removed.count(s) ? 0 : 1;
+    const std::set<Simplex_key> chosen_set(chosen.begin(), chosen.end());
+    for(const Simplex_key& s : removed) outcome.removed_simplices += chosen_set.count(s) ? 0 : 1;
+    for(std::uint32_t v : hole.vertices) stars_[v].clear();
+    auto add = [&](const Simplex_key& s) {
+      for(std::uint32_t v : s)
+        if(std::binary_search(hole.vertices.begin(), hole.vertices.end(), v)) stars_[v].insert(stars_[v].end(), s.begin(), s.end());
+    };
+    for(const Simplex_key& s : hole.kept) add(s);
+    for(const Simplex_key& s : chosen) add(s);
+    for(std::uint32_t v : hole.vertices) sort_flat_simplices(stars_[v], width_);
+  }
+
+  const Simplicial_complex_d::Point_cloud_d& points_;
+  std::vector<std::vector<std::uint32_t>>& stars_;
+  int k_;
+  std::size_t width_;
+  std::function<bool()> go_on_;
+};
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
