@@ -20,6 +20,16 @@ tc_tool_report(klein_removal
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--time-limit;0;--max-rounds;200"
   "strategy=automatic;points_used=10000;inconsistent_simplices_before=3331;inconsistent_simplices=0;inconsistent_configurations=0;betti_numbers_z2=[1,2,1];is_manifold=ON;removal/time_limit_reached=OFF;quality/simplices=20000;sparsification_radius=0.0"
   "")
+# Repair: weights leave SO(3) inconsistent; the repair makes it a manifold
+# (RP^3: Z/2 Betti numbers 1 1 1 1). Without it, one round leaves a non-manifold.
+tc_tool_report(so3_repair
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--time-limit;0"
+  "inconsistent_simplices_before=3190;inconsistent_simplices=0;inconsistent_configurations=0;betti_numbers_z2=[1,1,1,1];is_manifold=ON;repair/enabled=ON;repair/added_simplices=0;f_vector/0=10000"
+  "")
+tc_tool_report(so3_without_repair
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--no-repair;--max-rounds;1"
+  "inconsistent_simplices_before=3190;inconsistent_simplices=1358;is_manifold=OFF;repair/enabled=OFF;repair/regions=0;removal/rounds=1"
+  "")
 tc_tool_report(sparsified_sphere
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--sparsify;auto;--strategy;skyline-weights"
   "strategy=skyline-weights;input/points=2646;betti_numbers_z2=[1,0,1];is_manifold=ON;inconsistent_simplices=0"
