@@ -46,7 +46,7 @@ struct Options
   double time_limit = 60;
   std::size_t max_rounds = 1000;
   int smooth = 0;
-  bool quiet = false;
+  bool quiet = false, no_repair = false;
 };
 
 // --sparsify RADIUS|auto: 'auto' is the median distance to the nearest neighbour.
@@ -77,7 +77,8 @@ compute(const Options& o, const SC::Point_cloud_d& points, int k, double radius,
   tc->remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(o.strategy))
                                .random_seed(o.seed)
                                .maximum_running_time(o.time_limit)
-                               .number_of_iterations(o.max_rounds));
+                               .number_of_iterations(o.max_rounds)
+                               .repair_inconsistencies(!o.no_repair));
   removal_seconds = since(t);
   return tc;
 }
@@ -111,6 +112,12 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
                        {"changed_points", s.removal_changed_points},
                        {"recomputed_stars", s.removal_recomputed_stars},
                        {"time_limit_reached", s.removal_time_limit_reached}};
+  report["repair"] = {{"enabled", !o.no_repair},
+                      {"inconsistent_simplices_before", s.inconsistent_simplices_before_repair},
+                      {"regions", s.repair_regions},
+                      {"repaired_regions", s.repaired_regions},
+                      {"added_simplices", s.repair_added_simplices},
+                      {"removed_simplices", s.repair_removed_simplices}};
   report["quality"] = {{"simplices", quality.simplices},
                        {"min_thickness", quality.min_thickness},
                        {"mean_thickness", quality.mean_thickness},
@@ -154,6 +161,10 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
               << "inconsistent simplices: " << before << " before removal, " << tc->number_of_inconsistent_simplices()
               << " after (" << o.strategy << ", " << s.removal_rounds << " rounds"
               << (s.removal_time_limit_reached ? ", time limit reached" : "") << ")\n";
+    if(s.repair_regions > 0)
+      std::cout << "repair: " << s.repaired_regions << " of " << s.repair_regions << " inconsistent regions filled ("
+                << s.inconsistent_simplices_before_repair << " inconsistent simplices before, "
+                << s.repair_removed_simplices << " simplices removed, " << s.repair_added_simplices << " added)\n";
     manifold_tools::print_report(std::cout, m);
     std::cout << "manifold: " << (m.is_manifold() ? "yes" : "no") << "\n"
               << "time: " << report["timings_seconds"]["total"].get<double>() << " s (stars "
@@ -183,6 +194,7 @@ int main(int argc, char** argv)
     ("time-limit", po::value(&o.time_limit), "seconds for the inconsistency removal (default 60, 0: none)")
     ("smooth", po::value(&o.smooth), "first denoise: passes of projection onto local PCA planes (default 0)")
     ("max-rounds", po::value(&o.max_rounds), "rounds of the inconsistency removal at most (default 1000)")
+    ("no-repair", po::bool_switch(&o.no_repair), "leave the regions that weights and moves cannot make consistent as they are")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
   int k = 0;

@@ -13,7 +13,9 @@ namespace Tangential_complex_reconstruction {
 /*!
 \ingroup PkgTangentialComplexReconstructionRef
 How `Tangential_complex::remove_inconsistencies()` makes the stars agree.
-All keep the points' positions except `perturb_positions`.
+All keep the points' positions except `perturb_positions`. With each of
+them, what is left inconsistent is then repaired, unless the named parameter
+`repair_inconsistencies` is `false` (see the user manual).
 */
 enum class Inconsistency_removal_strategy
 {

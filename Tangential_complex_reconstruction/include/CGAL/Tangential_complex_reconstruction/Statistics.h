@@ -54,10 +54,14 @@ struct Statistics
   double removal_seconds = 0;
   /// Inconsistent simplices the weights and moves left to the repair (0 when it did not run).
   std::size_t inconsistent_simplices_before_repair = 0;
-  /// Regions of inconsistent simplices the repair worked on, and those it filled.
-  std::size_t repair_regions = 0, repaired_regions = 0;
-  /// Simplices the repair added (none of the stars had them) and removed.
-  std::size_t repair_added_simplices = 0, repair_removed_simplices = 0;
+  /// Regions of inconsistent simplices the repair worked on.
+  std::size_t repair_regions = 0;
+  /// Regions the repair filled.
+  std::size_t repaired_regions = 0;
+  /// Simplices the repair added that none of the stars had.
+  std::size_t repair_added_simplices = 0;
+  /// Simplices the repair removed and did not put back.
+  std::size_t repair_removed_simplices = 0;
 };
 
 } // namespace Tangential_complex_reconstruction
