@@ -10,6 +10,16 @@ function(mr_add_gtest name package)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fast)
 endfunction()
 
+# Runs TOOL with the remaining arguments; it must exit with 2 and print
+# exactly "TOOL: error: EXPECTED" on stderr.
+function(mr_add_tool_error_test tool name expected)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:${tool}> "-DARGS=${ARGN}" -DEXPECTED_EXIT=2
+            "-DEXPECTED_STDERR=${tool}: error: ${expected}\n"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS fast)
+endfunction()
+
 add_subdirectory(Simplicial_complex_d)
 add_subdirectory(Tangential_complex_reconstruction)
 add_subdirectory(Witness_complex)

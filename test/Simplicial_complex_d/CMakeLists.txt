@@ -13,19 +13,11 @@ set_tests_properties(analyze_complex_on_bundled_klein_bottle PROPERTIES LABELS f
 add_test(NAME analyze_complex_rejects_point_cloud
          COMMAND analyze_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off)
 set_tests_properties(analyze_complex_rejects_point_cloud PROPERTIES LABELS fast WILL_FAIL ON)
-add_test(NAME analyze_complex_error_message
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:analyze_complex>
-                 -DARGS=--input\;${CMAKE_CURRENT_SOURCE_DIR}/bad_input/off_missing_header.off
-                 -DEXPECTED_EXIT=2
-                 "-DEXPECTED_STDERR=analyze_complex: error: ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/off_missing_header.off:1: expected the header 'OFF' or 'nOFF', found '1.0'\n"
-                 -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
-set_tests_properties(analyze_complex_error_message PROPERTIES LABELS fast)
-add_test(NAME analyze_complex_usage_error
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:analyze_complex> -DARGS=--intrinsic-dimension\;2
-                 -DEXPECTED_EXIT=2
-                 "-DEXPECTED_STDERR=analyze_complex: error: the option '--input' is required (see --help)\n"
-                 -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
-set_tests_properties(analyze_complex_usage_error PROPERTIES LABELS fast)
+mr_add_tool_error_test(analyze_complex analyze_complex_error_message
+  "${CMAKE_CURRENT_SOURCE_DIR}/bad_input/off_missing_header.off:1: expected the header 'OFF' or 'nOFF', found '1.0'"
+  --input ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/off_missing_header.off)
+mr_add_tool_error_test(analyze_complex analyze_complex_usage_error
+  "the option '--input' is required (see --help)" --intrinsic-dimension 2)
 add_test(NAME homology_of_standard_triangulations COMMAND homology_of_standard_triangulations)
 set_tests_properties(homology_of_standard_triangulations PROPERTIES LABELS fast
   PASS_REGULAR_EXPRESSION "torus \\(8 x 8 grid\\): Betti numbers 1 2 1, Euler characteristic 0, a combinatorial manifold, orientable\nKlein bottle \\(8 x 8 grid\\): Betti numbers 1 2 1, Euler characteristic 0, a combinatorial manifold, not orientable\n3-sphere \\(boundary of the 4-simplex\\): Betti numbers 1 0 0 1, Euler characteristic 0, a combinatorial manifold, orientable\nbowtie: Betti numbers 1 0 0, Euler characteristic 1, not a manifold")

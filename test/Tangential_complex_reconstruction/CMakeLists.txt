@@ -56,11 +56,7 @@ set_tests_properties(tangential_tool_summary PROPERTIES
   PASS_REGULAR_EXPRESSION "intrinsic dimension: 2 \\(given\\)\ninconsistent simplices: 0 before removal, 0 after \\(automatic, 0 rounds\\)\n.*Betti numbers \\(Z/2\\): 1 2 1\n.*manifold: yes")
 
 function(tc_tool_error name expected)
-  add_test(NAME tangential_tool_error_${name}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool} "-DARGS=${ARGN}" -DEXPECTED_EXIT=2
-            "-DEXPECTED_STDERR=reconstruct_with_tangential_complex: error: ${expected}\n"
-            -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
-  set_tests_properties(tangential_tool_error_${name} PROPERTIES LABELS fast)
+  mr_add_tool_error_test(reconstruct_with_tangential_complex tangential_tool_error_${name} "${expected}" ${ARGN})
 endfunction()
 tc_tool_error(k_not_below_D "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 3)

@@ -51,11 +51,7 @@ set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_t
 set_tests_properties(witness_tool_sphere_report witness_tool_output_reads_back PROPERTIES LABELS fast)
 
 function(wc_tool_error name expected)
-  add_test(NAME witness_tool_error_${name}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool} "-DARGS=${ARGN}" -DEXPECTED_EXIT=2
-            "-DEXPECTED_STDERR=reconstruct_with_witness_complex: error: ${expected}\n"
-            -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
-  set_tests_properties(witness_tool_error_${name} PROPERTIES LABELS fast)
+  mr_add_tool_error_test(reconstruct_with_witness_complex witness_tool_error_${name} "${expected}" ${ARGN})
 endfunction()
 wc_tool_error(unknown_complex "unknown --complex 'alpha' (expected weak, strong or lazy) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex alpha)
