@@ -5,9 +5,9 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_CONNECTED_COMPONENTS_H
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
+#include <CGAL/Simplicial_complex_d/internal/Union_find.h>
 
 #include <cstddef>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -33,24 +33,18 @@ Computes the connected components of the 1-skeleton of `complex`.
 inline Connected_components connected_components(const Abstract_simplicial_complex& complex)
 {
   std::size_t n = complex.number_of_vertices();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto root = [&](std::size_t i) {
-    while(parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  internal::Union_find<std::size_t> sets(n);
   std::vector<Simplex_handle> ends;
   for(Simplex_handle e : complex.simplices(1)) {
     ends.clear();
     complex.facets(e, std::back_inserter(ends));
-    std::size_t a = root(ends[0].index), b = root(ends[1].index);
-    if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
+    sets.unite(ends[0].index, ends[1].index);
   }
   Connected_components result;
   result.component_of_vertex.assign(n, 0);
   std::vector<std::size_t> label(n, std::size_t(-1));
   for(std::size_t i = 0; i < n; ++i) {
-    std::size_t r = root(i);
+    std::size_t r = sets.root(i);
     if(label[r] == std::size_t(-1)) label[r] = result.count++;
     result.component_of_vertex[i] = label[r];
   }

@@ -11,6 +11,8 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H
 
+#include <CGAL/Simplicial_complex_d/internal/Union_find.h>
+
 #include <CGAL/assertions.h>
 
 #include <algorithm>
@@ -30,6 +32,7 @@ struct Hole
   int k = 0;
   std::vector<std::uint32_t> vertices;   // sorted: the vertices whose stars may change
   std::vector<Simplex_key> kept;         // the k-simplices that stay and have a vertex in the hole
+  std::vector<Simplex_key> open_faces;   // faces of a single kept simplex, all vertices in the hole
   std::vector<Simplex_key> candidates;   // by decreasing preference, all vertices in the hole, none kept
 };
 
@@ -170,21 +173,14 @@ private:
 
   bool is_sphere(const std::vector<Simplex_key>& link) const
   {
-    // Connected through ridges: union-find over the link simplices.
-    std::vector<std::size_t> parent(link.size());
-    for(std::size_t i = 0; i < link.size(); ++i) parent[i] = i;
-    auto root = [&](std::size_t x) {
-      while(parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    Simplicial_complex_d::internal::Union_find<std::size_t> sets(link.size());  // connected through ridges
     std::map<Simplex_key, std::size_t> ridge_owner;
     std::set<Simplex_key> faces;  // all nonempty faces of the link, for the Euler characteristic
     for(std::size_t i = 0; i < link.size(); ++i) {
       const Simplex_key& s = link[i];
       for(const Simplex_key& r : facets_of(s)) {
         if(r.empty()) continue;
-        auto it = ridge_owner.emplace(r, i).first;
-        parent[root(i)] = root(it->second);
+        sets.unite(i, ridge_owner.emplace(r, i).first->second);
       }
       const std::size_t m = s.size();
       for(std::uint32_t mask = 1; mask < (1u << m); ++mask) {
@@ -196,7 +192,7 @@ private:
     }
     if(hole_.k >= 2)  // S^0 is two points, not connected
       for(std::size_t i = 0; i < link.size(); ++i)
-        if(root(i) != root(0)) return false;
+        if(sets.root(i) != 0) return false;
     long euler = 0;
     for(const Simplex_key& f : faces) euler += (f.size() % 2 == 1) ? 1 : -1;
     const long sphere = (hole_.k - 1) % 2 == 0 ? 2 : 0;  // chi(S^(k-1))

@@ -17,13 +17,13 @@
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
+#include <CGAL/Simplicial_complex_d/internal/Union_find.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
-#include <numeric>
 #include <set>
 #include <utility>
 #include <vector>
@@ -86,22 +86,14 @@ private:
   // The vertex sets of the inconsistent simplices, joined where they share a vertex.
   std::vector<std::vector<std::uint32_t>> seed_regions(const std::vector<std::uint32_t>& inconsistent) const
   {
-    std::vector<std::uint32_t> parent(points_.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    auto root = [&](std::uint32_t x) {
-      while(parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    Simplicial_complex_d::internal::Union_find<std::uint32_t> sets(points_.size());
     for(std::size_t i = 0; i < inconsistent.size(); i += width_)
-      for(std::size_t j = 1; j < width_; ++j) {
-        std::uint32_t a = root(inconsistent[i]), b = root(inconsistent[i + j]);
-        if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
-      }
+      for(std::size_t j = 1; j < width_; ++j) sets.unite(inconsistent[i], inconsistent[i + j]);
     std::vector<std::uint32_t> vertices(inconsistent);
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     std::vector<std::pair<std::uint32_t, std::uint32_t>> by_root;
-    for(std::uint32_t v : vertices) by_root.emplace_back(root(v), v);
+    for(std::uint32_t v : vertices) by_root.emplace_back(sets.root(v), v);
     std::sort(by_root.begin(), by_root.end());
     std::vector<std::vector<std::uint32_t>> regions;
     for(std::size_t i = 0; i < by_root.size(); ++i) {
@@ -170,15 +162,18 @@ private:
           removed.insert(s);
           for(std::uint32_t w : s) grew |= vertices.insert(w).second;
         }
-      // Open faces of the kept simplices that reach outside the hole (a face
-      // with a vertex in the hole: all the simplices on it were seen).
+      // Open faces of the kept simplices (a face with a vertex in the hole:
+      // all the simplices on it were seen); their vertices join the hole.
       std::map<Simplex_key, int> degree;
       for(const Simplex_key& s : kept)
         for(const Simplex_key& f : facets_of(s))
           if(std::any_of(f.begin(), f.end(), [&](std::uint32_t w) { return vertices.count(w) != 0; })) ++degree[f];
+      hole.open_faces.clear();
       for(const auto& f : degree)
-        if(f.second == 1)
+        if(f.second == 1) {
+          hole.open_faces.push_back(f.first);
           for(std::uint32_t w : f.first) grew |= vertices.insert(w).second;
+        }
     }
     hole.k = k_;
     hole.vertices.assign(vertices.begin(), vertices.end());
@@ -207,24 +202,17 @@ private:
   // to its centroid, smallest circumradius first.
   std::vector<Simplex_key> new_candidates(const Hole& hole, const std::set<Simplex_key>& known) const
   {
-    std::map<Simplex_key, int> degree;
-    for(const Simplex_key& s : hole.kept)
-      for(const Simplex_key& f : facets_of(s)) ++degree[f];
     const std::set<Simplex_key> kept(hole.kept.begin(), hole.kept.end());
     const std::size_t D = points_.dimension(), apexes = 4 * width_;
     std::vector<std::pair<double, Simplex_key>> made;
     std::set<Simplex_key> seen;
-    for(const auto& f : degree) {
-      if(f.second != 1) continue;
-      if(!std::all_of(f.first.begin(), f.first.end(),
-                      [&](std::uint32_t v) { return std::binary_search(hole.vertices.begin(), hole.vertices.end(), v); }))
-        continue;
+    for(const Simplex_key& face : hole.open_faces) {
       std::vector<double> centroid(D, 0.);
-      for(std::uint32_t v : f.first)
-        for(std::size_t c = 0; c < D; ++c) centroid[c] += points_.coordinate(v, c) / double(f.first.size());
+      for(std::uint32_t v : face)
+        for(std::size_t c = 0; c < D; ++c) centroid[c] += points_.coordinate(v, c) / double(face.size());
       std::vector<std::pair<double, std::uint32_t>> near;
       for(std::uint32_t w : hole.vertices) {
-        if(std::binary_search(f.first.begin(), f.first.end(), w)) continue;
+        if(std::binary_search(face.begin(), face.end(), w)) continue;
         double d2 = 0;
         for(std::size_t c = 0; c < D; ++c) d2 += (points_.coordinate(w, c) - centroid[c]) * (points_.coordinate(w, c) - centroid[c]);
         near.emplace_back(d2, w);
@@ -232,7 +220,7 @@ private:
       const std::size_t m = (std::min)(apexes, near.size());
       std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(m), near.end());
       for(std::size_t a = 0; a < m; ++a) {
-        Simplex_key s = f.first;
+        Simplex_key s = face;
         s.insert(std::upper_bound(s.begin(), s.end(), near[a].second), near[a].second);
         if(kept.count(s) || known.count(s) || !seen.insert(s).second) continue;
         const double r = circumradius(s);
