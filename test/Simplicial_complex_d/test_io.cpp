@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -367,4 +368,25 @@ TEST(NeighborSearch, ExactInHighDimensionThroughAProjection)
   SC::Neighbor_search_d low(sphere);
   EXPECT_EQ(low.projection_dimension(), 3u);
   EXPECT_EQ(low.nearest_neighbors(3, 100).size(), 49u);  // all the others
+}
+
+TEST(NeighborSearch, SpatialOrderIsALocalPermutation)
+{
+  // Along the order, consecutive points are close: on 4000 random points of
+  // a flat torus rotated into R^64, much closer than consecutive indices.
+  SC::Point_cloud_d torus = SC::random_isometric_embedding(SC::sample_flat_torus(4000, 2, 1., 5), 64, 6);
+  SC::Neighbor_search_d search(torus);
+  std::vector<std::uint32_t> order = search.spatial_order();
+  EXPECT_EQ(order, search.spatial_order());  // deterministic
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for(std::uint32_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], i);
+  double along = 0, by_index = 0;
+  for(std::size_t j = 1; j < order.size(); ++j) {
+    along += std::sqrt(search.squared_distance(order[j - 1], order[j]));
+    by_index += std::sqrt(search.squared_distance(j - 1, j));
+  }
+  EXPECT_LT(along, by_index / 10);
+  SC::Point_cloud_d one = SC::sample_sphere(1, 2, 1., 4);
+  EXPECT_EQ(SC::Neighbor_search_d(one).spatial_order(), std::vector<std::uint32_t>{0});
 }

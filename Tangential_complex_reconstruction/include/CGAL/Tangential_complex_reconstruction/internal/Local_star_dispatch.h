@@ -141,13 +141,15 @@ void star_pass_in(const Star_pass_input& in, const std::vector<std::uint32_t>* s
                   std::vector<Star_pass_output>& outputs, Simplicial_complex_d::internal::Progress_reporter& progress)
 {
   const std::size_t m = subset ? subset->size() : in.points.size();
-  auto point = [subset](std::size_t j) { return subset ? std::size_t((*subset)[j]) : j; };
+  // All points: in spatial order, for the caches, each output at its point.
+  const std::vector<std::uint32_t> order = subset ? std::vector<std::uint32_t>() : in.search.spatial_order();
+  auto point = [&](std::size_t j) { return std::size_t(subset ? (*subset)[j] : order[j]); };
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
     tbb::enumerable_thread_specific<Local_star<LocalKernel>> locals(in.k);
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(m, [&](std::size_t j) {
       if(progress.cancelled()) return;
-      one_point(locals.local(), point(j), in, bases, outputs[j]);
+      one_point(locals.local(), point(j), in, bases, outputs[subset ? j : point(j)]);
       progress.advance();
     }, 16);
     return;
@@ -160,7 +162,7 @@ void star_pass_in(const Star_pass_input& in, const std::vector<std::uint32_t>* s
   Local_star<LocalKernel> local(in.k);
   for(std::size_t j = 0; j < m; ++j) {
     if(progress.cancelled()) return;
-    one_point(local, point(j), in, bases, outputs[j]);
+    one_point(local, point(j), in, bases, outputs[subset ? j : point(j)]);
     progress.advance();
   }
 }
