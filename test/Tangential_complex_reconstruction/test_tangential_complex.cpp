@@ -150,6 +150,58 @@ TEST(TangentialComplex, StarsEqualBruteForceStars)
   }
 }
 
+TEST(TangentialComplex, FilteredStarsEqualTriangulatedStars)
+{
+  // For k = 2 a star comes from p's power cell clipped in doubles unless a
+  // decision is close; it must be CGAL's star, complete or not, with or
+  // without weights, at every stage of a star's growth. Kl.off is a grid:
+  // near-ties that must go to the triangulation.
+  std::size_t filtered = 0, triangulated = 0;
+  for(const SC::Point_cloud_d& points :
+      {SC::sample_flat_torus(3000, 2, 1., 5), read("Kl.off"), read("sphere3D_2646.off")}) {
+    TC::Tangential_complex<> tc(points, 2);
+    tc.compute_tangential_complex();
+    SC::Neighbor_search_d search(points);
+    TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<2>>> fast(2), exact(2, false);
+    SC::internal::Random_source random(3);
+    std::vector<double> weight(points.size());
+    double max_weight = 0;
+    for(std::uint32_t i = 0; i < points.size(); ++i) {
+      weight[i] = random.uniform(0, 0.2) * search.nearest_neighbors(i, 1)[0].squared_distance;
+      max_weight = (std::max)(max_weight, weight[i]);
+    }
+    const std::size_t before = fast.triangulated_stars();
+    std::size_t stars = 0;
+    for(bool weighted : {false, true}) {
+      auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
+      for(std::uint32_t i = 0; i < points.size(); ++i) {
+        std::vector<SC::Neighbor> nn = search.nearest_neighbors(i, 24);
+        fast.reset(points, i, tc.tangent_space(i), w);
+        exact.reset(points, i, tc.tangent_space(i), w);
+        std::size_t used = 0;
+        for(std::size_t upto : {3, 6, 10, 24}) {
+          fast.add(nn, used, upto, w);
+          exact.add(nn, used, upto, w);
+          used = upto;
+          TC::internal::Local_star_result a = fast.star(max_weight), b = exact.star(max_weight);
+          ++stars;
+          ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
+          if(!b.complete) continue;
+          ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
+          ASSERT_NEAR(a.certified_radius, b.certified_radius, 1e-9 * b.certified_radius);
+          ASSERT_NEAR(a.max_squared_radius, b.max_squared_radius, 1e-9 * b.max_squared_radius);
+        }
+      }
+    }
+    const std::size_t here = fast.triangulated_stars() - before;
+    EXPECT_GT(here, 0u);
+    triangulated += here;
+    filtered += stars - here;
+  }
+  EXPECT_EQ(filtered + triangulated, std::size_t(2 * 4 * (3000 + 10000 + 2646)));
+  EXPECT_GT(filtered, 4 * triangulated);  // the filter does answer most of them
+}
+
 TEST(TangentialComplex, GivenTangentSpaces)
 {
   // The exact tangent of the unit circle at (cos a, sin a) is (-sin a, cos a).

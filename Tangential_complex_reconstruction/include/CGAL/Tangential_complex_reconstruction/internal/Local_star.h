@@ -13,6 +13,7 @@
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_cell_2.h>
 
 #include <CGAL/Regular_triangulation.h>
 #include <CGAL/Regular_triangulation_traits_adapter.h>
@@ -68,7 +69,12 @@ class Local_star
   using Neighbor = Simplicial_complex_d::Neighbor;
 
 public:
-  explicit Local_star(int k) : k_(k), y_(k) {}
+  // `filtered`: for k = 2, the star from p's power cell in doubles when no
+  // decision is close (the same star), CGAL's triangulation otherwise.
+  explicit Local_star(int k, bool filtered = true) : k_(k), filtered_(filtered && k == 2), y_(k) {}
+
+  // Stars the triangulation had to compute (k = 2: those the filter could not).
+  std::size_t triangulated_stars() const { return triangulated_; }
 
   // Starts the star of p: `basis` (D x k orthonormal columns) spans T_p;
   // `squared_weight(i)` is point i's own weight w(i), 0 without weights.
@@ -81,42 +87,29 @@ public:
     p_ = p;
     const Eigen::Index D = Eigen::Index(points.dimension());
     origin_ = Eigen::Map<const Eigen::VectorXd>(points.point(p), D);
-    // A fresh triangulation: clear() would keep the hidden points of earlier
-    // stars, and a new one starts its point-location walk from the same
-    // random seed (0), so a star does not depend on the stars the thread
-    // computed before: parallel runs give the sequential result.
-    rt_.emplace(k_);
+    // The triangulation is made when a star first needs it.
+    rt_.reset();
     local_.clear();
     weights_.clear();
     ids_.clear();
     append_projected(p, squared_weight(p), 0.);
-    vp_ = rt_->insert(weighted(0));
-    vp_->data().row = 0;
   }
 
-  // Inserts neighbors[from, to) (increasing distance from p).
+  // Adds neighbors[from, to) (increasing distance from p).
   template <class Squared_weight>
   void add(const std::vector<Neighbor>& neighbors, std::size_t from, std::size_t to, const Squared_weight& squared_weight)
   {
-    for(std::size_t r = from; r < to; ++r) {
-      const Neighbor& q = neighbors[r];
-      append_projected(q.index, squared_weight(q.index), q.squared_distance);
-      // The walk starts from p, which is never hidden (every other point q
-      // has w(q) < l_q^2 <= |q - p|^2, so p's power cell holds p); a later
-      // point may hide any other vertex, which then cannot serve as a hint.
-      auto v = rt_->insert(weighted(ids_.size() - 1), vp_);
-      if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
-      // The same weighted point as an earlier neighbour (mirror images across
-      // T_p): CGAL returns the existing vertex, which keeps the earlier one.
-      if(v->data().row != Row::none) continue;
-      v->data().row = std::uint32_t(ids_.size() - 1);
-    }
+    for(std::size_t r = from; r < to; ++r)
+      append_projected(neighbors[r].index, squared_weight(neighbors[r].index), neighbors[r].squared_distance);
   }
 
-  // The star of p among the points inserted so far; `max_squared_weight`
-  // bounds the weights of all points, inserted or not.
+  // The star of p among the points added so far; `max_squared_weight`
+  // bounds the weights of all points, added or not.
   Local_star_result star(double max_squared_weight)
   {
+    if(filtered_ && cell_.compute(local_.data(), weights_.data(), ids_.size())) return star_from_cell(max_squared_weight);
+    ++triangulated_;
+    triangulate();
     Local_star_result result;
     if(rt_->current_dimension() < k_) return result;  // the neighbours do not span T_p
     cells_.clear();
@@ -161,6 +154,55 @@ public:
   }
 
 private:
+  // Brings the triangulation up to the points added.
+  void triangulate()
+  {
+    if(!rt_) {
+      // A fresh triangulation: clear() would keep the hidden points of earlier
+      // stars, and a new one starts its point-location walk from the same
+      // random seed (0), so a star does not depend on the stars the thread
+      // computed before: parallel runs give the sequential result.
+      rt_.emplace(k_);
+      vp_ = rt_->insert(weighted(0));
+      vp_->data().row = 0;
+      inserted_ = 1;
+    }
+    for(; inserted_ < ids_.size(); ++inserted_) {
+      // The walk starts from p, which is never hidden (every other point q
+      // has w(q) < l_q^2 <= |q - p|^2, so p's power cell holds p); a later
+      // point may hide any other vertex, which then cannot serve as a hint.
+      auto v = rt_->insert(weighted(inserted_), vp_);
+      if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
+      // The same weighted point as an earlier neighbour (mirror images across
+      // T_p): CGAL returns the existing vertex, which keeps the earlier one.
+      if(v->data().row != Row::none) continue;
+      v->data().row = std::uint32_t(inserted_);
+    }
+  }
+
+  // The star read from p's power cell (k = 2): a triangle at each corner,
+  // the corner being its power centre.
+  Local_star_result star_from_cell(double max_squared_weight) const
+  {
+    Local_star_result result;
+    result.complete = true;
+    double radius = 0, max_r2 = 0;
+    for(std::size_t i = 0; i < cell_.size(); ++i) {
+      const double cx = cell_.corner_x(i), cy = cell_.corner_y(i);
+      const double r2 = cx * cx + cy * cy - weights_[0];  // power of the centre from p, at the origin
+      radius = (std::max)(radius, std::sqrt((std::max)(0., r2 + weights_[0])) +
+                                    std::sqrt((std::max)(0., r2 + max_squared_weight)));
+      max_r2 = (std::max)(max_r2, r2);
+      std::uint32_t simplex[3] = {ids_[0], ids_[cell_.edge_row(i)], ids_[cell_.edge_row((i + 1) % cell_.size())]};
+      std::sort(simplex, simplex + 3);
+      result.simplices.insert(result.simplices.end(), simplex, simplex + 3);
+    }
+    result.certified_radius = radius;
+    result.max_squared_radius = max_r2;
+    sort_flat_simplices(result.simplices, 3);
+    return result;
+  }
+
   // Appends point `id`, of weight w at squared distance d2 from p: its
   // coordinates in T_p, and the weight less its squared distance to T_p.
   void append_projected(std::uint32_t id, double w, double d2)
@@ -187,7 +229,11 @@ private:
   }
 
   int k_;
+  bool filtered_;
+  std::size_t triangulated_ = 0;
+  Power_cell_2 cell_;
   std::optional<RT> rt_;
+  std::size_t inserted_ = 0;  // points added that the triangulation has
   const Simplicial_complex_d::Point_cloud_d* points_ = nullptr;
   Eigen::MatrixXd basis_;
   Eigen::VectorXd origin_, y_;
