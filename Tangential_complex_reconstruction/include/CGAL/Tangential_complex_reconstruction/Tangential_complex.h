@@ -200,7 +200,7 @@ public:
     star_pass(search, bases, stars, max_squared_radius, nearest_squared_distance, statistics, seconds(t));
 
     t = Clock::now();
-    std::vector<std::uint32_t> inconsistent = internal::inconsistent_simplices(stars, std::size_t(k_) + 1);
+    std::vector<std::uint32_t> inconsistent = internal::inconsistent_simplices<ConcurrencyTag>(stars, std::size_t(k_) + 1);
     statistics.inconsistencies_seconds = seconds(t);
 
     bases_.swap(bases);

@@ -130,7 +130,7 @@ public:
         changed = q;
       }
       recompute(affected);
-      s_.inconsistent = inconsistent_simplices(s_.stars, width);
+      s_.inconsistent = inconsistent_simplices<ConcurrencyTag>(s_.stars, width);
       counts_.push_back(s_.inconsistent.size() / width);
       if(settings_.strategy == Inconsistency_removal_strategy::automatic) keep_if_best();
       ++outcome.rounds;
@@ -201,7 +201,7 @@ private:
     Star_repair repairer(s_.points, stars, s_.k, [this] { return progress_.poll(); });
     Repair_outcome result = repairer.run(s_.inconsistent);
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
-    std::vector<std::uint32_t> left = inconsistent_simplices(stars, std::size_t(s_.k) + 1);
+    std::vector<std::uint32_t> left = inconsistent_simplices<ConcurrencyTag>(stars, std::size_t(s_.k) + 1);
     if(!left.empty() && !keep_partial) return false;
     outcome.inconsistent_before_repair = s_.inconsistent.size() / (std::size_t(s_.k) + 1);
     outcome.repair = result;

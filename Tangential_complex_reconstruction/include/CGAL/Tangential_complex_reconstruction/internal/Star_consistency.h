@@ -7,7 +7,10 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_CONSISTENCY_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_CONSISTENCY_H
 
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+
+#include <algorithm>
 
 #include <cstdint>
 #include <vector>
@@ -16,29 +19,36 @@ namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
-// The inconsistent simplices, each once, sorted, flattened (width ids each).
-inline std::vector<std::uint32_t> inconsistent_simplices(const std::vector<std::vector<std::uint32_t>>& stars,
-                                                         std::size_t width)
+// The inconsistent simplices, each once, sorted, flattened (width ids each);
+// with Parallel_tag the points are checked in parallel, by blocks.
+template <class ConcurrencyTag = CGAL::Sequential_tag>
+std::vector<std::uint32_t> inconsistent_simplices(const std::vector<std::vector<std::uint32_t>>& stars,
+                                                  std::size_t width)
 {
-  std::vector<std::uint32_t> found;
-  for(std::uint32_t p = 0; p < stars.size(); ++p) {
-    const std::vector<std::uint32_t>& star = stars[p];
-    for(std::size_t s = 0; s < star.size(); s += width) {
-      const std::uint32_t* simplex = star.data() + s;
-      // Report each simplex from its smallest vertex that has it, once.
-      bool seen_before = false, consistent = true;
-      for(std::size_t i = 0; i < width; ++i) {
-        std::uint32_t q = simplex[i];
-        if(q == p) continue;
-        bool has = flat_contains(stars[q], simplex, width);
-        if(!has) consistent = false;
-        else if(q < p) seen_before = true;
+  constexpr std::size_t block = 4096;
+  std::vector<std::vector<std::uint32_t>> found((stars.size() + block - 1) / block);
+  Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(found.size(), [&](std::size_t b) {
+    for(std::uint32_t p = std::uint32_t(b * block); p < (std::min)(stars.size(), (b + 1) * block); ++p) {
+      const std::vector<std::uint32_t>& star = stars[p];
+      for(std::size_t s = 0; s < star.size(); s += width) {
+        const std::uint32_t* simplex = star.data() + s;
+        // Report each simplex from its smallest vertex that has it, once.
+        bool seen_before = false, consistent = true;
+        for(std::size_t i = 0; i < width; ++i) {
+          std::uint32_t q = simplex[i];
+          if(q == p) continue;
+          bool has = flat_contains(stars[q], simplex, width);
+          if(!has) consistent = false;
+          else if(q < p) seen_before = true;
+        }
+        if(!consistent && !seen_before) found[b].insert(found[b].end(), simplex, simplex + width);
       }
-      if(!consistent && !seen_before) found.insert(found.end(), simplex, simplex + width);
     }
-  }
-  sort_flat_simplices(found, width);  // already unique; sorted for a deterministic order
-  return found;
+  }, 1);
+  std::vector<std::uint32_t> all;
+  for(const std::vector<std::uint32_t>& f : found) all.insert(all.end(), f.begin(), f.end());
+  sort_flat_simplices(all, width);  // already unique; sorted for a deterministic order
+  return all;
 }
 
 } // namespace internal
