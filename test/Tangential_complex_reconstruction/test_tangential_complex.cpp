@@ -202,6 +202,43 @@ TEST(TangentialComplex, FilteredStarsEqualTriangulatedStars)
   EXPECT_GT(filtered, 4 * triangulated);  // the filter does answer most of them
 }
 
+TEST(TangentialComplex, StarsWithPointsSetAsideEqualFullTriangulations)
+{
+  // In the triangulation, a point that conflicts with no cell of p's star
+  // waits until it does: the stars (k = 3) must be those of the
+  // triangulation of all the points, with and without weights.
+  const SC::Point_cloud_d points = read("S3_in_R4_2k_uniform.off");
+  TC::Tangential_complex<> tc(points, 3);
+  tc.compute_tangential_complex();
+  SC::Neighbor_search_d search(points);
+  TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<3>>> filtered(3), exact(3, false);
+  SC::internal::Random_source random(4);
+  std::vector<double> weight(points.size());
+  for(std::uint32_t i = 0; i < points.size(); ++i)
+    weight[i] = random.uniform(0, 0.2) * search.nearest_neighbors(i, 1)[0].squared_distance;
+  const double max_weight = *std::max_element(weight.begin(), weight.end());
+  for(bool weighted : {false, true}) {
+    auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
+    for(std::uint32_t i = 0; i < points.size(); i += 2) {
+      std::vector<SC::Neighbor> nn = search.nearest_neighbors(i, 40);
+      filtered.reset(points, i, tc.tangent_space(i), w);
+      exact.reset(points, i, tc.tangent_space(i), w);
+      std::size_t used = 0;
+      for(std::size_t upto : {5, 20, 40}) {
+        filtered.add(nn, used, upto, w);
+        exact.add(nn, used, upto, w);
+        used = upto;
+        TC::internal::Local_star_result a = filtered.star(max_weight), b = exact.star(max_weight);
+        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.certified_radius, b.certified_radius);
+      }
+    }
+  }
+  EXPECT_GT(filtered.points_set_aside(), 10 * points.size());  // the filter does set points aside
+  EXPECT_EQ(exact.points_set_aside(), 0u);
+}
+
 TEST(TangentialComplex, GivenTangentSpaces)
 {
   // The exact tangent of the unit circle at (cos a, sin a) is (-sin a, cos a).

@@ -69,12 +69,17 @@ class Local_star
   using Neighbor = Simplicial_complex_d::Neighbor;
 
 public:
-  // `filtered`: for k = 2, the star from p's power cell in doubles when no
-  // decision is close (the same star), CGAL's triangulation otherwise.
-  explicit Local_star(int k, bool filtered = true) : k_(k), filtered_(filtered && k == 2), y_(k) {}
+  // `filtered` (the same stars, faster): for k = 2, the star from p's power
+  // cell in doubles when no decision is close, the triangulation otherwise;
+  // in the triangulation, a point that conflicts with no cell of p's star is
+  // set aside, and inserted only if a later change of the star makes it
+  // conflict. Unfiltered: every point is inserted (for tests).
+  explicit Local_star(int k, bool filtered = true) : k_(k), filtered_(filtered), y_(k) {}
 
-  // Stars the triangulation had to compute (k = 2: those the filter could not).
+  // Stars the triangulation had to compute (k = 2: those the cell could not).
   std::size_t triangulated_stars() const { return triangulated_; }
+  // Points the triangulations set aside for good.
+  std::size_t points_set_aside() const { return set_aside_; }
 
   // Starts the star of p: `basis` (D x k orthonormal columns) spans T_p;
   // `squared_weight(i)` is point i's own weight w(i), 0 without weights.
@@ -89,6 +94,8 @@ public:
     origin_ = Eigen::Map<const Eigen::VectorXd>(points.point(p), D);
     // The triangulation is made when a star first needs it.
     rt_.reset();
+    set_aside_ += set_aside_rows_.size();
+    set_aside_rows_.clear();
     local_.clear();
     weights_.clear();
     ids_.clear();
@@ -107,7 +114,8 @@ public:
   // bounds the weights of all points, added or not.
   Local_star_result star(double max_squared_weight)
   {
-    if(filtered_ && cell_.compute(local_.data(), weights_.data(), ids_.size())) return star_from_cell(max_squared_weight);
+    if(filtered_ && k_ == 2 && cell_.compute(local_.data(), weights_.data(), ids_.size()))
+      return star_from_cell(max_squared_weight);
     ++triangulated_;
     triangulate();
     Local_star_result result;
@@ -163,21 +171,59 @@ private:
       // random seed (0), so a star does not depend on the stars the thread
       // computed before: parallel runs give the sequential result.
       rt_.emplace(k_);
+      star_known_ = false;
       vp_ = rt_->insert(weighted(0));
       vp_->data().row = 0;
       inserted_ = 1;
     }
+    // The regular triangulation is unique (CGAL perturbs ties by an order of
+    // the points, not of insertion), and a point in conflict with no cell of
+    // p's star leaves that star as it is: p's star among the points inserted
+    // is its star among all once no point set aside conflicts with it.
     for(; inserted_ < ids_.size(); ++inserted_) {
-      // The walk starts from p, which is never hidden (every other point q
-      // has w(q) < l_q^2 <= |q - p|^2, so p's power cell holds p); a later
-      // point may hide any other vertex, which then cannot serve as a hint.
-      auto v = rt_->insert(weighted(inserted_), vp_);
-      if(v == typename RT::Vertex_handle()) continue;  // hidden: its power cell is empty
-      // The same weighted point as an earlier neighbour (mirror images across
-      // T_p): CGAL returns the existing vertex, which keeps the earlier one.
-      if(v->data().row != Row::none) continue;
-      v->data().row = std::uint32_t(inserted_);
+      if(filtered_ && rt_->current_dimension() == k_ && !conflicts_with_star(inserted_)) set_aside_rows_.push_back(std::uint32_t(inserted_));
+      else insert_row(std::uint32_t(inserted_));
     }
+    for(bool again = filtered_; again;) {
+      again = false;
+      std::size_t kept = 0;
+      for(std::uint32_t r : set_aside_rows_) {
+        if(conflicts_with_star(r)) {
+          insert_row(r);
+          again = true;
+        } else {
+          set_aside_rows_[kept++] = r;
+        }
+      }
+      set_aside_rows_.resize(kept);
+    }
+  }
+
+  void insert_row(std::uint32_t r)
+  {
+    star_known_ = false;
+    // The walk starts from p, which is never hidden (every other point q
+    // has w(q) < l_q^2 <= |q - p|^2, so p's power cell holds p); a later
+    // point may hide any other vertex, which then cannot serve as a hint.
+    auto v = rt_->insert(weighted(r), vp_);
+    if(v == typename RT::Vertex_handle()) return;  // hidden: its power cell is empty
+    // The same weighted point as another neighbour (mirror images across
+    // T_p): CGAL returns the existing vertex, which keeps the first neighbour.
+    if(v->data().row == Row::none || r < v->data().row) v->data().row = r;
+  }
+
+  // Whether inserting row r would change p's star (an unbounded star always may).
+  bool conflicts_with_star(std::uint32_t r)
+  {
+    if(!star_known_) {
+      cells_.clear();
+      rt_->incident_full_cells(vp_, std::back_inserter(cells_));
+      star_known_ = true;
+    }
+    const Weighted_point q = weighted(r);
+    for(auto c : cells_)
+      if(rt_->is_infinite(c) || rt_->is_in_conflict(q, c)) return true;
+    return false;
   }
 
   // The star read from p's power cell (k = 2): a triangle at each corner,
@@ -233,7 +279,10 @@ private:
   std::size_t triangulated_ = 0;
   Power_cell_2 cell_;
   std::optional<RT> rt_;
-  std::size_t inserted_ = 0;  // points added that the triangulation has
+  std::size_t inserted_ = 0;  // points added that the triangulation has seen
+  std::vector<std::uint32_t> set_aside_rows_;  // seen, not inserted: no conflict with p's star
+  bool star_known_ = false;    // cells_ holds p's star in the triangulation as it is
+  std::size_t set_aside_ = 0;
   const Simplicial_complex_d::Point_cloud_d* points_ = nullptr;
   Eigen::MatrixXd basis_;
   Eigen::VectorXd origin_, y_;
