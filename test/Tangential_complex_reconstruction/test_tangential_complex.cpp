@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -81,6 +82,16 @@ void expect_manifold(const Outcome& o, const Betti& betti)
   EXPECT_EQ(o.inconsistent, 0u);
   EXPECT_TRUE(o.report.is_manifold()) << o.report.combinatorial_manifold.reason << o.report.pseudomanifold.reason;
   EXPECT_EQ(o.report.betti_numbers, betti);
+}
+
+// Squared weights up to a fifth of each point's squared distance to its nearest neighbour.
+std::vector<double> random_weights(const SC::Point_cloud_d& points, const SC::Neighbor_search_d& search, std::uint64_t seed)
+{
+  SC::internal::Random_source random(seed);
+  std::vector<double> weight;
+  for(std::uint32_t i = 0; i < points.size(); ++i)
+    weight.push_back(random.uniform(0, 0.2) * search.nearest_neighbors(i, 1)[0].squared_distance);
+  return weight;
 }
 
 } // namespace
@@ -163,13 +174,8 @@ TEST(TangentialComplex, FilteredStarsEqualTriangulatedStars)
     tc.compute_tangential_complex();
     SC::Neighbor_search_d search(points);
     TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<2>>> fast(2), exact(2, false);
-    SC::internal::Random_source random(3);
-    std::vector<double> weight(points.size());
-    double max_weight = 0;
-    for(std::uint32_t i = 0; i < points.size(); ++i) {
-      weight[i] = random.uniform(0, 0.2) * search.nearest_neighbors(i, 1)[0].squared_distance;
-      max_weight = (std::max)(max_weight, weight[i]);
-    }
+    const std::vector<double> weight = random_weights(points, search, 3);
+    const double max_weight = *std::max_element(weight.begin(), weight.end());
     const std::size_t before = fast.triangulated_stars();
     std::size_t stars = 0;
     for(bool weighted : {false, true}) {
@@ -212,10 +218,7 @@ TEST(TangentialComplex, StarsWithPointsSetAsideEqualFullTriangulations)
   tc.compute_tangential_complex();
   SC::Neighbor_search_d search(points);
   TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<3>>> filtered(3), exact(3, false);
-  SC::internal::Random_source random(4);
-  std::vector<double> weight(points.size());
-  for(std::uint32_t i = 0; i < points.size(); ++i)
-    weight[i] = random.uniform(0, 0.2) * search.nearest_neighbors(i, 1)[0].squared_distance;
+  const std::vector<double> weight = random_weights(points, search, 4);
   const double max_weight = *std::max_element(weight.begin(), weight.end());
   for(bool weighted : {false, true}) {
     auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
