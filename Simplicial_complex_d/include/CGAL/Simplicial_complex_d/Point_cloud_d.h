@@ -43,7 +43,6 @@ public:
 
   /// The D coordinates of point `i`.
   const double* point(std::size_t i) const { return coordinates_.data() + i * dimension_; }
-  /// Coordinate `j` of point `i`.
   /// Coordinates of point `i`, writable.
   double* point_data(std::size_t i) { return coordinates_.data() + i * dimension_; }
   /// Coordinate `j` of point `i`.
