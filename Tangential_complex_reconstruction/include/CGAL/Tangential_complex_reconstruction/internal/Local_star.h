@@ -78,8 +78,8 @@ public:
 
   // Stars the triangulation had to compute (k = 2: those the cell could not).
   std::size_t triangulated_stars() const { return triangulated_; }
-  // Points the triangulations set aside for good.
-  std::size_t points_set_aside() const { return set_aside_; }
+  // Points the triangulations set aside for good (the present star's included).
+  std::size_t points_set_aside() const { return set_aside_ + set_aside_rows_.size(); }
 
   // Starts the star of p: `basis` (D x k orthonormal columns) spans T_p;
   // `squared_weight(i)` is point i's own weight w(i), 0 without weights.
@@ -120,14 +120,12 @@ public:
     triangulate();
     Local_star_result result;
     if(rt_->current_dimension() < k_) return result;  // the neighbours do not span T_p
-    cells_.clear();
-    rt_->incident_full_cells(vp_, std::back_inserter(cells_));
     result.complete = true;
     std::vector<std::uint32_t> simplex(std::size_t(k_) + 1);
     Eigen::MatrixXd A(k_, k_);
     Eigen::VectorXd b(k_);
     double radius = 0, max_r2 = 0;
-    for(auto c : cells_) {
+    for(auto c : star_cells()) {
       if(rt_->is_infinite(c)) { result.complete = false; continue; }
       for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = c->vertex(i)->data().row;
       // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
@@ -143,13 +141,9 @@ public:
       // for every vertex q, with c~ the centre lifted into R^D.
       double r2 = -weights_[simplex[0]];
       for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[j]) * (centre(j) - x0[j]);
-      // A point q can enter only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w).
       // A cell too flat for the solve gives no finite bound: the star is not certified.
-      // (|p - c~|^2 = r2 + w(p): p is a vertex.)
-      double needed = std::isfinite(r2) ? std::sqrt((std::max)(0., r2 + weights_[0])) +
-                                            std::sqrt((std::max)(0., r2 + max_squared_weight))
-                                        : std::numeric_limits<double>::infinity();
-      radius = (std::max)(radius, needed);
+      radius = (std::max)(radius, std::isfinite(r2) ? certified_bound(r2, max_squared_weight)
+                                                    : std::numeric_limits<double>::infinity());
       max_r2 = std::isfinite(r2) ? (std::max)(max_r2, r2) : std::numeric_limits<double>::infinity();
       for(auto& v : simplex) v = ids_[v];
       std::sort(simplex.begin(), simplex.end());
@@ -212,16 +206,30 @@ private:
     if(v->data().row == Row::none || r < v->data().row) v->data().row = r;
   }
 
-  // Whether inserting row r would change p's star (an unbounded star always may).
-  bool conflicts_with_star(std::uint32_t r)
+  // The full cells of the triangulation incident to p, gathered once per change.
+  const std::vector<typename RT::Full_cell_handle>& star_cells()
   {
     if(!star_known_) {
       cells_.clear();
       rt_->incident_full_cells(vp_, std::back_inserter(cells_));
       star_known_ = true;
     }
+    return cells_;
+  }
+
+  // A point q can enter a cell of power centre c~ and squared power radius r2
+  // only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w),
+  // with |p - c~|^2 = r2 + w(p) (p is a vertex).
+  double certified_bound(double r2, double max_squared_weight) const
+  {
+    return std::sqrt((std::max)(0., r2 + weights_[0])) + std::sqrt((std::max)(0., r2 + max_squared_weight));
+  }
+
+  // Whether inserting row r would change p's star (an unbounded star always may).
+  bool conflicts_with_star(std::uint32_t r)
+  {
     const Weighted_point q = weighted(r);
-    for(auto c : cells_)
+    for(auto c : star_cells())
       if(rt_->is_infinite(c) || rt_->is_in_conflict(q, c)) return true;
     return false;
   }
@@ -236,8 +244,7 @@ private:
     for(std::size_t i = 0; i < cell_.size(); ++i) {
       const double cx = cell_.corner_x(i), cy = cell_.corner_y(i);
       const double r2 = cx * cx + cy * cy - weights_[0];  // power of the centre from p, at the origin
-      radius = (std::max)(radius, std::sqrt((std::max)(0., r2 + weights_[0])) +
-                                    std::sqrt((std::max)(0., r2 + max_squared_weight)));
+      radius = (std::max)(radius, certified_bound(r2, max_squared_weight));
       max_r2 = (std::max)(max_r2, r2);
       std::uint32_t simplex[3] = {ids_[0], ids_[cell_.edge_row(i)], ids_[cell_.edge_row((i + 1) % cell_.size())]};
       std::sort(simplex, simplex + 3);

@@ -46,7 +46,7 @@ public:
     double extent = 0;
     for(std::size_t r = 1; r < m; ++r) extent = (std::max)(extent, std::abs(xy[2 * r]) + std::abs(xy[2 * r + 1]));
     if(!(extent > 0) || !std::isfinite(extent)) return false;
-    const double B = 1e3 * extent;  // a frame far outside any cell that can be certified
+    const double B = 1e3 * extent;  // a frame; a cell that reaches it goes to the triangulation
     lines_ = {{1, 0, B, frame}, {0, 1, B, frame}, {-1, 0, B, frame}, {0, -1, B, frame}};
     corners_ = {{B, B}, {-B, B}, {-B, -B}, {B, -B}};  // corner i: lines_[i] then lines_[i + 1]
     all_.clear();
