@@ -8,7 +8,9 @@ seconds=$1 outputs=$2
 shift 2
 IFS=';' read -r -a files <<< "$outputs"
 rm -f "${files[@]}"
-err=$(timeout --preserve-status -s INT "$seconds" "$@" 2>&1 >/dev/null)
+# --foreground: without it timeout also signals its whole process group, so the
+# tool gets SIGINT twice, and a second signal ends it at once by design.
+err=$(timeout --foreground --preserve-status -s INT "$seconds" "$@" 2>&1 >/dev/null)
 code=$?
 status=0
 if [ "$code" -ne 130 ]; then echo "exit code $code, expected 130 (finished before the signal?): $err"; status=1; fi
