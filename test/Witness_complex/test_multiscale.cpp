@@ -76,10 +76,41 @@ TEST(Multiscale, DistanceMatrixGivesTheSameDiagramAndAScheduleRecordsFewerSteps)
     EXPECT_EQ(a.steps[i].betti_numbers, b.steps[i].betti_numbers);
     EXPECT_EQ(a.steps[i].simplices, b.steps[i].simplices);
   }
+  // Euclidean witnesses are renumbered inside (along a Hilbert curve): the
+  // landmarks and the complex still come in the user's numbering.
+  EXPECT_EQ(a.landmarks, b.landmarks);
+  EXPECT_EQ(a.landmarks, WC::furthest_point_sampling(euclidean, 100).landmarks);
+  ASSERT_EQ(a.complex.f_vector(), b.complex.f_vector());
+  for(int d = 0; d <= a.complex.dimension(); ++d)
+    for(SC::Simplex_handle s : a.complex.simplices(d)) ASSERT_TRUE(b.complex.find(a.complex.vertices(s)));
   const WC::Multiscale_result c = WC::multiscale_witness_reconstruction(euclidean, 100, 2, settings(0.05));
   EXPECT_LT(c.steps.size(), 60u);
   EXPECT_EQ(c.steps.back().landmarks, 100u);
   EXPECT_EQ(c.plateau.betti_numbers, (Betti{1, 1}));
+}
+
+// A grid, where furthest-point sampling meets ties at every step: they go
+// to the smallest index of the user's numbering, whatever the numbering
+// inside (the distance matrix is not renumbered, the Euclidean points are).
+TEST(Multiscale, TiesGoToTheSmallestIndexOfTheUsersNumbering)
+{
+  SC::Point_cloud_d grid(3);
+  for(int i = 0; i < 24; ++i)
+    for(int j = 0; j < 24; ++j) grid.push_back(std::vector<double>{double(i), double(j), 0.});
+  const WC::Euclidean_metric euclidean(grid);
+  std::vector<double> matrix(grid.size() * grid.size());
+  for(std::size_t i = 0; i < grid.size(); ++i)
+    for(std::size_t j = 0; j < grid.size(); ++j) matrix[i * grid.size() + j] = euclidean.distance(i, j);
+  const WC::Multiscale_result a = WC::multiscale_witness_reconstruction(euclidean, 150, 2, settings(0.05, 0.1));
+  const WC::Multiscale_result b = WC::multiscale_witness_reconstruction(WC::Distance_matrix_metric(matrix), 150, 2, settings(0.05, 0.1));
+  const std::vector<std::size_t> fps = WC::furthest_point_sampling(euclidean, 150).landmarks;
+  EXPECT_EQ(a.landmarks, fps);
+  EXPECT_EQ(b.landmarks, fps);
+  EXPECT_EQ(fps[1], 24u * 24u - 1);  // the opposite corner
+  EXPECT_EQ(fps[2], 23u);            // of the two other corners, equally far, the one of smaller index
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for(std::size_t i = 0; i < a.steps.size(); ++i) EXPECT_EQ(a.steps[i].betti_numbers, b.steps[i].betti_numbers);
+  EXPECT_EQ(a.complex.f_vector(), b.complex.f_vector());
 }
 
 // Surfaces: the weak witness complex keeps holes (the sphere, 200 landmarks

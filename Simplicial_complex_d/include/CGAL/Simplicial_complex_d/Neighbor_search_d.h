@@ -5,10 +5,10 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_NEIGHBOR_SEARCH_D_H
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Hilbert_order.h>
 #include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
 
 #include <CGAL/Euclidean_distance.h>
-#include <CGAL/hilbert_sort.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_incremental_neighbor_search.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -33,33 +33,6 @@ struct Neighbor
   friend bool operator<(const Neighbor& a, const Neighbor& b)
   { return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance && a.index < b.index); }
 };
-
-namespace internal {
-
-// What CGAL's median Hilbert sort needs of a SpatialSortingTraits_d, on
-// point indices read in the searched coordinates.
-struct Index_sort_traits
-{
-  using Point_d = std::uint32_t;
-  const double* base;
-  int m;
-  struct Point_dimension_d
-  {
-    int m;
-    int operator()(Point_d) const { return m; }
-  };
-  struct Less_coordinate_d
-  {
-    const double* base;
-    int m;
-    bool operator()(Point_d p, Point_d q, int c) const
-    { return base[std::size_t(p) * std::size_t(m) + std::size_t(c)] < base[std::size_t(q) * std::size_t(m) + std::size_t(c)]; }
-  };
-  Point_dimension_d point_dimension_d_object() const { return {m}; }
-  Less_coordinate_d less_coordinate_d_object() const { return {base, m}; }
-};
-
-} // namespace internal
 
 /*!
 \ingroup PkgSimplicialComplexDRef
@@ -195,11 +168,7 @@ public:
   /// the previous ones brought into the cache. Deterministic.
   std::vector<std::uint32_t> spatial_order() const
   {
-    std::vector<std::uint32_t> order(points_.size());
-    for(std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
-    if(order.size() > 1)
-      CGAL::hilbert_sort(order.begin(), order.end(), internal::Index_sort_traits{base_, int(m_)}, CGAL::Hilbert_sort_median_policy());
-    return order;
+    return internal::hilbert_order(base_, points_.size(), int(m_));
   }
 
   /// Squared distance in R^D between points `i` and `j`.

@@ -292,8 +292,10 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   if(internal::multiscale_list_size(max_dimension, options) > 32)
     throw std::invalid_argument("multi-scale reconstruction goes up to max_dimension 28, got " + std::to_string(max_dimension));
   max_landmarks = (std::min)(max_landmarks, n);
-  Nearest_landmark_table<Metric> table(metric, internal::multiscale_list_size(max_dimension, options));
-  auto vertex_of = [&](std::uint32_t position) { return Vertex(table.landmarks()[position]); };
+  // The witnesses in an order of memory locality; vertices keep the user's indices.
+  const internal::Renumbered_metric<Metric> renumbered(metric);
+  Nearest_landmark_table<internal::Renumbered_metric<Metric>> table(renumbered, internal::multiscale_list_size(max_dimension, options));
+  auto vertex_of = [&](std::uint32_t position) { return Vertex(renumbered.original(table.landmarks()[position])); };
 
   internal::Witness_counts counts;  // how many witnesses give each simplex
   internal::Witness_contributions contributions(n, table.list_size());
@@ -304,7 +306,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   std::size_t kept_step = std::size_t(-1);
   internal::Witness_counts::Members kept_members;
   Simplicial_complex_d::Abstract_simplicial_complex kept_complex;
-  std::size_t next = 0, recorded_at = 0;
+  std::size_t next = renumbered.renumbered(0), recorded_at = 0;
   double radius = std::numeric_limits<double>::infinity();
   double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
   while(table.landmarks().size() < max_landmarks && radius > 0) {
@@ -315,7 +317,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       const double d = std::find_if(after.begin(), after.end(), [&](const Landmark_distance& e) { return e.landmark == position; })->distance;
       if(d <= internal::multiscale_reach(before, table.list_size(), max_dimension, options, value_now)) contributions.mark(w);
     });
-    landmark_vertices.push_back(Vertex(next));
+    landmark_vertices.push_back(Vertex(renumbered.original(next)));
     std::tie(next, radius) = table.farthest();
     if(position == 0 && n > 1 && radius <= 0)
       throw std::invalid_argument("all " + std::to_string(n) + " points are at distance 0 from each other (identical, or "
@@ -353,12 +355,12 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     }
   }
   result.plateau = longest_plateau(result.steps);
-  result.landmarks = table.landmarks();
+  for(std::size_t l : table.landmarks()) result.landmarks.push_back(renumbered.original(l));
   if(kept_step == result.plateau.last_step && !result.steps.empty()) {
     result.complex = options.complex == Multiscale_complex::lazy ? std::move(kept_complex) : counts.complex(kept_members);
   } else {
-    const std::vector<std::size_t> at_plateau(table.landmarks().begin(),
-                                              table.landmarks().begin() + std::ptrdiff_t(result.plateau.landmarks_to));
+    const std::vector<std::size_t> at_plateau(result.landmarks.begin(),
+                                              result.landmarks.begin() + std::ptrdiff_t(result.plateau.landmarks_to));
     const double value = std::isfinite(result.plateau.radius_to) ? options.relaxation * result.plateau.radius_to : 0.;
     result.complex = multiscale_complex_from_scratch(metric, at_plateau, max_dimension, options, value);
   }

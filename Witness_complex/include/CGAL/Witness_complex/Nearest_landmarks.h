@@ -5,6 +5,7 @@
 #define CGAL_WITNESS_COMPLEX_NEAREST_LANDMARKS_H
 
 #include <CGAL/Witness_complex/Metric_spaces.h>
+#include <CGAL/Witness_complex/internal/Renumbered_metric.h>
 
 #include <algorithm>
 #include <limits>
@@ -147,7 +148,7 @@ public:
     std::pair<std::size_t, double> best{0, -1.};
     for(const Cell& cell : cells_)
       if(!cell.members.empty() && (cell.far_distance > best.second ||
-                                   (cell.far_distance == best.second && cell.far_witness < best.first)))
+                                   (cell.far_distance == best.second && earlier(cell.far_witness, best.first))))
         best = {cell.far_witness, cell.far_distance};
     return best;
   }
@@ -165,6 +166,9 @@ private:
     std::size_t far_witness = 0; // the smallest member at that distance
   };
 
+  // Ties go to the smallest index the user gave.
+  bool earlier(std::size_t v, std::size_t w) const { return internal::tie_index(metric_, v) < internal::tie_index(metric_, w); }
+
   void update(std::size_t l)
   {
     Cell& cell = cells_[l];
@@ -175,7 +179,7 @@ private:
       const double near = list.front().distance;
       cell.reach = (std::max)(cell.reach, list.size() < size_ ? std::numeric_limits<double>::infinity()
                                                                 : near + list.back().distance);
-      if(near > cell.far_distance || (near == cell.far_distance && w < cell.far_witness)) {
+      if(near > cell.far_distance || (near == cell.far_distance && earlier(w, cell.far_witness))) {
         cell.far_distance = near;
         cell.far_witness = w;
       }
