@@ -28,25 +28,29 @@ inline double lazy_reference(const std::vector<Landmark_distance>& list, int nu)
 }
 
 // The edges witness `list` gives in the lazy witness complex with value at
-// most `max_value`: `out(2, sorted vertices, value)`.
-template <class VertexOf, class Output>
-void for_each_lazy_edge(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int nu,
-                        Relaxation_measure measure, double max_value, Output out)
+// most `max_value`, as positions in the list: `out(2, increasing positions, value)`.
+template <class Output>
+void for_each_lazy_edge_positions(const std::vector<Landmark_distance>& list, int nu, Relaxation_measure measure,
+                                  double max_value, Output out)
 {
   if(list.size() < std::size_t(nu)) return;
   const double reference = measured(lazy_reference(list, nu), measure);
-  Simplicial_complex_d::Vertex_id e[2];
+  std::uint32_t e[2];
   for(std::size_t b = 1; b < list.size(); ++b) {
     // Sorted by distance: b is the farther vertex of [a, b] for every a before it.
     const double value = (std::max)(0., measured(list[b].distance, measure) - reference);
     if(value > max_value) break;
-    for(std::size_t a = 0; a < b; ++a) {
-      e[0] = vertex_of(list[a].landmark);
-      e[1] = vertex_of(list[b].landmark);
-      if(e[1] < e[0]) std::swap(e[0], e[1]);
-      out(2, e, value);
-    }
+    e[1] = std::uint32_t(b);
+    for(e[0] = 0; e[0] < b; ++e[0]) out(2, e, value);
   }
+}
+
+// The same edges as `out(2, sorted vertices, value)`.
+template <class VertexOf, class Output>
+void for_each_lazy_edge(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int nu,
+                        Relaxation_measure measure, double max_value, Output out)
+{
+  for_each_lazy_edge_positions(list, nu, measure, max_value, as_sorted_vertices(list, vertex_of, out));
 }
 
 // The flag filtration of the edges (sorted pairs, by number) on the vertices

@@ -177,17 +177,17 @@ struct Multiscale_options
 namespace internal {
 
 // The simplices (or, for the lazy complex, the edges) one witness gives at
-// relaxation `value`: `out(size, sorted vertices, value)`.
-template <class VertexOf, class Output>
-void multiscale_witnessed(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int max_dimension,
-                          const Multiscale_options& o, double value, Output out)
+// relaxation `value`, as positions in its list: `out(size, increasing positions, value)`.
+template <class Output>
+void multiscale_witnessed(const std::vector<Landmark_distance>& list, int max_dimension, const Multiscale_options& o,
+                          double value, Output out)
 {
   if(o.complex == Multiscale_complex::lazy) {
-    for_each_lazy_edge(list, vertex_of, o.lazy_nu, Relaxation_measure::distance, value, out);
+    for_each_lazy_edge_positions(list, o.lazy_nu, Relaxation_measure::distance, value, out);
     return;
   }
   const Witness_condition c = o.complex == Multiscale_complex::weak ? Witness_condition::guibas_oudot : Witness_condition::strong;
-  for_each_witnessed(list, vertex_of, max_dimension, c, Relaxation_measure::distance, value, out);
+  for_each_witnessed_positions(list, max_dimension, c, Relaxation_measure::distance, value, out);
 }
 
 // How far a witness's landmarks matter at relaxation `value`: a landmark
@@ -242,11 +242,9 @@ multiscale_complex_from_scratch(const Metric& metric, const std::vector<std::siz
   for(std::size_t l : landmarks) table.insert(l);
   internal::Witness_counts counts;
   auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
+  auto count = [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double) { counts.add(size, counts.index(s, size), 1); };
   for(std::size_t w = 0; w < table.number_of_witnesses(); ++w)
-    internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, o, value,
-                                   [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double) {
-                                     counts.add(size, counts.index(s, size), 1);
-                                   });
+    internal::multiscale_witnessed(table.nearest(w), max_dimension, o, value, internal::as_sorted_vertices(table.nearest(w), vertex_of, count));
   counts.update_complex();
   std::vector<Simplicial_complex_d::Vertex_id> vertices(landmarks.begin(), landmarks.end());
   return internal::multiscale_complex_of(counts, vertices, max_dimension, o);
@@ -329,7 +327,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       contributions.shrink(value, counts);
       contributions.redo_marked([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
                                 vertex_of, [&](std::uint32_t w, auto out) {
-                                  internal::multiscale_witnessed(table.nearest(w), vertex_of, max_dimension, options, value, out);
+                                  internal::multiscale_witnessed(table.nearest(w), max_dimension, options, value, out);
                                 }, counts);
       counts.update_complex();
       const bool lazy = options.complex == Multiscale_complex::lazy;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -78,19 +79,18 @@ inline void check_relaxation(double max_value)
   if(!(max_value >= 0)) throw std::invalid_argument("the relaxation must be at least 0, got " + std::to_string(max_value));
 }
 
-// The simplices witness `list` (sorted nearest landmarks, landmark positions
-// mapped to vertex ids by `vertex_of`) witnesses with value at most
-// `max_value`, of at most `max_dimension + 1` vertices: `out(size, sorted
-// vertices, value)`. A list must hold every landmark that can qualify (all
-// those within the bound of the largest size) and one more for `weak`, or
-// all the landmarks; a shorter one truncates what its witness witnesses.
-// Depth-first over subsets of list positions in increasing order; a branch
-// stops once no superset can be within the relaxation.
-template <class VertexOf, class Output>
-void for_each_witnessed(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int max_dimension,
-                        Witness_condition condition, Relaxation_measure measure, double max_value, Output out)
+// The sets of positions in witness `list` (its sorted nearest landmarks)
+// that it witnesses with value at most `max_value`, of at most
+// `max_dimension + 1` landmarks: `out(size, increasing positions, value)`. A
+// list must hold every landmark that can qualify (all those within the bound
+// of the largest size) and one more for `weak`, or all the landmarks; a
+// shorter one truncates what its witness witnesses. Depth-first over subsets
+// of positions in increasing order; a branch stops once no superset can be
+// within the relaxation.
+template <class Output>
+void for_each_witnessed_positions(const std::vector<Landmark_distance>& list, int max_dimension, Witness_condition condition,
+                                  Relaxation_measure measure, double max_value, Output out)
 {
-  using Vertex = Simplicial_complex_d::Vertex_id;
   const double infinity = std::numeric_limits<double>::infinity();
   const std::size_t n = list.size(), top = (std::min)(std::size_t(max_dimension) + 1, n);
   if(top == 0) return;
@@ -98,7 +98,7 @@ void for_each_witnessed(const std::vector<Landmark_distance>& list, const Vertex
   for(std::size_t i = 0; i < n; ++i) phi[i] = measured(list[i].distance, measure);
   // Guibas-Oudot: the reference of any size is at most that of the largest.
   const double widest_reference = condition == Witness_condition::strong ? phi[0] : phi[top - 1];
-  boost::container::small_vector<Vertex, 8> chosen, sorted;
+  boost::container::small_vector<std::uint32_t, 8> chosen;
   // `gap`: the first position not chosen (n while the chosen ones are 0, 1, ...).
   auto visit = [&](auto& self, std::size_t from, std::size_t gap) -> void {
     const std::size_t size = chosen.size() + 1;
@@ -114,17 +114,34 @@ void for_each_witnessed(const std::vector<Landmark_distance>& list, const Vertex
       } else if(value > max_value) {
         break;  // the reference stays, the farthest vertex only grows
       }
-      chosen.push_back(vertex_of(list[p].landmark));
-      if(value <= max_value) {
-        sorted.assign(chosen.begin(), chosen.end());
-        std::sort(sorted.begin(), sorted.end());
-        out(size, sorted.data(), value);
-      }
+      chosen.push_back(std::uint32_t(p));
+      if(value <= max_value) out(size, chosen.data(), value);
       if(size < top) self(self, p + 1, new_gap);
       chosen.pop_back();
     }
   };
   visit(visit, 0, n);
+}
+
+// `out(size, sorted vertices, value)` for an enumeration of positions in
+// `list`, landmark positions mapped to vertex ids by `vertex_of`.
+template <class VertexOf, class Output>
+auto as_sorted_vertices(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, Output& out)
+{
+  return [&list, &vertex_of, &out](std::size_t size, const std::uint32_t* positions, double value) {
+    boost::container::small_vector<Simplicial_complex_d::Vertex_id, 8> sorted(size);
+    for(std::size_t i = 0; i < size; ++i) sorted[i] = vertex_of(list[positions[i]].landmark);
+    std::sort(sorted.begin(), sorted.end());
+    out(size, sorted.data(), value);
+  };
+}
+
+// The simplices `for_each_witnessed_positions()` finds, as `out(size, sorted vertices, value)`.
+template <class VertexOf, class Output>
+void for_each_witnessed(const std::vector<Landmark_distance>& list, const VertexOf& vertex_of, int max_dimension,
+                        Witness_condition condition, Relaxation_measure measure, double max_value, Output out)
+{
+  for_each_witnessed_positions(list, max_dimension, condition, measure, max_value, as_sorted_vertices(list, vertex_of, out));
 }
 
 } // namespace internal

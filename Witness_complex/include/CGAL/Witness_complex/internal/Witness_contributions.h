@@ -9,7 +9,8 @@
 //   still gives keep their counts: only the new ones are looked up (a
 //   simplex is named by the set of its positions in the witness's list);
 // - as the relaxation shrinks, each witness drops its entries above it,
-//   found through a heap of the largest value each witness gives.
+//   found by a scan of the largest value each witness gives (a heap of
+//   those values cost more: its pops miss the cache).
 
 #ifndef CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
 #define CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
@@ -22,7 +23,6 @@
 #include <algorithm>
 #include <bitset>
 #include <cstdint>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -37,7 +37,8 @@ public:
 
   // `list_size` at most 32 (a simplex is a bit set of list positions).
   Witness_contributions(std::size_t witnesses, std::size_t list_size)
-    : given_(witnesses), listed_(witnesses * list_size, none), list_size_(list_size), dirty_(witnesses, 0)
+    : rows_(witnesses * row_width), row_size_(witnesses, 0), long_(witnesses), largest_(witnesses, 0.), listed_(witnesses * list_size, none), list_size_(list_size),
+      dirty_(witnesses, 0)
   { CGAL_precondition(list_size <= 32); }
 
   // Notes that witness `w` must be redone.
@@ -50,18 +51,16 @@ public:
   // Drops, from every witness, what needs more than `value`.
   void shrink(double value, Witness_counts& counts)
   {
-    while(!largest_.empty() && largest_.top().first > value) {
-      const std::uint32_t w = largest_.top().second;
-      largest_.pop();
-      if(dirty_[w] || given_[w].empty() || given_[w].back().value <= value) continue;  // stale entry
-      drop_above(w, value, counts);
-      remember_largest(w);
-    }
+    for(std::size_t w = 0; w < largest_.size(); ++w)
+      if(largest_[w] > value && !dirty_[w]) {  // a marked witness is redone anyway
+        drop_above(std::uint32_t(w), value, counts);
+        remember_largest(std::uint32_t(w));
+      }
   }
 
-  // Redoes every marked witness: `enumerate(w, out)` calls `out(size, sorted
-  // vertices, value)` for what `w` gives now, from its list `list(w)`, and
-  // `vertex_of(position)` is the vertex of the landmark at that position.
+  // Redoes every marked witness: `enumerate(w, out)` calls `out(size,
+  // increasing positions in the list, value)` for what `w` gives now, from
+  // its list `list(w)`, and `vertex_of(landmark)` is the vertex of a landmark.
   template <class List, class VertexOf, class Enumerate>
   void redo_marked(const List& list, const VertexOf& vertex_of, const Enumerate& enumerate, Witness_counts& counts)
   {
@@ -92,56 +91,80 @@ private:
     }
     // What the witness gave, renamed to positions in the new list.
     boost::container::small_vector<std::pair<std::uint32_t, Witness_counts::Index>, 64> kept;
-    for(const Given& g : given_[w]) {
+    for(const Given* g = begin(w); g != end(w); ++g) {
       std::uint32_t now = 0;
       bool gone = false;
-      for(std::uint32_t b = g.positions; b; b &= b - 1) {
+      for(std::uint32_t b = g->positions; b; b &= b - 1) {
         const std::uint32_t k = moved[count_trailing_zeros(b)];
         if(k == none) { gone = true; break; }
         now |= std::uint32_t(1) << k;
       }
-      if(gone) counts.add(popcount(g.positions), g.index, -1);
-      else kept.push_back({now, g.index});
+      if(gone) counts.add(popcount(g->positions), g->index, -1);
+      else kept.push_back({now, g->index});
     }
     std::sort(kept.begin(), kept.end());
     boost::container::small_vector<char, 64> reused(kept.size(), 0);
-    given_[w].clear();
+    boost::container::small_vector<Given, 64> given;
     Vertex ids[32];
     for(std::size_t j = 0; j < list.size(); ++j) ids[j] = vertex_of(list[j].landmark);
-    enumerate(w, [&](std::size_t size, const Vertex* s, double value) {
+    enumerate(w, [&](std::size_t size, const std::uint32_t* p, double value) {
       std::uint32_t positions = 0;
-      for(std::size_t i = 0; i < size; ++i)
-        positions |= std::uint32_t(1) << std::size_t(std::find(ids, ids + list.size(), s[i]) - ids);
+      for(std::size_t i = 0; i < size; ++i) positions |= std::uint32_t(1) << p[i];
       if(!(positions & fresh)) {
         const auto it = std::lower_bound(kept.begin(), kept.end(), std::make_pair(positions, Witness_counts::Index(0)));
         if(it != kept.end() && it->first == positions && !reused[std::size_t(it - kept.begin())]) {
           reused[std::size_t(it - kept.begin())] = 1;
-          given_[w].push_back({it->second, positions, value});
+          given.push_back({it->second, positions, value});
           return;
         }
       }
+      Vertex s[32];
+      for(std::size_t i = 0; i < size; ++i) s[i] = ids[p[i]];
+      std::sort(s, s + size);
       const Witness_counts::Index i = counts.index(s, size);
       counts.add(size, i, 1);
-      given_[w].push_back({i, positions, value});
+      given.push_back({i, positions, value});
     });
     for(std::size_t r = 0; r < kept.size(); ++r)
       if(!reused[r]) counts.add(popcount(kept[r].first), kept[r].second, -1);
     for(std::size_t k = 0; k < list_size_; ++k) seen[k] = k < list.size() ? list[k].landmark : none;
-    std::sort(given_[w].begin(), given_[w].end(), [](const Given& a, const Given& b) { return a.value < b.value; });
+    std::sort(given.begin(), given.end(), [](const Given& a, const Given& b) { return a.value < b.value; });
+    assign(w, given.data(), given.size());
     remember_largest(w);
   }
 
   void drop_above(std::uint32_t w, double value, Witness_counts& counts)
   {
-    while(!given_[w].empty() && given_[w].back().value > value) {
-      counts.add(popcount(given_[w].back().positions), given_[w].back().index, -1);
-      given_[w].pop_back();
+    while(begin(w) != end(w) && end(w)[-1].value > value) {
+      counts.add(popcount(end(w)[-1].positions), end(w)[-1].index, -1);
+      pop_back(w);
     }
   }
 
-  void remember_largest(std::uint32_t w)
+  void remember_largest(std::uint32_t w) { largest_[w] = begin(w) == end(w) ? 0. : end(w)[-1].value; }
+
+  // What witness `w` gives, by increasing value: in its row of `rows_` when
+  // it fits (most witnesses: one array, no allocation, neighbours in
+  // memory), else in a vector of its own (`row_size_` is then `in_long`).
+  const Given* begin(std::uint32_t w) const
+  { return row_size_[w] == in_long ? long_[w].data() : rows_.data() + std::size_t(w) * row_width; }
+  const Given* end(std::uint32_t w) const
+  { return row_size_[w] == in_long ? long_[w].data() + long_[w].size() : begin(w) + row_size_[w]; }
+  void pop_back(std::uint32_t w)
   {
-    if(!given_[w].empty() && given_[w].back().value > 0) largest_.push({given_[w].back().value, w});
+    if(row_size_[w] == in_long) long_[w].pop_back();
+    else --row_size_[w];
+  }
+  void assign(std::uint32_t w, const Given* g, std::size_t size)
+  {
+    if(size <= row_width) {
+      std::copy(g, g + size, rows_.begin() + std::ptrdiff_t(std::size_t(w) * row_width));
+      row_size_[w] = std::uint8_t(size);
+      std::vector<Given>().swap(long_[w]);
+    } else {
+      long_[w].assign(g, g + size);
+      row_size_[w] = in_long;
+    }
   }
 
   static std::size_t popcount(std::uint32_t b) { return std::bitset<32>(b).count(); }
@@ -152,12 +175,16 @@ private:
     return k;
   }
 
-  std::vector<std::vector<Given>> given_;  // by increasing value
+  static constexpr std::size_t row_width = 16;  // 80% of the witnesses on the flat torus give at most 16 simplices
+  static constexpr std::uint8_t in_long = 255;
+  std::vector<Given> rows_;
+  std::vector<std::uint8_t> row_size_;
+  std::vector<std::vector<Given>> long_;
+  std::vector<double> largest_;           // the largest value each witness gives
   std::vector<std::uint32_t> listed_;     // each witness's list when last redone (`list_size_` entries)
   std::size_t list_size_;
   std::vector<char> dirty_;
   std::vector<std::uint32_t> to_redo_;
-  std::priority_queue<std::pair<double, std::uint32_t>> largest_;  // (largest value given, witness)
 };
 
 } // namespace internal
