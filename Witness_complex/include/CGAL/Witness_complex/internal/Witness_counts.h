@@ -42,7 +42,15 @@ public:
   {
     while(levels_.size() < size) levels_.emplace_back(levels_.size() + 1);
     Level& level = levels_[size - 1];
+    // Witnesses redone one after the other are neighbours and name the same
+    // simplices: a small table of the last index met at each hash answers
+    // most lookups from the cache, without probing the large table.
+    std::uint64_t h = 0;
+    for(std::size_t k = 0; k < size; ++k) h = (h + v[k]) * 0x9E3779B97F4A7C15ull;
+    Index& recent = level.recent[std::size_t(h >> 52)];
+    if(recent != Table::npos && std::equal(v, v + size, level.table.vertices(recent))) return recent;
     const auto inserted = level.table.insert(v);
+    recent = inserted.first;
     if(!inserted.second) return inserted.first;
     level.count.push_back(0);
     level.listed.push_back(0);
@@ -172,8 +180,9 @@ public:
 private:
   struct Level
   {
-    explicit Level(std::size_t width) : table(width) {}
+    explicit Level(std::size_t width) : table(width), recent(std::size_t(1) << 12, Table::npos) {}
     Table table;
+    std::vector<Index> recent;       // by a hash of the vertices: an index met lately
     std::vector<int> count;
     std::vector<Index> facets;       // (d + 1) per simplex, facet k omits vertex k
     std::vector<char> listed;        // on `live`
