@@ -264,8 +264,10 @@ witness complex keeps holes that a relaxation of a tenth of the scale fills.
 The update is local: each simplex keeps the count of its witnesses; only
 the witnesses whose nearest landmarks changed are looked at again, and of
 what they give only the new simplices are looked up; as the relaxation
-shrinks, each witness drops what it gave with a larger value (a heap of the
-largest value each witness gives). Each step finds its complex and Betti
+shrinks, each witness drops what it gave with a larger value (a scan of the
+largest value each witness gives). Euclidean witnesses are renumbered inside
+along a Hilbert curve for memory locality; results keep the input's
+numbering. Each step finds its complex and Betti
 numbers from the simplices counted now, through stored facet indices. The
 plateau is the longest run of equal Betti numbers in scale; its complex,
 kept from its last step, is the reconstruction.
