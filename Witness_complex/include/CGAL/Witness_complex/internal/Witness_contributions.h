@@ -37,8 +37,8 @@ public:
 
   // `list_size` at most 32 (a simplex is a bit set of list positions).
   Witness_contributions(std::size_t witnesses, std::size_t list_size)
-    : rows_(witnesses * row_width), row_size_(witnesses, 0), long_(witnesses), largest_(witnesses, 0.), listed_(witnesses * list_size, none), list_size_(list_size),
-      dirty_(witnesses, 0)
+    : rows_(witnesses * row_width), row_size_(witnesses, 0), long_(witnesses), largest_(witnesses, 0.),
+      listed_(witnesses * list_size, none), list_size_(list_size), dirty_(witnesses, 0)
   { CGAL_precondition(list_size <= 32); }
 
   // Notes that witness `w` must be redone.
@@ -175,7 +175,7 @@ private:
     return k;
   }
 
-  static constexpr std::size_t row_width = 16;  // 80% of the witnesses on the flat torus give at most 16 simplices
+  static constexpr std::size_t row_width = 16;  // enough for 80% of the redos of the benchmark's flat torus
   static constexpr std::uint8_t in_long = 255;
   std::vector<Given> rows_;
   std::vector<std::uint8_t> row_size_;
