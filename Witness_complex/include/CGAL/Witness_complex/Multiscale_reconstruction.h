@@ -306,7 +306,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   std::size_t kept_step = std::size_t(-1);
   internal::Witness_counts::Members kept_members;
   Simplicial_complex_d::Abstract_simplicial_complex kept_complex;
-  std::size_t next = renumbered.renumbered(0), recorded_at = 0;
+  std::size_t next = 0, recorded_at = 0;  // point 0, in both numberings
   double radius = std::numeric_limits<double>::infinity();
   double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
   while(table.landmarks().size() < max_landmarks && radius > 0) {

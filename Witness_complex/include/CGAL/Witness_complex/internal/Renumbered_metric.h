@@ -15,6 +15,7 @@
 
 #include <CGAL/Simplicial_complex_d/internal/Hilbert_order.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -23,8 +24,9 @@ namespace CGAL {
 namespace Witness_complex {
 namespace internal {
 
-// Point `i` of the renumbered metric is point `original(i)` of the given one.
-// The general case: the same numbering.
+// Point `i` of the renumbered metric is point `original(i)` of the given
+// one; point 0 stays point 0 (furthest-point sampling starts there). The
+// general case: the same numbering.
 template <class Metric>
 class Renumbered_metric
 {
@@ -34,7 +36,6 @@ public:
   double distance(std::size_t i, std::size_t j) const { return metric_.distance(i, j); }
   bool satisfies_triangle_inequality() const { return internal::satisfies_triangle_inequality(metric_); }
   std::size_t original(std::size_t i) const { return i; }
-  std::size_t renumbered(std::size_t i) const { return i; }
 
 private:
   const Metric& metric_;
@@ -47,21 +48,25 @@ class Renumbered_metric<Euclidean_metric>
 {
 public:
   explicit Renumbered_metric(const Euclidean_metric& metric)
-    : original_(Simplicial_complex_d::internal::hilbert_order(metric.points().size() ? metric.points().point(0) : nullptr,
-                                                                metric.points().size(), int(metric.points().dimension()))),
-      renumbered_(original_.size()), points_(copy_in_order(metric.points(), original_)), metric_(points_)
-  {
-    for(std::size_t i = 0; i < original_.size(); ++i) renumbered_[original_[i]] = std::uint32_t(i);
-  }
+    : original_(order_from_0(metric.points())), points_(copy_in_order(metric.points(), original_)), metric_(points_) {}
   Renumbered_metric(const Renumbered_metric&) = delete;  // `metric_` refers to `points_`
   Renumbered_metric& operator=(const Renumbered_metric&) = delete;
 
   std::size_t number_of_points() const { return points_.size(); }
   double distance(std::size_t i, std::size_t j) const { return metric_.distance(i, j); }
   std::size_t original(std::size_t i) const { return original_[i]; }
-  std::size_t renumbered(std::size_t i) const { return renumbered_[i]; }
 
 private:
+  // The Hilbert order, turned to start at point 0.
+  static std::vector<std::uint32_t> order_from_0(const Simplicial_complex_d::Point_cloud_d& points)
+  {
+    if(points.size() == 0) return {};
+    std::vector<std::uint32_t> order =
+        Simplicial_complex_d::internal::hilbert_order(points.point(0), points.size(), int(points.dimension()));
+    std::rotate(order.begin(), std::find(order.begin(), order.end(), 0u), order.end());
+    return order;
+  }
+
   static Simplicial_complex_d::Point_cloud_d copy_in_order(const Simplicial_complex_d::Point_cloud_d& points,
                                                            const std::vector<std::uint32_t>& order)
   {
@@ -71,7 +76,7 @@ private:
     return copy;
   }
 
-  std::vector<std::uint32_t> original_, renumbered_;
+  std::vector<std::uint32_t> original_;
   Simplicial_complex_d::Point_cloud_d points_;
   Euclidean_metric metric_;
 };
