@@ -1,18 +1,25 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// One loop over [0, n) that runs sequentially or with TBB by concurrency tag.
-// Each index must write only to its own slot, so that the result does not
-// depend on the scheduling. With CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS the
-// parallel loop runs on std::threads instead of TBB's scheduler (as many as
-// TBB's max_allowed_parallelism): for ThreadSanitizer, which cannot see the
+// Loops over [0, n) that run sequentially or with TBB by concurrency tag:
+// - parallel_for: each index must write only to its own slot, so that the
+//   result does not depend on the scheduling;
+// - parallel_then_in_order: a parallel part, then a part that runs one index
+//   at a time in increasing order (a TBB pipeline), for work whose results
+//   go into shared state in an order that must not depend on the threads.
+// With CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS the parallel parts run on
+// std::threads instead of TBB's scheduler (as many as TBB's
+// max_allowed_parallelism): for ThreadSanitizer, which cannot see the
 // synchronisation inside the uninstrumented libtbb and would report every
 // hand-over of work as a race.
 
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H
 
+#include <CGAL/assertions.h>
 #include <CGAL/tags.h>
+
+#include <algorithm>
 
 #include <cstddef>
 #include <type_traits>
@@ -21,6 +28,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
 #include <algorithm>
 #include <atomic>
@@ -63,6 +71,50 @@ void parallel_for(std::size_t n, F&& f, std::size_t grain = 64)
 #endif
   (void)grain;
   for(std::size_t i = 0; i < n; ++i) f(i);
+}
+
+// Calls work(i, slot) for every i in [0, n), with Parallel_tag in parallel,
+// and then(i, slot) after work(i, slot), one at a time, by increasing i.
+// `slot` < `slots` is the same for both calls of one i, and no two indices
+// in progress share it: buffers by slot carry what work finds to then.
+template <class ConcurrencyTag, class Work, class Then>
+void parallel_then_in_order(std::size_t n, std::size_t slots, Work&& work, Then&& then)
+{
+  CGAL_precondition(slots > 0);
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+#ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
+    for(std::size_t begin = 0; begin < n; begin += slots) {
+      const std::size_t size = (std::min)(slots, n - begin);
+      parallel_for<CGAL::Parallel_tag>(size, [&](std::size_t k) { work(begin + k, k); }, 1);
+      for(std::size_t k = 0; k < size; ++k) then(begin + k, k);
+    }
+    return;
+#endif
+    // At most `slots` indices are in the pipeline, and they leave it in
+    // order: when i enters, i - slots has left, and i takes its slot.
+    std::size_t next = 0;
+    tbb::parallel_pipeline(slots,
+        tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, [&](tbb::flow_control& control) {
+          if(next == n) control.stop();
+          return next++;
+        }) &
+        tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel, [&](std::size_t i) {
+          work(i, i % slots);
+          return i;
+        }) &
+        tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, [&](std::size_t i) { then(i, i % slots); }));
+    return;
+  }
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
+#endif
+  (void)slots;
+  for(std::size_t i = 0; i < n; ++i) {
+    work(i, 0);
+    then(i, 0);
+  }
 }
 
 } // namespace internal
