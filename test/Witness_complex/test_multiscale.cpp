@@ -180,6 +180,34 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
     }
 }
 
+#ifdef CGAL_LINKED_WITH_TBB
+// Redone witnesses are shared between threads (in chunks of 256): the
+// steps, the landmarks and the complex are those of the sequential run.
+TEST(Multiscale, ParallelEqualsSequential)
+{
+  const SC::Point_cloud_d sphere = SC::sample_sphere(5000, 2, 1., 3);
+  const WC::Euclidean_metric metric(sphere);
+  for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong, WC::Multiscale_complex::lazy}) {
+    const WC::Multiscale_options o = settings(0.02, 0.1, kind);
+    const WC::Multiscale_result a = WC::multiscale_witness_reconstruction(metric, 300, 3, o);
+    const WC::Multiscale_result b = WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, 300, 3, o);
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    for(std::size_t i = 0; i < a.steps.size(); ++i) {
+      EXPECT_EQ(a.steps[i].landmarks, b.steps[i].landmarks);
+      EXPECT_EQ(a.steps[i].radius, b.steps[i].radius);
+      EXPECT_EQ(a.steps[i].simplices, b.steps[i].simplices) << WC::complex_name(kind) << ", step " << i;
+      EXPECT_EQ(a.steps[i].betti_numbers, b.steps[i].betti_numbers) << WC::complex_name(kind) << ", step " << i;
+    }
+    EXPECT_EQ(a.landmarks, b.landmarks);
+    EXPECT_EQ(a.plateau.betti_numbers, Betti({1, 0, 1})) << WC::complex_name(kind);
+    EXPECT_EQ(a.plateau.betti_numbers, b.plateau.betti_numbers);
+    ASSERT_EQ(a.complex.f_vector(), b.complex.f_vector()) << WC::complex_name(kind);
+    for(int d = 0; d <= a.complex.dimension(); ++d)
+      for(SC::Simplex_handle s : a.complex.simplices(d)) ASSERT_TRUE(b.complex.find(a.complex.vertices(s)));
+  }
+}
+#endif
+
 // The strong and lazy witness complexes find the sphere's plateau too.
 TEST(Multiscale, StrongAndLazyPlateauOnTheSphere)
 {

@@ -271,11 +271,15 @@ numbering. Each step finds its complex and Betti
 numbers from the simplices counted now, through stored facet indices. The
 plateau is the longest run of equal Betti numbers in scale; its complex,
 kept from its last step, is the reconstruction.
-\tparam Metric a model of `WitnessComplexTraits`.
+With `CGAL::Parallel_tag` (TBB), the witnesses redone at a step find what
+they give in parallel, in chunks of 256; the counts then take the changes
+in witness order, so the result is the sequential one.
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`.
+\tparam Metric a model of `WitnessComplexTraits` (its distances are evaluated in one thread).
 \throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range, there
 are no points, or all points are at distance 0 from each other.
 */
-template <class Metric>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric>
 Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::size_t max_landmarks, int max_dimension,
                                                     const Multiscale_options& options = Multiscale_options())
 {
@@ -327,7 +331,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
       value_now = value;
       contributions.shrink(value, counts);
-      contributions.redo_marked([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
+      contributions.template redo_marked<ConcurrencyTag>([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
                                 vertex_of, [&](std::uint32_t w, auto out) {
                                   internal::multiscale_witnessed(table.nearest(w), max_dimension, options, value, out);
                                 }, counts);

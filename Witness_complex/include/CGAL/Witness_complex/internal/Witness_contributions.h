@@ -10,13 +10,18 @@
 //   simplex is named by the set of its positions in the witness's list);
 // - as the relaxation shrinks, each witness drops its entries above it,
 //   found by a scan of the largest value each witness gives (a heap of
-//   those values cost more: its pops miss the cache).
+//   those values cost more: its pops miss the cache);
+// - the witnesses to redo go by chunks: what a chunk gives is found apart
+//   from the shared counts (in parallel with `Parallel_tag`), and the counts
+//   take each chunk's changes in order, so that the result is the same for
+//   any number of threads.
 
 #ifndef CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
 #define CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
 
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <boost/container/small_vector.hpp>
 
@@ -61,13 +66,26 @@ public:
   // Redoes every marked witness: `enumerate(w, out)` calls `out(size,
   // increasing positions in the list, value)` for what `w` gives now, from
   // its list `list(w)`, and `vertex_of(landmark)` is the vertex of a landmark.
-  template <class List, class VertexOf, class Enumerate>
+  // Each witness finds on its own what it gives now and what of it is new
+  // (in parallel with `Parallel_tag`: this is most of the work); the shared
+  // counts take the changes chunk after chunk in witness order, so that the
+  // result does not depend on the threads, while the next chunks are redone.
+  template <class ConcurrencyTag, class List, class VertexOf, class Enumerate>
   void redo_marked(const List& list, const VertexOf& vertex_of, const Enumerate& enumerate, Witness_counts& counts)
   {
-    for(std::uint32_t w : to_redo_) {
-      redo(w, list(w), vertex_of, enumerate, counts);
-      dirty_[w] = 0;
-    }
+    const std::size_t chunks = (to_redo_.size() + chunk_size - 1) / chunk_size;
+    Simplicial_complex_d::internal::parallel_then_in_order<ConcurrencyTag>(chunks, changes_.size(),
+      [&](std::size_t c, std::size_t slot) {
+        Changes& changes = changes_[slot];
+        changes.clear();
+        const std::size_t last = (std::min)(to_redo_.size(), (c + 1) * chunk_size);
+        for(std::size_t r = c * chunk_size; r < last; ++r) {
+          const std::uint32_t w = to_redo_[r];
+          redo(w, list(w), vertex_of, enumerate, changes);
+          dirty_[w] = 0;
+        }
+      },
+      [&](std::size_t, std::size_t slot) { apply(changes_[slot], counts); });
     to_redo_.clear();
   }
 
@@ -75,9 +93,22 @@ private:
   static constexpr std::uint32_t none = ~std::uint32_t(0);
   struct Given { Witness_counts::Index index; std::uint32_t positions; double value; };
 
+  // What the redone witnesses of one chunk change in the shared counts: the
+  // simplices they no longer give, (size, index); the entries of their rows
+  // that name new simplices (index `npos` until these are looked up), and
+  // these simplices' sorted vertices, one after the other.
+  struct Fresh { std::uint32_t witness, entry; };
+  struct Changes
+  {
+    std::vector<std::pair<std::uint32_t, Witness_counts::Index>> dropped;
+    std::vector<Fresh> fresh;
+    std::vector<Vertex> vertices;
+    void clear() { dropped.clear(); fresh.clear(); vertices.clear(); }
+  };
+
   template <class VertexOf, class Enumerate>
   void redo(std::uint32_t w, const std::vector<Landmark_distance>& list, const VertexOf& vertex_of,
-            const Enumerate& enumerate, Witness_counts& counts)
+            const Enumerate& enumerate, Changes& changes)
   {
     // Where the landmarks of the list last seen are now; the new ones.
     std::uint32_t* seen = listed_.data() + std::size_t(w) * list_size_;
@@ -99,14 +130,13 @@ private:
         if(k == none) { gone = true; break; }
         now |= std::uint32_t(1) << k;
       }
-      if(gone) counts.add(popcount(g->positions), g->index, -1);
+      if(gone) changes.dropped.push_back({std::uint32_t(popcount(g->positions)), g->index});
       else kept.push_back({now, g->index});
     }
     std::sort(kept.begin(), kept.end());
     boost::container::small_vector<char, 64> reused(kept.size(), 0);
     boost::container::small_vector<Given, 64> given;
-    Vertex ids[32];
-    for(std::size_t j = 0; j < list.size(); ++j) ids[j] = vertex_of(list[j].landmark);
+    bool gives_new = false;
     enumerate(w, [&](std::size_t size, const std::uint32_t* p, double value) {
       std::uint32_t positions = 0;
       for(std::size_t i = 0; i < size; ++i) positions |= std::uint32_t(1) << p[i];
@@ -118,19 +148,41 @@ private:
           return;
         }
       }
-      Vertex s[32];
-      for(std::size_t i = 0; i < size; ++i) s[i] = ids[p[i]];
-      std::sort(s, s + size);
-      const Witness_counts::Index i = counts.index(s, size);
-      counts.add(size, i, 1);
-      given.push_back({i, positions, value});
+      gives_new = true;
+      given.push_back({Witness_counts::Table::npos, positions, value});
     });
     for(std::size_t r = 0; r < kept.size(); ++r)
-      if(!reused[r]) counts.add(popcount(kept[r].first), kept[r].second, -1);
+      if(!reused[r]) changes.dropped.push_back({std::uint32_t(popcount(kept[r].first)), kept[r].second});
     for(std::size_t k = 0; k < list_size_; ++k) seen[k] = k < list.size() ? list[k].landmark : none;
     std::sort(given.begin(), given.end(), [](const Given& a, const Given& b) { return a.value < b.value; });
-    assign(w, given.data(), given.size());
+    std::copy(given.begin(), given.end(), resize_row(w, given.size()));
     remember_largest(w);
+    if(!gives_new) return;
+    // The new simplices' sorted vertices, in the order of the row.
+    Vertex ids[32];
+    for(std::size_t j = 0; j < list.size(); ++j) ids[j] = vertex_of(list[j].landmark);
+    for(std::size_t e = 0; e < given.size(); ++e) {
+      if(given[e].index != Witness_counts::Table::npos) continue;
+      changes.fresh.push_back({w, std::uint32_t(e)});
+      Vertex v[32];
+      std::size_t size = 0;
+      for(std::uint32_t b = given[e].positions; b; b &= b - 1) v[size++] = ids[count_trailing_zeros(b)];
+      std::sort(v, v + size);
+      changes.vertices.insert(changes.vertices.end(), v, v + size);
+    }
+  }
+
+  void apply(const Changes& changes, Witness_counts& counts)
+  {
+    for(const auto& d : changes.dropped) counts.add(d.first, d.second, -1);
+    const Vertex* v = changes.vertices.data();
+    for(const Fresh& f : changes.fresh) {
+      Given& g = begin(f.witness)[f.entry];
+      const std::size_t size = popcount(g.positions);
+      g.index = counts.index(v, size);
+      counts.add(size, g.index, 1);
+      v += size;
+    }
   }
 
   void drop_above(std::uint32_t w, double value, Witness_counts& counts)
@@ -146,35 +198,42 @@ private:
   // What witness `w` gives, by increasing value: in its row of `rows_` when
   // it fits (most witnesses: one array, no allocation, neighbours in
   // memory), else in a vector of its own (`row_size_` is then `in_long`).
-  const Given* begin(std::uint32_t w) const
+  Given* begin(std::uint32_t w)
   { return row_size_[w] == in_long ? long_[w].data() : rows_.data() + std::size_t(w) * row_width; }
-  const Given* end(std::uint32_t w) const
+  Given* end(std::uint32_t w)
   { return row_size_[w] == in_long ? long_[w].data() + long_[w].size() : begin(w) + row_size_[w]; }
   void pop_back(std::uint32_t w)
   {
     if(row_size_[w] == in_long) long_[w].pop_back();
     else --row_size_[w];
   }
-  void assign(std::uint32_t w, const Given* g, std::size_t size)
+  // The row of `w`, made of `size` entries (their values are the caller's to write).
+  Given* resize_row(std::uint32_t w, std::size_t size)
   {
     if(size <= row_width) {
-      std::copy(g, g + size, rows_.begin() + std::ptrdiff_t(std::size_t(w) * row_width));
       row_size_[w] = std::uint8_t(size);
       std::vector<Given>().swap(long_[w]);
-    } else {
-      long_[w].assign(g, g + size);
-      row_size_[w] = in_long;
+      return rows_.data() + std::size_t(w) * row_width;
     }
+    long_[w].resize(size);
+    row_size_[w] = in_long;
+    return long_[w].data();
   }
 
   static std::size_t popcount(std::uint32_t b) { return std::bitset<32>(b).count(); }
+  // Of `b != 0`.
   static std::size_t count_trailing_zeros(std::uint32_t b)
   {
+#if defined(__GNUC__) || defined(__clang__)
+    return std::size_t(__builtin_ctz(b));
+#else
     std::size_t k = 0;
     while(!(b & 1)) { b >>= 1; ++k; }
     return k;
+#endif
   }
 
+  static constexpr std::size_t chunk_size = 256;  // witnesses redone by one task
   static constexpr std::size_t row_width = 16;  // enough for 80% of the redos of the benchmark's flat torus
   static constexpr std::uint8_t in_long = 255;
   std::vector<Given> rows_;
@@ -185,6 +244,7 @@ private:
   std::size_t list_size_;
   std::vector<char> dirty_;
   std::vector<std::uint32_t> to_redo_;
+  std::vector<Changes> changes_ = std::vector<Changes>(8);  // by slot of the chunks in progress
 };
 
 } // namespace internal
