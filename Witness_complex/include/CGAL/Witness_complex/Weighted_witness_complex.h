@@ -169,7 +169,6 @@ Weighted_witness_result weighted_witness_complex(const Metric& metric, const std
                                                  int intrinsic_dimension,
                                                  const Weighted_witness_options& options = Weighted_witness_options())
 {
-  using Vertex = Simplicial_complex_d::Vertex_id;
   if(intrinsic_dimension < 1)
     throw std::invalid_argument("the intrinsic dimension must be at least 1, got " + std::to_string(intrinsic_dimension));
   if(!(options.max_relative_weight >= 0 && options.max_relative_weight < 0.5))
