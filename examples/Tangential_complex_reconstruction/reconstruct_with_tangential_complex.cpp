@@ -17,18 +17,14 @@
 #include "../common/progress_bar.h"
 #include "../common/write_complex_file.h"
 #include "../common/seconds_since.h"
+#include "../common/thread_limit.h"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
-
 #include <chrono>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace TC = CGAL::Tangential_complex_reconstruction;
@@ -246,13 +242,10 @@ int main(int argc, char** argv)
     }
 
     manifold_tools::Progress_bar bar(!o.quiet);
+    const manifold_tools::Thread_limit limit(o.threads);
+    report["threads"] = limit.threads();
 #ifdef CGAL_LINKED_WITH_TBB
-    int threads = o.threads ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-    report["threads"] = threads;
-    if(threads > 1) return run<CGAL::Parallel_tag>(o, points, k, radius, report, bar, read_seconds, start);
-#else
-    report["threads"] = 1;
+    if(limit.threads() > 1) return run<CGAL::Parallel_tag>(o, points, k, radius, report, bar, read_seconds, start);
 #endif
     return run<CGAL::Sequential_tag>(o, points, k, radius, report, bar, read_seconds, start);
   } catch(const SC::Cancelled& e) {

@@ -16,6 +16,7 @@
 #include "../common/write_complex_file.h"
 #include "betti_diagram.h"
 #include "../common/seconds_since.h"
+#include "../common/thread_limit.h"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -51,6 +52,7 @@ int main(int argc, char** argv)
   std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output;
   std::size_t max_landmarks = 1000;
   double relaxation = -1, growth = 0, time_limit = 0;
+  int threads = 0;
   unsigned seed = 0;
   bool weighted = false, quiet = false, landmarks_given = false;
   po::options_description options("Usage: reconstruct_with_witness_complex --input FILE --intrinsic-dimension K|auto [options]");
@@ -67,6 +69,7 @@ int main(int argc, char** argv)
     ("betti-plot", po::value(&plot), "write the Betti diagram as SVG")
     ("betti-csv", po::value(&csv), "write the Betti diagram as CSV")
     ("output,o", po::value(&output), "write the plateau's complex: .off or .ply (k <= 2), .txt or .sc")
+    ("threads,t", po::value(&threads), "worker threads (default: all cores); the result does not depend on them")
     ("seed,s", po::value(&seed), "recorded in the report (no step is random: sampling starts at point 0)")
     ("quiet,q", po::bool_switch(&quiet), "print nothing but errors");
   int k = 0;
@@ -87,6 +90,7 @@ int main(int argc, char** argv)
     if(max_landmarks < 2) throw po::error("--max-landmarks must be at least 2");
     if(vm.count("relaxation") && !(relaxation >= 0)) throw po::error("--relaxation must be at least 0");
     if(!(growth >= 0)) throw po::error("--growth must be at least 0");
+    if(vm.count("threads") && threads < 1) throw po::error("--threads must be at least 1");
     if(!(time_limit >= 0) || !std::isfinite(time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
@@ -136,7 +140,15 @@ int main(int argc, char** argv)
       return !time_limit_reached;
     };
     settings.callback = limited;
-    const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
+    const manifold_tools::Thread_limit limit(threads);
+    report["threads"] = limit.threads();
+    const WC::Multiscale_result r = [&] {
+#ifdef CGAL_LINKED_WITH_TBB
+      if(limit.threads() > 1)
+        return WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, max_landmarks, k + 1, settings);
+#endif
+      return WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
+    }();
     // The weighted complex at the plateau's end. Its relaxation is on power
     // distances: d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
     WC::Weighted_witness_result w;

@@ -45,6 +45,19 @@ add_test(NAME witness_tool_so3
           -DREPORT=${wc_out}/so3.json
           "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];input/ambient_dimension=9;reconstruction/betti_numbers_z2=[1,1,1,1]"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# The same input gives byte-identical files with 1 and 2 threads.
+foreach(t 1 2)
+  add_test(NAME witness_tool_threads_${t}
+    COMMAND reconstruct_with_witness_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet
+            --max-landmarks 300 --growth 0.02 --threads ${t} --output ${wc_out}/so3_threads_${t}.txt
+            --betti-csv ${wc_out}/so3_threads_${t}.csv)
+endforeach()
+foreach(file txt csv)
+  add_test(NAME witness_tool_threads_give_identical_${file}
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${wc_out}/so3_threads_1.${file} ${wc_out}/so3_threads_2.${file})
+  set_tests_properties(witness_tool_threads_give_identical_${file} PROPERTIES
+    DEPENDS "witness_tool_threads_1;witness_tool_threads_2")
+endforeach()
 add_test(NAME witness_tool_output_reads_back COMMAND analyze_complex --input ${wc_out}/sphere.txt)
 set_tests_properties(witness_tool_output_reads_back PROPERTIES DEPENDS witness_tool_sphere_report
   PASS_REGULAR_EXPRESSION "Betti numbers \\(Z/2\\): 1 0 1")
