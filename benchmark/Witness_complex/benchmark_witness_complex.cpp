@@ -6,7 +6,9 @@
 // at alpha^2 (GUDHI's create_complex; ours witness_filtration, the same
 // definition). Multi-scale (ours only, GUDHI has none): landmarks inserted
 // one at a time with the complex updated and its Betti numbers recorded at
-// every 1% growth of the landmark count, then at every insertion.
+// every 1% growth of the landmark count, then at every insertion; each
+// sequential, then (with TBB) with the redone witnesses shared between the
+// machine's threads.
 //
 // Usage: benchmark_witness_complex [--witnesses N] [--landmarks L] [--alpha2 A] [--dimension D]
 //   defaults: 10^5 witnesses on the flat torus in R^4 (product of two unit
@@ -67,14 +69,16 @@ Measure ours(const SC::Point_cloud_d& points, std::size_t L, double alpha2, int 
   return r;
 }
 
-Measure ours_multiscale(const SC::Point_cloud_d& points, std::size_t L, int dimension, double growth)
+Measure ours_multiscale(const SC::Point_cloud_d& points, std::size_t L, int dimension, double growth, bool parallel)
 {
   Measure r;
   auto t = std::chrono::steady_clock::now();
   WC::Multiscale_options o;
   o.growth = growth;
   o.relaxation = 0.1;
-  const WC::Multiscale_result m = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(points), L, dimension + 1, o);
+  const WC::Euclidean_metric metric(points);
+  const WC::Multiscale_result m = parallel ? WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, L, dimension + 1, o)
+                                           : WC::multiscale_witness_reconstruction(metric, L, dimension + 1, o);
   r.total = since(t);
   r.steps = m.steps.size();
   r.simplices = m.complex.number_of_simplices();
@@ -135,10 +139,17 @@ int main(int argc, char** argv)
   std::printf("flat torus in R^4: %zu witnesses, %zu landmarks, alpha^2 = %g, dimension <= %d\n", n, L, alpha2, dimension);
   const Measure a = run_in_child<Measure>([&] { return ours(points, L, alpha2, dimension); });
   if(a.ran) print("ours, single scale", a);
-  const Measure m1 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01); });
+  const Measure m1 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01, false); });
   if(m1.ran) print("ours, multi-scale 1%", m1);
-  const Measure m0 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.); });
+  const Measure m0 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0., false); });
   if(m0.ran) print("ours, multi-scale every", m0);
+#ifdef CGAL_LINKED_WITH_TBB
+  // The redone witnesses shared between the machine's threads.
+  const Measure p1 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01, true); });
+  if(p1.ran) print("ours, multi-scale 1% par", p1);
+  const Measure p0 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0., true); });
+  if(p0.ran) print("ours, multi-scale ev. par", p0);
+#endif
 #ifdef MR_WITH_GUDHI
   const Measure g = run_in_child<Measure>([&] { return gudhi(points, L, alpha2, dimension); });
   if(g.ran) {
@@ -148,6 +159,10 @@ int main(int argc, char** argv)
                   a.total / g.total, a.landmarks / g.landmarks, a.complex / g.complex, double(a.peak_kb) / double(g.peak_kb));
     if(m1.ran) std::printf("  ratio ours multi-scale at 1%% / GUDHI single scale: %.2f\n", m1.total / g.total);
     if(m0.ran) std::printf("  ratio ours multi-scale at every insertion / GUDHI single scale: %.2f\n", m0.total / g.total);
+#ifdef CGAL_LINKED_WITH_TBB
+    if(p1.ran) std::printf("  ratio ours multi-scale at 1%%, parallel / GUDHI single scale: %.2f\n", p1.total / g.total);
+    if(p0.ran) std::printf("  ratio ours multi-scale at every insertion, parallel / GUDHI single scale: %.2f\n", p0.total / g.total);
+#endif
   }
 #else
   std::printf("  GUDHI not found: ours only\n");
