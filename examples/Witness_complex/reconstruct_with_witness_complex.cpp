@@ -54,7 +54,7 @@ int main(int argc, char** argv)
   double relaxation = -1, growth = 0, time_limit = 0;
   int threads = 0;
   unsigned seed = 0;
-  bool weighted = false, quiet = false, landmarks_given = false;
+  bool weighted = false, closed = false, quiet = false, landmarks_given = false;
   po::options_description options("Usage: reconstruct_with_witness_complex --input FILE --intrinsic-dimension K|auto [options]");
   options.add_options()("help,h", "show this help")
     ("input,i", po::value(&input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
@@ -63,6 +63,7 @@ int main(int argc, char** argv)
     ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
     ("relaxation", po::value(&relaxation), "relaxation as a fraction of the scale (default 0.1 for weak and strong with k >= 2, else 0)")
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
+    ("closed", po::bool_switch(&closed), "the manifold has no boundary: the plateau is the longest run whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1), skipping the contractible complexes of the coarsest scales")
     ("time-limit", po::value(&time_limit), "stop inserting landmarks (and weighting them) after this many seconds, checked at each percent of the work; the steps so far give the plateau (default 0: none)")
     ("weighted", po::bool_switch(&weighted), "reconstruct with the weighted witness complex at the plateau's landmarks, weights removing slivers (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
@@ -131,6 +132,7 @@ int main(int argc, char** argv)
                        : complex_kind == "lazy" ? WC::Multiscale_complex::lazy : WC::Multiscale_complex::weak;
     settings.growth = growth;
     settings.relaxation = relaxation;
+    settings.closed_manifold = closed;
     manifold_tools::Progress_bar bar(!quiet);
     // The bar, and the time limit: a phase stopped by it keeps what it did.
     bool time_limit_reached = false;
@@ -149,6 +151,9 @@ int main(int argc, char** argv)
 #endif
       return WC::multiscale_witness_reconstruction(metric, max_landmarks, k + 1, settings);
     }();
+    if(closed && !r.plateau.closed_manifold_betti && !r.steps.empty())
+      std::cerr << tool << ": warning: --closed: no step has Betti numbers satisfying Z/2 Poincare duality; "
+                << "the plateau is the longest run of any Betti numbers\n";
     // The weighted complex at the plateau's end. Its relaxation is on power
     // distances: d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
     WC::Weighted_witness_result w;
@@ -168,7 +173,7 @@ int main(int argc, char** argv)
     // and nothing bounds their own cycles, so b_{k+1} would mean nothing.
     std::vector<std::size_t> betti = SC::betti_numbers(complex);
     if(betti.size() > std::size_t(k) + 1) betti.resize(std::size_t(k) + 1);
-    report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}};
+    report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
     report["complex"]["weighted"] = weighted;
     if(weighted)
@@ -185,7 +190,8 @@ int main(int argc, char** argv)
     report["scales"] = scales;
     report["plateau"] = {{"betti_numbers_z2", r.plateau.betti_numbers}, {"landmarks_from", r.plateau.landmarks_from},
                          {"landmarks_to", r.plateau.landmarks_to}, {"radius_from", r.plateau.radius_from},
-                         {"radius_to", r.plateau.radius_to}, {"length", r.plateau.length}};
+                         {"radius_to", r.plateau.radius_to}, {"length", r.plateau.length},
+                         {"closed_manifold_betti", r.plateau.closed_manifold_betti}};
     report["reconstruction"] = {{"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}};
     report["time_limit"] = {{"seconds", time_limit}, {"reached", time_limit_reached}};
     report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};

@@ -45,6 +45,31 @@ add_test(NAME witness_tool_so3
           -DREPORT=${wc_out}/so3.json
           "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];input/ambient_dimension=9;reconstruction/betti_numbers_z2=[1,1,1,1]"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# The Klein bottle in R^5 (Kl.off, 10^4 points of a 100 x 100 grid): relaxed by
+# a whole scale, 1 2 1 from about 1450 landmarks on; --closed skips the
+# longer contractible run of the coarsest scales (2 to 20 landmarks).
+add_test(NAME witness_tool_klein_bottle
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--max-landmarks;6000;--growth;0.02;--relaxation;1;--closed;--quiet;--report;${wc_out}/klein.json"
+          -DREPORT=${wc_out}/klein.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,2,1];plateau/closed_manifold_betti=ON;complex/closed=ON;input/ambient_dimension=5;reconstruction/betti_numbers_z2=[1,2,1]"
+          "-DLESS=plateau/landmarks_from<plateau/landmarks_to"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# Without --closed, the same run's plateau is that contractible start.
+add_test(NAME witness_tool_klein_bottle_without_closed
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--max-landmarks;100;--growth;0.02;--relaxation;1;--quiet;--report;${wc_out}/klein_open.json"
+          -DREPORT=${wc_out}/klein_open.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,0];plateau/closed_manifold_betti=OFF;complex/closed=OFF;plateau/landmarks_to=20"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+set_tests_properties(witness_tool_klein_bottle_without_closed PROPERTIES LABELS fast)
+# Collinear points have no step with duality in dimension 2: a warning, and the longest run.
+add_test(NAME witness_tool_closed_without_dual_step
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/collinear.off;-k;2;--closed;--quiet" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --closed: no step has Betti numbers satisfying Z/2 Poincare duality; the plateau is the longest run of any Betti numbers\n"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+set_tests_properties(witness_tool_closed_without_dual_step PROPERTIES LABELS fast)
 # The same input gives byte-identical files with 1 and 2 threads.
 foreach(t 1 2)
   add_test(NAME witness_tool_threads_${t}

@@ -43,6 +43,38 @@ TEST(Multiscale, LongestPlateauOnHandMadeSteps)
   EXPECT_DOUBLE_EQ(p.length, std::log(20.));
 }
 
+// With closed_manifold, only runs whose Betti numbers satisfy Z/2 Poincare
+// duality count: the contractible start and the 1 3 0 are skipped, even longer.
+TEST(Multiscale, ClosedManifoldPlateauSkipsRunsWithoutDuality)
+{
+  EXPECT_TRUE(WC::closed_manifold_betti_numbers({1, 2, 1}));
+  EXPECT_TRUE(WC::closed_manifold_betti_numbers({1, 1, 1, 1}));
+  EXPECT_TRUE(WC::closed_manifold_betti_numbers({2, 0, 2}));
+  EXPECT_TRUE(WC::closed_manifold_betti_numbers({1}));
+  EXPECT_FALSE(WC::closed_manifold_betti_numbers({1, 0, 0}));
+  EXPECT_FALSE(WC::closed_manifold_betti_numbers({1, 1, 0, 1}));
+  EXPECT_FALSE(WC::closed_manifold_betti_numbers({0, 0, 0}));
+  EXPECT_FALSE(WC::closed_manifold_betti_numbers({}));
+  std::vector<WC::Scale_step> steps{{1, INFINITY, 1, {1, 0, 0}}, {2, 64., 3, {1, 0, 0}},  {3, 8., 6, {1, 0, 0}},
+                                    {4, 4., 8, {1, 0, 1}},       {5, 2., 9, {1, 0, 1}},   {6, 1.9, 9, {1, 2, 1}},
+                                    {7, 1.5, 9, {1, 2, 1}},      {8, 1.2, 9, {1, 3, 0}},  {9, 0.2, 9, {1, 3, 0}}};
+  const WC::Betti_plateau any = WC::longest_plateau(steps);
+  EXPECT_EQ(any.betti_numbers, (Betti{1, 0, 0}));
+  EXPECT_FALSE(any.closed_manifold_betti);
+  const WC::Betti_plateau closed = WC::longest_plateau(steps, true);
+  EXPECT_EQ(closed.betti_numbers, (Betti{1, 0, 1}));
+  EXPECT_TRUE(closed.closed_manifold_betti);
+  EXPECT_EQ(closed.first_step, 3u);
+  EXPECT_EQ(closed.last_step, 4u);
+  EXPECT_DOUBLE_EQ(closed.length, std::log(2.));
+  // No run with duality: the longest of all.
+  steps.resize(3);
+  const WC::Betti_plateau fallback = WC::longest_plateau(steps, true);
+  EXPECT_EQ(fallback.betti_numbers, (Betti{1, 0, 0}));
+  EXPECT_FALSE(fallback.closed_manifold_betti);
+  EXPECT_DOUBLE_EQ(fallback.length, std::log(8.));
+}
+
 // The weak witness complex on curves.
 TEST(Multiscale, PlateauBettiNumbersOnCurves)
 {

@@ -68,7 +68,24 @@ struct Betti_plateau
   double radius_to = 0;
   /// `log(radius_from / radius_to)`.
   double length = 0;
+  /// Whether its Betti numbers can be those of a closed manifold (see `closed_manifold_betti_numbers()`).
+  bool closed_manifold_betti = false;
 };
+
+/*!
+\ingroup PkgWitnessComplexRef
+Whether `b` (the Z/2 Betti numbers in dimensions 0 to `k`) can be those of a
+closed `k`-manifold: at least one component, and Z/2 Poincare duality,
+`b_i = b_(k-i)` (every closed manifold, orientable or not, satisfies it over
+Z/2; so a closed `k`-manifold has `b_k = b_0`).
+*/
+inline bool closed_manifold_betti_numbers(const std::vector<std::size_t>& b)
+{
+  if(b.empty() || b[0] == 0) return false;
+  for(std::size_t i = 0; i < b.size(); ++i)
+    if(b[i] != b[b.size() - 1 - i]) return false;
+  return true;
+}
 
 /*!
 \ingroup PkgWitnessComplexRef
@@ -103,19 +120,30 @@ inline bool growth_due(double g, std::size_t m, std::size_t recorded_at)
 \ingroup PkgWitnessComplexRef
 The longest plateau of `steps`. The first step, of radius infinite, is
 skipped, unless it is the only one (one landmark: a plateau of length 0).
+With `closed_manifold`, only the runs whose Betti numbers can be those of a
+closed manifold (`closed_manifold_betti_numbers()`) are taken, unless there
+is none: this skips the contractible complexes of the coarsest scales, and
+any run with `b_k = 0` or without duality.
 */
-inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps)
+inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps, bool closed_manifold = false)
 {
   Betti_plateau best;
   best.length = -1;
-  std::size_t i = 0;
-  while(i < steps.size() && !std::isfinite(steps[i].radius)) ++i;
-  if(i == steps.size() && !steps.empty()) i = 0;  // one landmark: its step, of length 0
+  std::size_t first = 0;
+  while(first < steps.size() && !std::isfinite(steps[first].radius)) ++first;
+  if(first == steps.size() && !steps.empty()) first = 0;  // one landmark: its step, of length 0
+  bool any_closed = false;
+  if(closed_manifold)
+    for(std::size_t i = first; i < steps.size() && !any_closed; ++i)
+      any_closed = closed_manifold_betti_numbers(steps[i].betti_numbers);
+  std::size_t i = first;
   while(i < steps.size()) {
     std::size_t j = i;
     while(j + 1 < steps.size() && steps[j + 1].betti_numbers == steps[i].betti_numbers) ++j;
     const double length = j == i ? 0. : std::log(steps[i].radius / steps[j].radius);
-    if(length > best.length) {
+    const bool closed = closed_manifold_betti_numbers(steps[i].betti_numbers);
+    if(length > best.length && (closed || !any_closed)) {
+      best.closed_manifold_betti = closed;
       best.betti_numbers = steps[i].betti_numbers;
       best.first_step = i;
       best.last_step = j;
@@ -166,6 +194,10 @@ struct Multiscale_options
   double growth = 0;
   /// `nu` of the lazy witness complex (0, 1 or 2).
   int lazy_nu = 2;
+  /// The manifold is closed (compact, without boundary): the plateau is the
+  /// longest run whose Betti numbers can be those of a closed
+  /// `(max_dimension - 1)`-manifold (see `longest_plateau()`).
+  bool closed_manifold = false;
   /// Called with the progress of the phase `"landmarks"` (landmarks
   /// inserted, out of the maximum) about a hundred times; returning `false`
   /// stops the reconstruction, the steps so far kept.
@@ -346,7 +378,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       recorded_at = m;
       // The last step of the longest plateau so far is the final plateau's
       // last step, if that plateau ends here: keep this complex.
-      if(longest_plateau(result.steps).last_step == result.steps.size() - 1) {
+      if(longest_plateau(result.steps, options.closed_manifold).last_step == result.steps.size() - 1) {
         kept_step = result.steps.size() - 1;
         if(lazy) kept_complex = std::move(c);
         else kept_members = counts.members();
@@ -358,7 +390,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       break;
     }
   }
-  result.plateau = longest_plateau(result.steps);
+  result.plateau = longest_plateau(result.steps, options.closed_manifold);
   for(std::size_t l : table.landmarks()) result.landmarks.push_back(renumbered.original(l));
   if(kept_step == result.plateau.last_step && !result.steps.empty()) {
     result.complex = options.complex == Multiscale_complex::lazy ? std::move(kept_complex) : counts.complex(kept_members);
