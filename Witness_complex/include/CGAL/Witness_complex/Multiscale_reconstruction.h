@@ -13,6 +13,7 @@
 
 #include <CGAL/Simplicial_complex_d/Homology.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -223,15 +224,18 @@ void multiscale_witnessed(const std::vector<Landmark_distance>& list, int max_di
 }
 
 // How far a witness's landmarks matter at relaxation `value`: a landmark
-// entering its list farther than this changes nothing it gives.
+// entering its list farther than this changes nothing it gives. A list not
+// yet full holds all the landmarks: beyond the reference distances (the
+// nearest for the strong complex, the `max_dimension + 1` nearest for the
+// weak one), a landmark farther than the reach is in nothing it gives.
 inline double multiscale_reach(const std::vector<Landmark_distance>& list, std::size_t list_size, int max_dimension,
                                const Multiscale_options& o, double value)
 {
   const double infinity = std::numeric_limits<double>::infinity();
-  if(list.size() < list_size) return infinity;
-  if(o.complex == Multiscale_complex::lazy) return lazy_reference(list, o.lazy_nu) + value;
-  const std::size_t top = (std::min)(std::size_t(max_dimension) + 1, list.size());
-  return (o.complex == Multiscale_complex::weak ? list[top - 1].distance : list[0].distance) + value;
+  if(o.complex == Multiscale_complex::lazy)
+    return list.size() < list_size ? infinity : lazy_reference(list, o.lazy_nu) + value;
+  const std::size_t top = o.complex == Multiscale_complex::weak ? std::size_t(max_dimension) + 1 : 1;
+  return list.size() < top ? infinity : list[top - 1].distance + value;
 }
 
 // The complex of the counted simplices: for the lazy complex, the flag
@@ -345,6 +349,33 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   std::size_t next = 0, recorded_at = 0;  // point 0, in both numberings
   double radius = std::numeric_limits<double>::infinity();
   double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
+  const bool lazy = options.complex == Multiscale_complex::lazy;
+  // Records a step, the counts being those of its complex `c` (only built for the lazy complex and `on_step`).
+  auto record = [&](Scale_step step, Simplicial_complex_d::Abstract_simplicial_complex& c) {
+    step.betti_numbers.resize(std::size_t(max_dimension), 0);
+    result.steps.push_back(std::move(step));
+    if(options.on_step) options.on_step(result.steps.back(), c);
+    // The last step of the longest plateau so far is the final plateau's
+    // last step, if that plateau ends here: keep this complex.
+    if(longest_plateau(result.steps, options.closed_manifold).last_step == result.steps.size() - 1) {
+      kept_step = result.steps.size() - 1;
+      if(lazy) kept_complex = std::move(c);
+      else kept_members = counts.members();
+    }
+  };
+  // A step's Betti numbers are found beside the next insertions (with
+  // Parallel_tag): these change the table and the marks, not the counts,
+  // and the step is recorded before the counts change again.
+  Scale_step pending;
+  bool has_pending = false;
+  Simplicial_complex_d::internal::Background_task<ConcurrencyTag> betti_task;  // destroyed (waited for) first
+  auto finish_pending = [&] {
+    if(!has_pending) return;
+    betti_task.wait();
+    has_pending = false;
+    Simplicial_complex_d::Abstract_simplicial_complex unused;
+    record(std::move(pending), unused);
+  };
   while(table.landmarks().size() < max_landmarks && radius > 0) {
     const double chosen_radius = radius;
     const std::uint32_t position = std::uint32_t(table.landmarks().size());
@@ -362,26 +393,22 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     if(internal::growth_due(options.growth, m, recorded_at) || m == max_landmarks || radius <= 0) {
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
       value_now = value;
+      finish_pending();
       contributions.shrink(value, counts);
       contributions.template redo_marked<ConcurrencyTag>([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
                                 vertex_of, [&](std::uint32_t w, auto out) {
                                   internal::multiscale_witnessed(table.nearest(w), max_dimension, options, value, out);
                                 }, counts);
       counts.update_complex();
-      const bool lazy = options.complex == Multiscale_complex::lazy;
-      Simplicial_complex_d::Abstract_simplicial_complex c;
-      if(lazy || options.on_step) c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
-      std::vector<std::size_t> betti = lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers();
-      betti.resize(std::size_t(max_dimension), 0);
-      result.steps.push_back({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(), betti});
-      if(options.on_step) options.on_step(result.steps.back(), c);
       recorded_at = m;
-      // The last step of the longest plateau so far is the final plateau's
-      // last step, if that plateau ends here: keep this complex.
-      if(longest_plateau(result.steps, options.closed_manifold).last_step == result.steps.size() - 1) {
-        kept_step = result.steps.size() - 1;
-        if(lazy) kept_complex = std::move(c);
-        else kept_members = counts.members();
+      if(lazy || options.on_step) {
+        Simplicial_complex_d::Abstract_simplicial_complex c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
+        record({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(),
+                lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers()}, c);
+      } else {
+        pending = {m, chosen_radius, counts.number_of_simplices(), {}};
+        has_pending = true;
+        betti_task.run([&] { pending.betti_numbers = counts.betti_numbers(); });
       }
     }
     const bool report = m == max_landmarks || (m * 100) / max_landmarks != ((m - 1) * 100) / max_landmarks;
@@ -390,6 +417,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       break;
     }
   }
+  finish_pending();
   result.plateau = longest_plateau(result.steps, options.closed_manifold);
   for(std::size_t l : table.landmarks()) result.landmarks.push_back(renumbered.original(l));
   if(kept_step == result.plateau.last_step && !result.steps.empty()) {

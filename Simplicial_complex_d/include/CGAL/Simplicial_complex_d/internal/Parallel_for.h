@@ -6,7 +6,8 @@
 //   result does not depend on the scheduling;
 // - parallel_then_in_order: a parallel part, then a part that runs one index
 //   at a time in increasing order (a TBB pipeline), for work whose results
-//   go into shared state in an order that must not depend on the threads.
+//   go into shared state in an order that must not depend on the threads;
+// - Background_task: one task that runs beside the caller until waited for.
 // With CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS the parallel parts run on
 // std::threads instead of TBB's scheduler (as many as TBB's
 // max_allowed_parallelism): for ThreadSanitizer, which cannot see the
@@ -20,18 +21,19 @@
 #include <CGAL/tags.h>
 
 #include <algorithm>
-
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
+#include <tbb/task_group.h>
 #ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
-#include <algorithm>
 #include <atomic>
+#include <future>
 #include <thread>
 #include <vector>
 #endif
@@ -116,6 +118,68 @@ void parallel_then_in_order(std::size_t n, std::size_t slots, Work&& work, Then&
     then(i, 0);
   }
 }
+
+// With Parallel_tag, `run(f)` starts f beside the caller, and `wait()`
+// returns once it is done, passing on what it threw; sequentially, `run(f)`
+// calls f at once. One task at a time; the destructor waits for it.
+template <class ConcurrencyTag>
+class Background_task
+{
+public:
+  Background_task() = default;
+  Background_task(const Background_task&) = delete;
+  Background_task& operator=(const Background_task&) = delete;
+  ~Background_task()
+  {
+    try {
+      wait();
+    } catch(...) {
+    }
+  }
+
+  template <class F>
+  void run(F&& f)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+      CGAL_precondition(!running_);
+      running_ = true;
+#ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
+      done_ = std::async(std::launch::async, std::forward<F>(f));
+#else
+      group_.run(std::forward<F>(f));
+#endif
+      return;
+    }
+#endif
+    f();
+  }
+
+  void wait()
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+      if(!running_) return;
+      running_ = false;
+#ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
+      done_.get();
+#else
+      group_.wait();
+#endif
+    }
+#endif
+  }
+
+private:
+#ifdef CGAL_LINKED_WITH_TBB
+  bool running_ = false;
+#ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
+  std::future<void> done_;
+#else
+  tbb::task_group group_;
+#endif
+#endif
+};
 
 } // namespace internal
 } // namespace Simplicial_complex_d
