@@ -394,7 +394,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
       value_now = value;
       finish_pending();
-      contributions.shrink(value, counts);
+      contributions.template shrink<ConcurrencyTag>(value, counts);
       contributions.template redo_marked<ConcurrencyTag>([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
                                 vertex_of, [&](std::uint32_t w, auto out) {
                                   internal::multiscale_witnessed(table.nearest(w), max_dimension, options, value, out);

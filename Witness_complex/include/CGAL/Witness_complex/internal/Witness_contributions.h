@@ -53,14 +53,30 @@ public:
   }
   bool marked(std::size_t w) const { return dirty_[w] != 0; }
 
-  // Drops, from every witness, what needs more than `value`.
+  // Drops, from every witness, what needs more than `value`: the witnesses
+  // find it by chunks (in parallel with `Parallel_tag`), the counts take it
+  // chunk after chunk.
+  template <class ConcurrencyTag>
   void shrink(double value, Witness_counts& counts)
   {
-    for(std::size_t w = 0; w < largest_.size(); ++w)
-      if(largest_[w] > value && !dirty_[w]) {  // a marked witness is redone anyway
-        drop_above(std::uint32_t(w), value, counts);
-        remember_largest(std::uint32_t(w));
-      }
+    const std::size_t n = largest_.size(), chunks = (n + shrink_chunk_size - 1) / shrink_chunk_size;
+    Simplicial_complex_d::internal::parallel_then_in_order<ConcurrencyTag>(chunks, changes_.size(),
+      [&](std::size_t c, std::size_t slot) {
+        auto& dropped = changes_[slot].dropped;
+        dropped.clear();
+        const std::uint32_t last = std::uint32_t((std::min)(n, (c + 1) * shrink_chunk_size));
+        for(std::uint32_t w = std::uint32_t(c * shrink_chunk_size); w < last; ++w) {
+          if(!(largest_[w] > value) || dirty_[w]) continue;  // a marked witness is redone anyway
+          while(begin(w) != end(w) && end(w)[-1].value > value) {
+            dropped.push_back({std::uint32_t(popcount(end(w)[-1].positions)), end(w)[-1].index});
+            pop_back(w);
+          }
+          remember_largest(w);
+        }
+      },
+      [&](std::size_t, std::size_t slot) {
+        for(const auto& d : changes_[slot].dropped) counts.add(d.first, d.second, -1);
+      });
   }
 
   // Redoes every marked witness: `enumerate(w, out)` calls `out(size,
@@ -185,14 +201,6 @@ private:
     }
   }
 
-  void drop_above(std::uint32_t w, double value, Witness_counts& counts)
-  {
-    while(begin(w) != end(w) && end(w)[-1].value > value) {
-      counts.add(popcount(end(w)[-1].positions), end(w)[-1].index, -1);
-      pop_back(w);
-    }
-  }
-
   void remember_largest(std::uint32_t w) { largest_[w] = begin(w) == end(w) ? 0. : end(w)[-1].value; }
 
   // What witness `w` gives, by increasing value: in its row of `rows_` when
@@ -234,6 +242,7 @@ private:
   }
 
   static constexpr std::size_t chunk_size = 256;  // witnesses redone by one task
+  static constexpr std::size_t shrink_chunk_size = 4096;  // witnesses a task of the shrink scans
   static constexpr std::size_t row_width = 16;  // enough for 80% of the redos of the benchmark's flat torus
   static constexpr std::uint8_t in_long = 255;
   std::vector<Given> rows_;
