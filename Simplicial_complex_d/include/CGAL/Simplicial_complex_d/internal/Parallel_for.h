@@ -43,10 +43,21 @@ namespace CGAL {
 namespace Simplicial_complex_d {
 namespace internal {
 
+// Parallel_tag without TBB: an error at compile time, not a silent sequential run.
+template <class ConcurrencyTag>
+constexpr void require_tbb_for_parallel_tag()
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
+#endif
+}
+
 // Calls f(i) for every i in [0, n); with Parallel_tag in parallel, in chunks of `grain`.
 template <class ConcurrencyTag, class F>
 void parallel_for(std::size_t n, F&& f, std::size_t grain = 64)
 {
+  require_tbb_for_parallel_tag<ConcurrencyTag>();
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
 #ifdef CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS
@@ -67,9 +78,6 @@ void parallel_for(std::size_t n, F&& f, std::size_t grain = 64)
     });
     return;
   }
-#else
-  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
 #endif
   (void)grain;
   for(std::size_t i = 0; i < n; ++i) f(i);
@@ -82,6 +90,7 @@ void parallel_for(std::size_t n, F&& f, std::size_t grain = 64)
 template <class ConcurrencyTag, class Work, class Then>
 void parallel_then_in_order(std::size_t n, std::size_t slots, Work&& work, Then&& then)
 {
+  require_tbb_for_parallel_tag<ConcurrencyTag>();
   CGAL_precondition(slots > 0);
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
@@ -108,9 +117,6 @@ void parallel_then_in_order(std::size_t n, std::size_t slots, Work&& work, Then&
         tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, [&](std::size_t i) { then(i, i % slots); }));
     return;
   }
-#else
-  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Parallel_tag needs TBB: link CGAL::TBB_support (CGAL_LINKED_WITH_TBB)");
 #endif
   (void)slots;
   for(std::size_t i = 0; i < n; ++i) {
@@ -140,6 +146,7 @@ public:
   template <class F>
   void run(F&& f)
   {
+    require_tbb_for_parallel_tag<ConcurrencyTag>();
 #ifdef CGAL_LINKED_WITH_TBB
     if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
       CGAL_precondition(!running_);
