@@ -36,4 +36,8 @@ option(MANIFOLD_RECONSTRUCTION_BUILD_BENCHMARKS "Build the benchmarks (side by s
 if(MANIFOLD_RECONSTRUCTION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+option(MANIFOLD_RECONSTRUCTION_BUILD_DEMO "Build the Qt6 demo (manifold_reconstruction_lab) when Qt6 is found" ON)
+if(MANIFOLD_RECONSTRUCTION_BUILD_DEMO)
+  add_subdirectory(demo)
+endif()
 add_subdirectory(doc)

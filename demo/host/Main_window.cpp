@@ -1,0 +1,212 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "Main_window.h"
+
+#include <Lab/Scene_complex_item.h>
+#include <Lab/Scene_points_item.h>
+
+#include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+#include <write_complex_file.h>
+
+#include <QColorDialog>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QPluginLoader>
+
+#include <memory>
+
+namespace Lab {
+
+Main_window::Main_window()
+  : scene_(new Scene(this)), viewer_(new Viewer(scene_, this)), messages_(new Messages_panel(this)), items_(new QListView(this))
+{
+  setWindowTitle("Manifold reconstruction lab");
+  setCentralWidget(viewer_);
+  setAcceptDrops(true);
+  items_->setModel(scene_);
+  auto* items_dock = new QDockWidget("Items", this);
+  items_dock->setWidget(items_);
+  addDockWidget(Qt::LeftDockWidgetArea, items_dock);
+  auto* messages_dock = new QDockWidget("Messages", this);
+  messages_dock->setWidget(messages_);
+  addDockWidget(Qt::BottomDockWidgetArea, messages_dock);
+  connect(items_->selectionModel(), &QItemSelectionModel::currentChanged, this,
+          [this](const QModelIndex& i) { if(i.row() != scene_->main_selection_index()) scene_->set_selected_item(i.row()); });
+  connect(scene_, &Scene::selection_changed, this, [this](int id) {
+    items_->setCurrentIndex(scene_->index(id));
+    update_operations();
+  });
+  connect(items_, &QListView::doubleClicked, this, [this](const QModelIndex& i) {
+    Scene_item* it = scene_->item(i.row());
+    const QColor c = it ? QColorDialog::getColor(it->color(), this, "Colour of " + it->name()) : QColor();
+    if(c.isValid()) { it->set_color(c); scene_->item_changed(i.row()); }
+  });
+  create_menus();
+  resize(1100, 750);
+}
+
+Main_window::~Main_window()
+{
+  for(Plugin_interface* p : plugins_) p->closure();
+}
+
+void Main_window::create_menus()
+{
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open points...", QKeySequence::Open, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open points", QString(),
+                                                      "Points (*.off *.ply *.txt *.csv *.xyz *.pts);;All files (*)");
+    if(!path.isEmpty()) open_file(path);
+  });
+  file->addAction("&Save complex as...", QKeySequence::Save, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save complex", QString(),
+                                                      "OFF (*.off);;PLY (*.ply);;Text, any dimension (*.txt);;Simplicial complex (*.sc)");
+    if(!path.isEmpty()) save_complex(path);
+  });
+  file->addAction("Save s&creenshot...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save screenshot", "screenshot.png", "PNG (*.png)");
+    if(!path.isEmpty()) save_screenshot(path);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("&Fit to scene", QKeySequence(Qt::Key_F), viewer_, &Viewer::fit_to_scene);
+  view->addAction("Project onto &principal axes", this, [this] {
+    const Scene_item* it = scene_->item(scene_->main_selection_index());
+    if(!it) return;
+    viewer_->projection().fit(it->points());
+    viewer_->rebuild();
+    messages_->information("projection: " + viewer_->projection().description());
+  });
+  view->addAction("Project onto &coordinates...", this, &Main_window::choose_coordinates);
+  operations_ = menuBar()->addMenu("&Operations");
+}
+
+void Main_window::choose_coordinates()
+{
+  const Scene_item* it = scene_->item(scene_->main_selection_index());
+  if(!it) return;
+  const std::size_t D = it->points().dimension();
+  const QString text = QInputDialog::getText(this, "Projection", QString("Three coordinates among 1 to %1:").arg(D),
+                                             QLineEdit::Normal, "1 2 3");
+  const QStringList parts = text.split(' ', Qt::SkipEmptyParts);
+  std::array<std::size_t, 3> c{};
+  bool ok = parts.size() == 3;
+  for(int a = 0; ok && a < 3; ++a) {
+    const int v = parts[a].toInt(&ok);
+    ok = ok && v >= 1 && std::size_t(v) <= D;
+    c[std::size_t(a)] = std::size_t(v - 1);
+  }
+  if(!ok) {
+    if(!text.isEmpty()) messages_->error(QString("projection: give three coordinates among 1 to %1, got '%2'").arg(D).arg(text));
+    return;
+  }
+  viewer_->projection().use_coordinates(D, c);
+  viewer_->rebuild();
+  messages_->information("projection: " + viewer_->projection().description());
+}
+
+int Main_window::load_plugins(const QString& directory)
+{
+  int loaded = 0;
+  const QDir dir(directory);
+  for(const QString& name : dir.entryList(QDir::Files)) {
+    QPluginLoader loader(dir.absoluteFilePath(name));
+    QObject* object = loader.instance();
+    auto* plugin = object ? qobject_cast<Plugin_interface*>(object) : nullptr;
+    if(!plugin) {
+      if(QLibrary::isLibrary(name)) messages_->warning("not a lab plugin: " + name + " (" + loader.errorString() + ")");
+      continue;
+    }
+    plugin->init(this, scene_, messages_);
+    for(QAction* a : plugin->actions()) operations_->addAction(a);
+    plugins_.push_back(plugin);
+    ++loaded;
+  }
+  update_operations();
+  return loaded;
+}
+
+QAction* Main_window::plugin_action(const QString& name) const
+{
+  for(Plugin_interface* p : plugins_)
+    for(QAction* a : p->actions())
+      if(a->property("lab_name").toString() == name) return a;
+  return nullptr;
+}
+
+void Main_window::update_operations()
+{
+  for(Plugin_interface* p : plugins_)
+    for(QAction* a : p->actions()) a->setEnabled(p->applicable(a));
+}
+
+bool Main_window::open_file(const QString& path)
+{
+  namespace SC = CGAL::Simplicial_complex_d;
+  try {
+    SC::IO::Point_file_content content = SC::IO::read_point_file(path.toStdString());
+    for(const std::string& w : content.warnings) messages_->warning(path + ": " + QString::fromStdString(w));
+    auto points = std::make_shared<SC::Point_cloud_d>(std::move(content.points));
+    if(scene_->number_of_items() == 0 || viewer_->projection().dimension() != points->dimension())
+      viewer_->projection().fit(*points);
+    scene_->add_item(new Scene_points_item(QFileInfo(path).fileName(), points));
+    messages_->information(QString("%1: %2 points in R^%3 (%4), shown on %5")
+                             .arg(path).arg(points->size()).arg(points->dimension())
+                             .arg(QString::fromStdString(content.format)).arg(viewer_->projection().description()));
+    viewer_->fit_to_scene();
+    return true;
+  } catch(const std::exception& e) {
+    const QString what = e.what();  // the reader's messages start with the path
+    messages_->error(what.startsWith(path) ? what : path + ": " + what);
+    return false;
+  }
+}
+
+bool Main_window::save_complex(const QString& path)
+{
+  const Scene_item* it = scene_->item(scene_->main_selection_index());
+  if(!it || it->kind() != Scene_item::Kind::complex) {
+    messages_->error("save: select a complex item first");
+    return false;
+  }
+  try {
+    manifold_tools::write_complex_file(path.toStdString(), it->points(), static_cast<const Scene_complex_item*>(it)->complex());
+    messages_->information("wrote " + path);
+    return true;
+  } catch(const std::exception& e) {
+    messages_->error("save: " + QString(e.what()));
+    return false;
+  }
+}
+
+bool Main_window::save_screenshot(const QString& path)
+{
+  if(viewer_->grabFramebuffer().save(path)) {
+    messages_->information("screenshot written to " + path);
+    return true;
+  }
+  messages_->error("screenshot: cannot write " + path);
+  return false;
+}
+
+void Main_window::dragEnterEvent(QDragEnterEvent* e)
+{
+  if(e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void Main_window::dropEvent(QDropEvent* e)
+{
+  for(const QUrl& url : e->mimeData()->urls())
+    if(url.isLocalFile()) open_file(url.toLocalFile());
+}
+
+} // namespace Lab

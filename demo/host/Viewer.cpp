@@ -1,0 +1,175 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "Viewer.h"
+
+#include <QMouseEvent>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace Lab {
+
+namespace {
+
+const char* vertex_shader = R"(
+attribute vec3 position;
+attribute vec3 normal;
+uniform mat4 mvp;
+uniform mat3 normal_matrix;
+uniform vec4 color;
+uniform float lit;
+uniform float point_size;
+varying vec4 shade;
+void main() {
+  gl_Position = mvp * vec4(position, 1.0);
+  gl_PointSize = point_size;
+  float light = abs(dot(normalize(normal_matrix * normal), vec3(0.0, 0.0, 1.0)));
+  shade = vec4(color.rgb * mix(1.0, 0.35 + 0.65 * light, lit), color.a);
+})";
+
+const char* fragment_shader = R"(
+varying vec4 shade;
+void main() { gl_FragColor = shade; })";
+
+void push(std::vector<float>& out, const QVector3D& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); }
+
+} // namespace
+
+Viewer::Viewer(Scene* scene, QWidget* parent) : QOpenGLWidget(parent), scene_(scene)
+{
+  setMinimumSize(400, 300);
+  rotation_ = QQuaternion::fromAxisAndAngle(1, 0, 0, -35) * QQuaternion::fromAxisAndAngle(0, 0, 1, -20);  // a view from above the xy-plane
+  connect(scene_, &Scene::changed, this, &Viewer::rebuild);
+}
+
+void Viewer::initializeGL()
+{
+  initializeOpenGLFunctions();
+  program_.addShaderFromSourceCode(QOpenGLShader::Vertex, vertex_shader);
+  program_.addShaderFromSourceCode(QOpenGLShader::Fragment, fragment_shader);
+  program_.bindAttributeLocation("position", 0);
+  program_.bindAttributeLocation("normal", 1);
+  program_.link();
+}
+
+void Viewer::rebuild()
+{
+  batches_.clear();
+  for(int i = 0; i < scene_->number_of_items(); ++i)
+    if(scene_->item(i)->visible()) add_item(*scene_->item(i));
+  update();
+}
+
+void Viewer::add_item(const Scene_item& item)
+{
+  const auto& cloud = item.points();
+  const Item_drawing& d = item.drawing();
+  auto at = [&](std::uint32_t v) { return projection_(cloud.point(v), cloud.dimension()); };
+  auto add = [&](const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& edges, QColor color) {
+    Batch b;
+    b.color = color;
+    for(std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+      const QVector3D p = at(triangles[t]), q = at(triangles[t + 1]), r = at(triangles[t + 2]);
+      const QVector3D n = QVector3D::crossProduct(q - p, r - p).normalized();
+      for(const QVector3D& x : {p, q, r}) { push(b.triangles, x); push(b.triangle_normals, n); }
+    }
+    for(std::uint32_t v : edges) push(b.lines, at(v));
+    batches_.push_back(std::move(b));
+  };
+  add(d.triangles, d.edges, item.color());
+  Batch& main = batches_.back();
+  for(std::uint32_t v : d.points) push(main.points, at(v));
+  main.point_size = item.kind() == Scene_item::Kind::landmarks ? 7.f : item.kind() == Scene_item::Kind::points ? 3.f : 2.f;
+  if(!d.marked_triangles.empty() || !d.marked_edges.empty()) add(d.marked_triangles, d.marked_edges, QColor(220, 30, 30));
+}
+
+void Viewer::fit_to_scene()
+{
+  QVector3D lo(1, 1, 1), hi(-1, -1, -1);
+  bool any = false;
+  auto extend = [&](const std::vector<float>& v) {
+    for(std::size_t i = 0; i + 2 < v.size(); i += 3) {
+      const QVector3D p(v[i], v[i + 1], v[i + 2]);
+      if(!any) { lo = hi = p; any = true; }
+      lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+      hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+    }
+  };
+  for(const Batch& b : batches_) { extend(b.triangles); extend(b.lines); extend(b.points); }
+  center_ = any ? (lo + hi) / 2 : QVector3D();
+  radius_ = any ? std::max(1e-6f, (hi - lo).length() / 2) : 1.f;
+  distance_ = 2.6f * radius_;
+  pan_ = QVector3D();
+  update();
+}
+
+void Viewer::draw(const std::vector<float>& positions, const std::vector<float>* normals, GLenum mode, QColor color, float size)
+{
+  if(positions.empty()) return;
+  program_.setUniformValue("color", color);
+  program_.setUniformValue("lit", normals ? 1.f : 0.f);
+  program_.setUniformValue("point_size", size);
+  program_.enableAttributeArray(0);
+  program_.setAttributeArray(0, positions.data(), 3);
+  if(normals) {
+    program_.enableAttributeArray(1);
+    program_.setAttributeArray(1, normals->data(), 3);
+  } else {
+    program_.disableAttributeArray(1);
+    program_.setAttributeValue(1, 0.f, 0.f, 1.f);
+  }
+  glDrawArrays(mode, 0, GLsizei(positions.size() / 3));
+}
+
+void Viewer::paintGL()
+{
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(0x8642);  // GL_PROGRAM_POINT_SIZE: the shader sets the point size
+  QMatrix4x4 projection, view;
+  projection.perspective(35.f, float(width()) / float(std::max(1, height())), distance_ / 100, distance_ + 4 * radius_);
+  view.translate(pan_ + QVector3D(0, 0, -distance_));
+  view.rotate(rotation_);
+  view.translate(-center_);
+  program_.bind();
+  program_.setUniformValue("mvp", projection * view);
+  program_.setUniformValue("normal_matrix", view.normalMatrix());
+  for(const Batch& b : batches_) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.f, 1.f);  // the edges drawn over their triangles
+    draw(b.triangles, &b.triangle_normals, GL_TRIANGLES, b.color, 1);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    draw(b.lines, nullptr, GL_LINES, b.triangles.empty() ? b.color : b.color.darker(170), 1);
+    draw(b.points, nullptr, GL_POINTS, b.color, b.point_size);
+  }
+  program_.release();
+}
+
+void Viewer::mousePressEvent(QMouseEvent* e) { last_ = e->pos(); }
+
+void Viewer::mouseMoveEvent(QMouseEvent* e)
+{
+  const QPoint delta = e->pos() - last_;
+  last_ = e->pos();
+  if(e->buttons() & Qt::LeftButton) {
+    const QVector3D axis(float(delta.y()), float(delta.x()), 0);
+    if(axis.length() > 0) rotation_ = QQuaternion::fromAxisAndAngle(axis.normalized(), axis.length() * 0.4f) * rotation_;
+  } else if(e->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+    const float scale = distance_ / float(std::max(1, height()));
+    pan_ += QVector3D(float(delta.x()) * scale, -float(delta.y()) * scale, 0);
+  }
+  update();
+}
+
+void Viewer::wheelEvent(QWheelEvent* e)
+{
+  distance_ *= std::pow(0.999f, float(e->angleDelta().y()));
+  distance_ = std::clamp(distance_, radius_ * 0.05f, radius_ * 50.f);
+  update();
+}
+
+} // namespace Lab

@@ -1,0 +1,60 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The 3D viewer: draws the visible items of the scene through the
+// projection; left button orbits, right button pans, the wheel zooms.
+
+#ifndef MANIFOLD_LAB_VIEWER_H
+#define MANIFOLD_LAB_VIEWER_H
+
+#include "Projection.h"
+#include "Scene.h"
+
+#include <QMatrix4x4>
+#include <QOpenGLFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLWidget>
+#include <QQuaternion>
+
+namespace Lab {
+
+class Viewer : public QOpenGLWidget, protected QOpenGLFunctions
+{
+  Q_OBJECT
+public:
+  Viewer(Scene* scene, QWidget* parent = nullptr);
+  Projection& projection() { return projection_; }
+
+public Q_SLOTS:
+  // Centres the visible items and zooms to see them all.
+  void fit_to_scene();
+  // Rebuilds what is drawn from the scene (its items or the projection changed).
+  void rebuild();
+
+protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+
+private:
+  // One item's geometry, projected: flat-shaded triangles, lines, points, each with its colour.
+  struct Batch { std::vector<float> triangles, triangle_normals, lines, points; QColor color; float point_size = 3; };
+  void add_item(const Scene_item& item);
+  void draw(const std::vector<float>& positions, const std::vector<float>* normals, GLenum mode, QColor color, float size);
+
+  Scene* scene_;
+  Projection projection_;
+  std::vector<Batch> batches_;
+  QOpenGLShaderProgram program_;
+  QVector3D center_;
+  float radius_ = 1, distance_ = 3;
+  QQuaternion rotation_;
+  QVector3D pan_;
+  QPoint last_;
+};
+
+} // namespace Lab
+
+#endif // MANIFOLD_LAB_VIEWER_H

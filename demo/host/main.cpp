@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// manifold_reconstruction_lab [--run-plugin tangential|witness] [--screenshot FILE.png] [POINT_FILE]
+// Without --run-plugin: the interactive lab. With it: loads the file, runs
+// the plugin with its default settings, saves the viewer's picture and exits
+// (0, or 1 with the error on standard error).
+
+#include "Main_window.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QTimer>
+
+#include <cstdio>
+
+namespace {
+
+int fail(const QString& message)
+{
+  std::fprintf(stderr, "manifold_reconstruction_lab: error: %s\n", qPrintable(message));
+  return 1;
+}
+
+// The plugins beside the executable, or in $MANIFOLD_LAB_PLUGIN_PATH.
+QString plugin_directory()
+{
+  const QByteArray env = qgetenv("MANIFOLD_LAB_PLUGIN_PATH");
+  return env.isEmpty() ? QCoreApplication::applicationDirPath() + "/lab_plugins" : QString::fromLocal8Bit(env);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("manifold_reconstruction_lab");
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Manifold reconstruction lab: tangential and witness complexes of point clouds.");
+  parser.addHelpOption();
+  const QCommandLineOption run({"r", "run-plugin"}, "Run the plugin NAME (tangential or witness) with its default settings, then exit.", "NAME");
+  const QCommandLineOption shot({"s", "screenshot"}, "Save the viewer's picture to FILE (PNG) before exiting.", "FILE");
+  parser.addOption(run);
+  parser.addOption(shot);
+  parser.addPositionalArgument("POINT_FILE", "Points to open: .off, nOFF, .ply, or text/CSV.");
+  parser.process(app);
+  const QStringList files = parser.positionalArguments();
+  const bool scripted = parser.isSet(run) || parser.isSet(shot);
+  if(files.size() > 1) return fail("give at most one point file, got " + QString::number(files.size()));
+  if(parser.isSet(run) && files.isEmpty()) return fail("--run-plugin needs a point file");
+  app.setProperty("lab_scripted", scripted);
+
+  // Qt's own widgets crash on a platform without OpenGL (such as "offscreen"): refuse it first.
+  QOpenGLContext probe;
+  if(!probe.create())
+    return fail("no OpenGL on the Qt platform '" + QApplication::platformName() +
+                "': give a display, or run under xvfb-run (QT_QPA_PLATFORM=offscreen has no OpenGL here)");
+
+  Lab::Main_window window;
+  window.messages().set_echo(scripted);
+  const int plugins = window.load_plugins(plugin_directory());
+  if(plugins == 0) window.messages().warning("no plugin found in " + plugin_directory());
+  window.show();
+  if(!scripted) {
+    if(!files.isEmpty()) QTimer::singleShot(0, &window, [&] { window.open_file(files[0]); });
+    return app.exec();
+  }
+
+  // Scripted: each step stops at the first error.
+  QApplication::processEvents();
+  if(!files.isEmpty() && !window.open_file(files[0])) return 1;
+  if(parser.isSet(run)) {
+    QAction* action = window.plugin_action(parser.value(run));
+    if(!action) return fail("no plugin '" + parser.value(run) + "' (expected tangential or witness) in " + plugin_directory());
+    if(!action->isEnabled()) return fail("the " + parser.value(run) + " plugin does not apply to " + files[0]);
+    const int errors = window.messages().number_of_errors();
+    action->trigger();  // plugins run to completion in scripted runs
+    if(window.messages().number_of_errors() > errors) return 1;
+  }
+  window.viewer().fit_to_scene();
+  QApplication::processEvents();
+  if(parser.isSet(shot) && !window.save_screenshot(parser.value(shot))) return 1;
+  return 0;
+}

@@ -1,0 +1,45 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A point set, or a subset of another item's points (landmarks).
+
+#ifndef MANIFOLD_LAB_SCENE_POINTS_ITEM_H
+#define MANIFOLD_LAB_SCENE_POINTS_ITEM_H
+
+#include <Lab/Scene_item.h>
+
+#include <numeric>
+
+namespace Lab {
+
+class Scene_points_item : public Scene_item
+{
+public:
+  // All the points.
+  Scene_points_item(QString name, Shared_points points)
+    : Scene_item(Kind::points, std::move(name), points, QColor(40, 90, 200))
+  {
+    drawing_.points.resize(points->size());
+    std::iota(drawing_.points.begin(), drawing_.points.end(), std::uint32_t(0));
+  }
+  // The points of indices `subset` (landmarks), drawn larger.
+  Scene_points_item(QString name, Shared_points points, const std::vector<std::size_t>& subset)
+    : Scene_item(Kind::landmarks, std::move(name), std::move(points), QColor(230, 140, 0))
+  {
+    drawing_.points.assign(subset.begin(), subset.end());
+  }
+
+  std::size_t size() const { return drawing_.points.size(); }
+  QString description() const override
+  {
+    return QString("%1 points in R^%2").arg(size()).arg(points().dimension());
+  }
+  const Item_drawing& drawing() const override { return drawing_; }
+
+private:
+  Item_drawing drawing_;
+};
+
+} // namespace Lab
+
+#endif // MANIFOLD_LAB_SCENE_POINTS_ITEM_H

@@ -1,0 +1,75 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What both reconstruction plugins need: the selected point set, a plugin
+// base with one action on it, a default intrinsic dimension, numbers written as a list.
+
+#ifndef MANIFOLD_LAB_PLUGIN_SUPPORT_H
+#define MANIFOLD_LAB_PLUGIN_SUPPORT_H
+
+#include <Lab/Plugin_interface.h>
+
+#include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+
+#include <QString>
+
+#include <algorithm>
+#include <vector>
+
+namespace Lab {
+
+// The selected item when it is a whole point set, else null.
+inline Scene_item* selected_point_set(const Scene_interface& scene)
+{
+  Scene_item* item = scene.item(scene.main_selection_index());
+  return item && item->kind() == Scene_item::Kind::points ? item : nullptr;
+}
+
+// A plugin with one action, which applies to the selected point set; the
+// plugin's `init()` calls `set_up()`, then connects the action.
+class Point_set_plugin : public Plugin_interface
+{
+public:
+  QList<QAction*> actions() const override { return {action_}; }
+  bool applicable(QAction*) const override { return selected_point_set(*scene_) != nullptr; }
+
+protected:
+  // `lab_name` names the action for the host's --run-plugin.
+  void set_up(QMainWindow* main_window, Scene_interface* scene, Messages_interface* messages, const QString& text,
+              const char* lab_name)
+  {
+    main_window_ = main_window;
+    scene_ = scene;
+    messages_ = messages;
+    action_ = new QAction(text, main_window);
+    action_->setProperty("lab_name", lab_name);
+  }
+
+  QMainWindow* main_window_ = nullptr;
+  Scene_interface* scene_ = nullptr;
+  Messages_interface* messages_ = nullptr;
+  QAction* action_ = nullptr;
+};
+
+// The estimated intrinsic dimension, in [1, max]; 2 when there are too few points to estimate it.
+inline int default_intrinsic_dimension(const CGAL::Simplicial_complex_d::Point_cloud_d& points, int max)
+{
+  int k = 2;
+  if(points.size() > 21) {
+    const CGAL::Simplicial_complex_d::Neighbor_search_d search(points);
+    k = CGAL::Simplicial_complex_d::estimate_intrinsic_dimension(points, search).dimension;
+  }
+  return std::clamp(k, 1, std::max(1, max));
+}
+
+inline QString numbers(const std::vector<std::size_t>& v)
+{
+  QString s;
+  for(std::size_t x : v) s += (s.isEmpty() ? "" : " ") + QString::number(x);
+  return s;
+}
+
+} // namespace Lab
+
+#endif // MANIFOLD_LAB_PLUGIN_SUPPORT_H

@@ -1,0 +1,152 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "Reconstruction_dialogs.h"
+
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace Lab {
+
+namespace {
+
+QLabel* message_label(QWidget* parent)
+{
+  auto* label = new QLabel(parent);
+  label->setStyleSheet("color: #b00000");
+  label->setWordWrap(true);
+  return label;
+}
+
+void add_buttons(QDialog* dialog, QVBoxLayout* layout)
+{
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+}
+
+} // namespace
+
+QString check_tangential_settings(const Tangential_settings& s, std::size_t dimension, std::size_t points)
+{
+  if(points == 0) return "the point set is empty";
+  if(s.k < 1) return QString("the intrinsic dimension must be at least 1, got %1").arg(s.k);
+  if(std::size_t(s.k) >= dimension)
+    return QString("the intrinsic dimension k = %1 must be smaller than the ambient dimension D = %2").arg(s.k).arg(dimension);
+  if(points < std::size_t(s.k) + 2)
+    return QString("a tangential complex of dimension %1 needs at least %2 points, got %3").arg(s.k).arg(s.k + 2).arg(points);
+  if(s.neighbors != 0 && s.neighbors < s.k) return QString("at least k = %1 neighbours are needed for the tangent spaces").arg(s.k);
+  if(!s.sparsify.isEmpty() && s.sparsify != "auto") {
+    bool ok = false;
+    const double r = s.sparsify.toDouble(&ok);
+    if(!ok || !(r > 0) || !std::isfinite(r)) return "sparsification: give a positive radius or 'auto', got '" + s.sparsify + "'";
+  }
+  if(!(s.time_limit >= 0)) return "the time limit must be at least 0 seconds";
+  return {};
+}
+
+QString check_witness_settings(const Witness_settings& s, std::size_t dimension, std::size_t points)
+{
+  if(points == 0) return "the point set is empty";
+  if(dimension == 0) return "the points have no coordinates";
+  if(s.k < 1) return QString("the intrinsic dimension must be at least 1, got %1").arg(s.k);
+  if(s.k > 27) return QString("the multi-scale reconstruction goes up to intrinsic dimension 27, got %1").arg(s.k);
+  if(s.landmarks < 2) return QString("at least 2 landmarks are needed, got %1").arg(s.landmarks);
+  if(s.complex != "weak" && s.complex != "strong" && s.complex != "lazy") return "unknown complex '" + s.complex + "'";
+  if(!(s.relaxation >= 0)) return "the relaxation must be at least 0";
+  if(s.complex == "strong" && !(s.relaxation > 0)) return "the strong witness complex needs a relaxation above 0 (without one it has only vertices)";
+  if(!(s.growth >= 0)) return "the growth must be at least 0";
+  return {};
+}
+
+Tangential_dialog::Tangential_dialog(const Tangential_settings& initial, std::size_t dimension, std::size_t points, QWidget* parent)
+  : QDialog(parent), dimension_(dimension), points_(points), k_(new QSpinBox(this)), neighbors_(new QSpinBox(this)),
+    strategy_(new QComboBox(this)), sparsify_(new QLineEdit(initial.sparsify, this)), time_limit_(new QDoubleSpinBox(this)),
+    message_(message_label(this))
+{
+  setWindowTitle("Tangential complex");
+  k_->setRange(0, 64);
+  k_->setValue(initial.k);
+  neighbors_->setRange(0, 10000);
+  neighbors_->setSpecialValueText("default");
+  neighbors_->setValue(initial.neighbors);
+  strategy_->addItems({"automatic", "skyline-weights", "perturb-weights", "perturb-positions"});
+  strategy_->setCurrentText(initial.strategy);
+  sparsify_->setPlaceholderText("none, 'auto' or a radius");
+  time_limit_->setRange(0, 3600);
+  time_limit_->setValue(initial.time_limit);
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  form->addRow(QString("Intrinsic dimension k (D = %1)").arg(dimension), k_);
+  form->addRow("Neighbours for the tangent spaces", neighbors_);
+  form->addRow("Inconsistency removal", strategy_);
+  form->addRow("Sparsification radius", sparsify_);
+  form->addRow("Time limit of the removal (s)", time_limit_);
+  layout->addLayout(form);
+  layout->addWidget(message_);
+  add_buttons(this, layout);
+}
+
+Tangential_settings Tangential_dialog::settings() const
+{
+  return {k_->value(), neighbors_->value(), strategy_->currentText(), sparsify_->text().trimmed(), time_limit_->value()};
+}
+
+void Tangential_dialog::accept()
+{
+  const QString error = check_tangential_settings(settings(), dimension_, points_);
+  message_->setText(error);
+  if(error.isEmpty()) QDialog::accept();
+}
+
+Witness_dialog::Witness_dialog(const Witness_settings& initial, std::size_t dimension, std::size_t points, QWidget* parent)
+  : QDialog(parent), dimension_(dimension), points_(points), k_(new QSpinBox(this)), landmarks_(new QSpinBox(this)),
+    complex_(new QComboBox(this)), relaxation_(new QDoubleSpinBox(this)), growth_(new QDoubleSpinBox(this)),
+    closed_(new QCheckBox("closed manifold (plateau with Poincare duality)", this)), message_(message_label(this))
+{
+  setWindowTitle("Witness complex");
+  k_->setRange(0, 64);
+  k_->setValue(initial.k);
+  landmarks_->setRange(0, 1000000);
+  landmarks_->setValue(initial.landmarks);
+  complex_->addItems({"weak", "strong", "lazy"});
+  complex_->setCurrentText(initial.complex);
+  relaxation_->setDecimals(3);
+  relaxation_->setRange(0, 10);
+  relaxation_->setSingleStep(0.05);
+  relaxation_->setValue(initial.relaxation);
+  growth_->setDecimals(3);
+  growth_->setRange(0, 1);
+  growth_->setSingleStep(0.01);
+  growth_->setValue(initial.growth);
+  closed_->setChecked(initial.closed);
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  form->addRow("Intrinsic dimension k", k_);
+  form->addRow(QString("Landmarks at most (of %1 points)").arg(points), landmarks_);
+  form->addRow("Complex", complex_);
+  form->addRow("Relaxation (fraction of the scale)", relaxation_);
+  form->addRow("Betti numbers at each growth of", growth_);
+  form->addRow(closed_);
+  layout->addLayout(form);
+  layout->addWidget(message_);
+  add_buttons(this, layout);
+}
+
+Witness_settings Witness_dialog::settings() const
+{
+  return {k_->value(), landmarks_->value(), complex_->currentText(), relaxation_->value(), growth_->value(), closed_->isChecked()};
+}
+
+void Witness_dialog::accept()
+{
+  const QString error = check_witness_settings(settings(), dimension_, points_);
+  message_->setText(error);
+  if(error.isEmpty()) QDialog::accept();
+}
+
+} // namespace Lab

@@ -1,0 +1,115 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The tangential complex plugin: the reconstruction of the selected point
+// set (stars in tangent spaces, inconsistencies removed), shown as a complex
+// whose inconsistent simplices are red, with a summary in the messages.
+
+#include "Plugin_support.h"
+#include "Reconstruction_dialogs.h"
+
+#include <Lab/Plugin_interface.h>
+#include <Lab/Run_in_worker.h>
+#include <Lab/Scene_complex_item.h>
+
+#include <CGAL/Simplicial_complex_d/Manifold_report.h>
+#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
+#include <CGAL/Tangential_complex_reconstruction.h>
+
+#include <QElapsedTimer>
+
+#include <memory>
+
+namespace Lab {
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace TC = CGAL::Tangential_complex_reconstruction;
+
+class Tangential_complex_plugin : public QObject, public Point_set_plugin
+{
+  Q_OBJECT
+  Q_INTERFACES(Lab::Plugin_interface)
+  Q_PLUGIN_METADATA(IID Lab_plugin_interface_iid)
+
+public:
+  void init(QMainWindow* main_window, Scene_interface* scene, Messages_interface* messages) override
+  {
+    set_up(main_window, scene, messages, "Tangential complex reconstruction...", "tangential");
+    connect(action_, &QAction::triggered, this, &Tangential_complex_plugin::run);
+  }
+
+private:
+  struct Result
+  {
+    std::shared_ptr<SC::Point_cloud_d> points;
+    SC::Abstract_simplicial_complex complex;
+    std::vector<std::vector<SC::Vertex_id>> inconsistent;
+    std::size_t inconsistent_before = 0;
+    SC::Manifold_report report;
+  };
+
+  static void compute(const SC::Point_cloud_d& input, const Tangential_settings& s, const SC::Progress_callback& callback,
+                      Result& r)
+  {
+    const double radius = s.sparsify.isEmpty() ? 0. : s.sparsify == "auto" ? SC::median_nearest_neighbor_distance(input)
+                                                                           : s.sparsify.toDouble();
+    auto run = [&](const auto& np) {
+      TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, CGAL::Parallel_tag> tc(input, s.k, np);
+      tc.compute_tangential_complex();
+      r.inconsistent_before = tc.number_of_inconsistent_simplices();
+      tc.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(s.strategy.toStdString()))
+                                  .maximum_running_time(s.time_limit));
+      r.complex = tc.complex();
+      r.inconsistent = tc.inconsistent_simplices();
+      r.points = std::make_shared<SC::Point_cloud_d>(tc.points());
+    };
+    const auto np = TC::parameters::callback(callback).sparsification_radius(radius);
+    if(s.neighbors > 0) run(np.number_of_neighbors_for_pca(std::size_t(s.neighbors)));
+    else run(np);
+    r.report = SC::manifold_report(r.complex, s.k);
+  }
+
+  void run()
+  {
+    Scene_item* item = selected_point_set(*scene_);
+    if(!item) return;
+    const Shared_points input = item->shared_points();
+    const std::size_t D = input->dimension(), n = input->size();
+    Tangential_settings s;
+    s.k = default_intrinsic_dimension(*input, int(D) - 1);
+    if(!scripted_run()) {
+      Tangential_dialog dialog(s, D, n, main_window_);
+      if(dialog.exec() != QDialog::Accepted) return;
+      s = dialog.settings();
+    } else if(const QString e = check_tangential_settings(s, D, n); !e.isEmpty()) {
+      messages_->error("tangential complex of " + item->name() + ": " + e);
+      return;
+    }
+    Result r;
+    QElapsedTimer timer;
+    timer.start();
+    const QString error = run_in_worker(main_window_, "Tangential complex of " + item->name(),
+                                        [&](const SC::Progress_callback& callback) { compute(*input, s, callback, r); });
+    if(!error.isEmpty()) {
+      messages_->error("tangential complex of " + item->name() + ": " + error);
+      return;
+    }
+    const double seconds = double(timer.elapsed()) / 1000;
+    const QString name = QString("tangential complex of %1 (k = %2)").arg(item->name()).arg(s.k);
+    auto* complex_item = new Scene_complex_item(name, r.points, std::move(r.complex), r.inconsistent);
+    complex_item->set_summary(QString("%1: %2 of %3 points used, %4 inconsistent simplices (%5 before removal, strategy %6), "
+                                      "f-vector %7, Z/2 Betti numbers %8, manifold: %9, %10 s")
+                                .arg(name).arg(r.points->size()).arg(n).arg(r.inconsistent.size()).arg(r.inconsistent_before)
+                                .arg(s.strategy).arg(numbers(r.report.f_vector)).arg(numbers(r.report.betti_numbers))
+                                .arg(r.report.is_manifold() ? "yes" : "no").arg(seconds, 0, 'f', 2));
+    messages_->information(complex_item->summary());
+    item->set_visible(false);  // the complex's vertices show the points
+    scene_->item_changed(scene_->main_selection_index());
+    scene_->add_item(complex_item);
+  }
+
+};
+
+} // namespace Lab
+
+#include "Tangential_complex_plugin.moc"

@@ -1,0 +1,160 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The witness complex plugin: the multi-scale reconstruction of the
+// selected point set; shows its landmarks, the plateau's complex and the
+// Betti diagram, where a click on a scale shows that scale's complex.
+
+#include "Betti_plot_widget.h"
+#include "Plugin_support.h"
+#include "Reconstruction_dialogs.h"
+
+#include <Lab/Plugin_interface.h>
+#include <Lab/Run_in_worker.h>
+#include <Lab/Scene_complex_item.h>
+#include <Lab/Scene_points_item.h>
+
+#include <CGAL/Simplicial_complex_d/Homology.h>
+#include <CGAL/Witness_complex.h>
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+
+#include <memory>
+
+namespace Lab {
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace WC = CGAL::Witness_complex;
+
+class Witness_complex_plugin : public QObject, public Point_set_plugin
+{
+  Q_OBJECT
+  Q_INTERFACES(Lab::Plugin_interface)
+  Q_PLUGIN_METADATA(IID Lab_plugin_interface_iid)
+
+public:
+  void init(QMainWindow* main_window, Scene_interface* scene, Messages_interface* messages) override
+  {
+    set_up(main_window, scene, messages, "Witness complex reconstruction (multi-scale)...", "witness");
+    connect(action_, &QAction::triggered, this, &Witness_complex_plugin::run);
+  }
+  void closure() override { delete dock_; dock_ = nullptr; }
+
+private:
+  static WC::Multiscale_options options_of(const Witness_settings& s)
+  {
+    WC::Multiscale_options o;
+    o.complex = s.complex == "strong" ? WC::Multiscale_complex::strong : s.complex == "lazy" ? WC::Multiscale_complex::lazy
+                                                                                            : WC::Multiscale_complex::weak;
+    o.relaxation = s.relaxation;
+    o.growth = s.growth;
+    o.closed_manifold = s.closed;
+    return o;
+  }
+
+  void run()
+  {
+    Scene_item* item = selected_point_set(*scene_);
+    if(!item) return;
+    const Shared_points input = item->shared_points();
+    const std::size_t D = input->dimension(), n = input->size();
+    Witness_settings s;
+    s.k = default_intrinsic_dimension(*input, 27);
+    s.landmarks = int(std::min<std::size_t>(n, 200));
+    if(!scripted_run()) {
+      Witness_dialog dialog(s, D, n, main_window_);
+      if(dialog.exec() != QDialog::Accepted) return;
+      s = dialog.settings();
+    } else if(const QString e = check_witness_settings(s, D, n); !e.isEmpty()) {
+      messages_->error("witness complex of " + item->name() + ": " + e);
+      return;
+    }
+    WC::Multiscale_result r;
+    QElapsedTimer timer;
+    timer.start();
+    const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
+      WC::Multiscale_options o = options_of(s);
+      o.callback = callback;
+      r = WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(WC::Euclidean_metric(*input), std::size_t(s.landmarks), s.k + 1, o);
+      if(r.stopped) throw SC::Cancelled("landmarks");
+    });
+    if(!error.isEmpty()) {
+      messages_->error("witness complex of " + item->name() + ": " + error);
+      return;
+    }
+    const double seconds = double(timer.elapsed()) / 1000;
+    input_ = input;
+    settings_ = s;
+    result_ = std::move(r);
+    name_ = item->name();
+    item->set_visible(false);  // the landmarks and the complex show it
+    scene_->item_changed(scene_->main_selection_index());
+    shown_ = shown_landmarks_ = nullptr;
+    show_step(result_.plateau.last_step, std::move(result_.complex));
+    const WC::Betti_plateau& p = result_.plateau;
+    messages_->information(QString("witness complex of %1: %2, k = %3, %4 landmarks, %5 scales recorded, plateau Z/2 Betti numbers %6 "
+                                   "from %7 to %8 landmarks (length %9 in log scale), %10 s")
+                             .arg(name_).arg(s.complex).arg(s.k).arg(result_.landmarks.size()).arg(result_.steps.size())
+                             .arg(numbers(p.betti_numbers)).arg(p.landmarks_from).arg(p.landmarks_to).arg(p.length, 0, 'f', 2)
+                             .arg(seconds, 0, 'f', 2));
+    show_plot();
+  }
+
+  // Shows the complex of step `step` (computed unless given) in place of the one shown.
+  void show_step(std::size_t step, SC::Abstract_simplicial_complex complex)
+  {
+    const WC::Scale_step& st = result_.steps[step];
+    const std::vector<std::size_t> landmarks(result_.landmarks.begin(), result_.landmarks.begin() + std::ptrdiff_t(st.landmarks));
+    if(complex.number_of_simplices() == 0 && st.landmarks > 0) {
+      const double value = std::isfinite(st.radius) ? settings_.relaxation * st.radius : 0.;
+      complex = WC::multiscale_complex_from_scratch(WC::Euclidean_metric(*input_), landmarks, settings_.k + 1, options_of(settings_), value);
+    }
+    const std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    const QString name = QString("witness complex of %1, %2 landmarks%3").arg(name_).arg(st.landmarks)
+                           .arg(step == result_.plateau.last_step ? " (plateau)" : "");
+    auto* item = new Scene_complex_item(name, input_, std::move(complex));
+    item->set_summary(QString("%1: radius %2, Z/2 Betti numbers %3").arg(name).arg(st.radius).arg(numbers(betti)));
+    for(const Scene_item* old : {shown_landmarks_, shown_})
+      for(int i = 0; i < scene_->number_of_items(); ++i)
+        if(scene_->item(i) == old) { scene_->erase_item(i); break; }
+    auto* landmark_item = new Scene_points_item(QString("landmarks of %1 (%2)").arg(name_).arg(st.landmarks), input_, landmarks);
+    shown_landmarks_ = landmark_item;
+    scene_->add_item(landmark_item);
+    shown_ = item;
+    scene_->add_item(item);
+    messages_->information(item->summary());
+  }
+
+  void show_plot()
+  {
+    std::vector<Betti_plot_step> steps;
+    for(const WC::Scale_step& s : result_.steps) steps.push_back({s.landmarks, s.radius, s.betti_numbers});
+    if(!dock_) {
+      dock_ = new QDockWidget("Betti numbers against scale", main_window_);
+      plot_ = new Betti_plot_widget(dock_);
+      dock_->setWidget(plot_);
+      main_window_->addDockWidget(Qt::BottomDockWidgetArea, dock_);
+      connect(plot_, &Betti_plot_widget::step_clicked, this, [this](int step) {
+        plot_->set_shown_step(std::size_t(step));
+        show_step(std::size_t(step), {});
+      });
+    }
+    plot_->set_steps(std::move(steps), result_.plateau.first_step, result_.plateau.last_step);
+    dock_->show();
+  }
+
+  QDockWidget* dock_ = nullptr;
+  Betti_plot_widget* plot_ = nullptr;
+  // The last run, for the plot's clicks.
+  Shared_points input_;
+  Witness_settings settings_;
+  WC::Multiscale_result result_;
+  QString name_;
+  // The complex and landmark items shown (the scene owns them).
+  const Scene_item *shown_ = nullptr, *shown_landmarks_ = nullptr;
+};
+
+} // namespace Lab
+
+#include "Witness_complex_plugin.moc"

@@ -1,0 +1,62 @@
+# The demo's tests: Qt Test cases of the dialogs, items and file loading,
+# and scripted runs of both plugins (under xvfb-run: the "offscreen"
+# platform has no OpenGL) whose summaries and screenshots are checked; the
+# runs under Xvfb take turns (xvfb-run -a can race for a display number).
+set(lab_test_environment "XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/runtime")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/runtime)
+file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+add_executable(test_lab test_lab.cpp)
+set_target_properties(test_lab PROPERTIES AUTOMOC ON)
+target_link_libraries(test_lab PRIVATE lab_host lab_dialogs Qt6::Test)
+add_test(NAME lab_dialogs_items_and_files COMMAND test_lab)
+set_tests_properties(lab_dialogs_items_and_files PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${lab_test_environment}" LABELS demo)
+
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(STATUS "xvfb-run not found (Debian: xvfb): the demo's scripted-run tests are not added")
+  return()
+endif()
+add_executable(check_screenshot check_screenshot.cpp)
+target_link_libraries(check_screenshot PRIVATE Qt6::Gui)
+
+set(lab ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:manifold_reconstruction_lab>)
+set(data ${PROJECT_SOURCE_DIR}/data/gudhi)
+
+# lab_run_test(NAME PLUGIN FILE REGEX): the scripted run of PLUGIN on FILE
+# prints a summary matching REGEX and writes NAME.png, which must not be blank.
+function(lab_run_test name plugin file regex)
+  set(png ${CMAKE_CURRENT_BINARY_DIR}/${name}.png)
+  add_test(NAME ${name} COMMAND ${lab} --run-plugin ${plugin} --screenshot ${png} ${file})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}.*screenshot written to" FAIL_REGULAR_EXPRESSION "error:"
+                       ENVIRONMENT "${lab_test_environment}" LABELS demo FIXTURES_SETUP ${name}_png RESOURCE_LOCK xvfb)
+  add_test(NAME ${name}_screenshot COMMAND check_screenshot ${png} 40 0.1)
+  set_tests_properties(${name}_screenshot PROPERTIES FIXTURES_REQUIRED ${name}_png LABELS demo)
+endfunction()
+
+lab_run_test(lab_tangential_torus tangential ${data}/tore3D_1307.off
+  "tangential complex of tore3D_1307.off \\(k = 2\\): 1307 of 1307 points used, 0 inconsistent simplices \\([0-9]+ before removal, strategy automatic\\), f-vector 1307 3921 2614, Z/2 Betti numbers 1 2 1, manifold: yes")
+lab_run_test(lab_tangential_klein_bottle_R5 tangential ${data}/Kl.off
+  "tangential complex of Kl.off \\(k = 2\\): [0-9]+ of [0-9]+ points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 2 1, manifold: yes")
+lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
+  "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from")
+lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
+  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from")
+
+# Failures: exit code 1 and exactly one line on stderr.
+function(lab_error_test name expected)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${XVFB_RUN} "-DARGS=-a;$<TARGET_FILE:manifold_reconstruction_lab>;${ARGN}"
+            -DEXPECTED_EXIT=1 "-DEXPECTED_STDERR=manifold_reconstruction_lab: error: ${expected}\n"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${lab_test_environment}" LABELS demo RESOURCE_LOCK xvfb)
+endfunction()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/empty.off "")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/line.txt "0\n1\n2\n3\n4\n5\n")
+lab_error_test(lab_error_empty_file "${CMAKE_CURRENT_BINARY_DIR}/empty.off: the file is empty or holds only comments"
+               --run-plugin tangential ${CMAKE_CURRENT_BINARY_DIR}/empty.off)
+lab_error_test(lab_error_unknown_plugin "no plugin 'mesh' (expected tangential or witness) in $<TARGET_FILE_DIR:manifold_reconstruction_lab>/lab_plugins"
+               --run-plugin mesh ${data}/tore3D_1307.off)
+lab_error_test(lab_error_k_not_below_d "tangential complex of line.txt: the intrinsic dimension k = 1 must be smaller than the ambient dimension D = 1"
+               --run-plugin tangential ${CMAKE_CURRENT_BINARY_DIR}/line.txt)
+lab_error_test(lab_error_no_file "--run-plugin needs a point file" --run-plugin witness)
