@@ -23,20 +23,20 @@ set_target_properties(lab_host PROPERTIES AUTOMOC ON)
 target_include_directories(lab_host PUBLIC host)
 target_link_libraries(lab_host PUBLIC lab_interfaces)
 
-# The plugins' settings dialogs (Qt only), shared by the plugins and the tests.
-add_library(lab_dialogs STATIC plugins/Reconstruction_dialogs.cpp)
-set_target_properties(lab_dialogs PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
-target_include_directories(lab_dialogs PUBLIC plugins)
-target_link_libraries(lab_dialogs PUBLIC Qt6::Widgets)
-target_compile_definitions(lab_dialogs PUBLIC QT_NO_KEYWORDS)
+# The plugins' dialogs and widgets (Qt only), shared by the plugins and the tests.
+add_library(lab_widgets STATIC plugins/Reconstruction_dialogs.cpp plugins/Betti_plot_widget.cpp)
+set_target_properties(lab_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(lab_widgets PUBLIC plugins)
+target_link_libraries(lab_widgets PUBLIC Qt6::Widgets)
+target_compile_definitions(lab_widgets PUBLIC QT_NO_KEYWORDS)
 
 add_executable(manifold_reconstruction_lab host/main.cpp)
 target_link_libraries(manifold_reconstruction_lab PRIVATE lab_host)
 
 lab_add_plugin(tangential_complex_plugin plugins/Tangential_complex_plugin.cpp)
-lab_add_plugin(witness_complex_plugin plugins/Witness_complex_plugin.cpp plugins/Betti_plot_widget.cpp)
-target_link_libraries(tangential_complex_plugin PRIVATE lab_dialogs)
-target_link_libraries(witness_complex_plugin PRIVATE lab_dialogs)
+lab_add_plugin(witness_complex_plugin plugins/Witness_complex_plugin.cpp)
+target_link_libraries(tangential_complex_plugin PRIVATE lab_widgets)
+target_link_libraries(witness_complex_plugin PRIVATE lab_widgets)
 
 if(BUILD_TESTING)
   add_subdirectory(test)

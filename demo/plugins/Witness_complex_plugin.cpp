@@ -133,6 +133,7 @@ private:
     if(!dock_) {
       dock_ = new QDockWidget("Betti numbers against scale", main_window_);
       plot_ = new Betti_plot_widget(dock_);
+      plot_->setObjectName("betti_plot");
       dock_->setWidget(plot_);
       main_window_->addDockWidget(Qt::BottomDockWidgetArea, dock_);
       connect(plot_, &Betti_plot_widget::step_clicked, this, [this](int step) {

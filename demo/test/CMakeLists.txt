@@ -8,7 +8,10 @@ file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/runtime DIRECTORY_PERMISSIONS OWNER_READ 
 
 add_executable(test_lab test_lab.cpp)
 set_target_properties(test_lab PROPERTIES AUTOMOC ON)
-target_link_libraries(test_lab PRIVATE lab_host lab_dialogs Qt6::Test)
+target_link_libraries(test_lab PRIVATE lab_host lab_widgets Qt6::Test)
+target_compile_definitions(test_lab PRIVATE MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LAB_PLUGIN_DIR="$<TARGET_FILE_DIR:tangential_complex_plugin>")
+add_dependencies(test_lab tangential_complex_plugin witness_complex_plugin)
 add_test(NAME lab_dialogs_items_and_files COMMAND test_lab)
 set_tests_properties(lab_dialogs_items_and_files PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${lab_test_environment}" LABELS demo)
 

@@ -4,19 +4,32 @@
 // The plugins' dialogs refuse what the algorithms would refuse, with a
 // message, and stay open; the host refuses an empty or unreadable file with
 // the reader's message and adds no item; a complex item draws its marked
-// simplices' edges and triangles; the projection of R^D.
+// simplices' edges and triangles; the projection of R^D. With the plugins
+// loaded for real: a dropped file opens, the tangential plugin's complex is
+// saved in every format and read back, a click on the Betti plot shows that
+// scale's complex, and the progress dialog's Cancel stops a computation.
 
 #include "Main_window.h"
 #include "Projection.h"
 #include <Lab/Scene_complex_item.h>
 #include "Reconstruction_dialogs.h"
 
+#include <Lab/Run_in_worker.h>
+
+#include <CGAL/Simplicial_complex_d/IO/Complex_text_format.h>
+#include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+
+#include <QMimeData>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <chrono>
 #include <fstream>
+#include <thread>
 
-class Test_lab_dialogs : public QObject
+class Test_lab : public QObject
 {
   Q_OBJECT
 private Q_SLOTS:
@@ -118,7 +131,85 @@ private Q_SLOTS:
     QCOMPARE(p(q, 5), QVector3D(0, 3, 7));
     QCOMPARE(p.description(), QString("coordinates 5 2 1"));
   }
+
+  void dropped_file_opens_and_tangential_complex_saves_in_every_format()
+  {
+    Lab::Main_window window;
+    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 2);
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(MR_SOURCE_DIR "/data/gudhi/tore3D_1307.off")});
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    static_cast<QObject&>(window).event(&drop);  // as a drop would, without a drag manager
+    QCOMPARE(window.scene().number_of_items(), 1);
+    QAction* tangential = window.plugin_action("tangential");
+    QVERIFY(tangential && tangential->isEnabled());
+    qApp->setProperty("lab_scripted", true);
+    tangential->trigger();
+    qApp->setProperty("lab_scripted", false);
+    QCOMPARE(window.messages().number_of_errors(), 0);
+    QCOMPARE(window.scene().number_of_items(), 2);
+    QVERIFY(!tangential->isEnabled());  // the complex is selected: not a point set
+    QTemporaryDir dir;
+    for(const char* extension : {".off", ".ply", ".txt", ".sc"}) {
+      const QString path = dir.filePath(QString("torus") + extension);
+      QVERIFY(window.save_complex(path));
+      namespace IO = CGAL::Simplicial_complex_d::IO;
+      const IO::Point_file_content back = std::string(extension) == ".off" || std::string(extension) == ".ply"
+                                            ? IO::read_point_file(path.toStdString()) : IO::read_complex_text(path.toStdString());
+      QCOMPARE(back.points.size(), std::size_t(1307));
+      std::size_t triangles = 0;
+      for(const auto& f : back.faces) triangles += f.size() == 3;
+      QCOMPARE(triangles, std::size_t(2614));
+    }
+    QVERIFY(!window.save_complex(dir.filePath("torus.obj")));
+    QVERIFY(window.messages().toPlainText().endsWith("error: save: unknown output format '.obj' for " + dir.filePath("torus.obj") +
+                                                     ": use .off or .ply (complexes of dimension 2 at most) or .txt (any dimension)"));
+  }
+
+  void click_on_the_betti_plot_shows_that_scale()
+  {
+    Lab::Main_window window;
+    window.resize(1000, 800);
+    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 2);
+    QVERIFY(window.open_file(MR_SOURCE_DIR "/data/gudhi/sphere3D_2646.off"));
+    qApp->setProperty("lab_scripted", true);
+    window.plugin_action("witness")->trigger();
+    qApp->setProperty("lab_scripted", false);
+    QCOMPARE(window.messages().number_of_errors(), 0);
+    // By name: the plugin has its own copy of the widget's class (no qobject_cast across it).
+    auto* plot = window.findChild<QWidget*>("betti_plot");
+    QVERIFY2(plot, qPrintable(window.messages().toPlainText()));
+    // Items: the hidden points, then the plateau's landmarks and complex.
+    QCOMPARE(window.scene().number_of_items(), 3);
+    QVERIFY(window.scene().item(2)->name().endsWith("landmarks (plateau)"));
+    plot->resize(600, 200);
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, QPoint(42, 100));  // the left end: the first step
+    QCOMPARE(window.scene().number_of_items(), 3);  // in place of the plateau's
+    QCOMPARE(window.scene().item(2)->name(), QString("witness complex of sphere3D_2646.off, 1 landmarks"));
+    QCOMPARE(window.scene().item(1)->name(), QString("landmarks of sphere3D_2646.off (1)"));
+    QVERIFY(window.messages().toPlainText().endsWith("witness complex of sphere3D_2646.off, 1 landmarks: radius inf, Z/2 Betti numbers 1"));
+  }
+
+  void cancel_stops_the_computation()
+  {
+    QWidget parent;
+    QTimer::singleShot(700, [] {
+      for(QWidget* w : QApplication::topLevelWidgets())
+        if(auto* d = qobject_cast<QProgressDialog*>(w))
+          if(auto* button = d->findChild<QPushButton*>()) button->click();
+    });
+    int calls = 0;
+    const QString error = Lab::run_in_worker(&parent, "test", [&](const CGAL::Simplicial_complex_d::Progress_callback& callback) {
+      for(std::size_t i = 0;; ++i) {
+        ++calls;
+        if(!callback({"counting", i % 1000, 1000})) throw CGAL::Simplicial_complex_d::Cancelled("counting");
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    });
+    QCOMPARE(error, QString("cancelled"));
+    QVERIFY(calls > 10);
+  }
 };
 
-QTEST_MAIN(Test_lab_dialogs)
+QTEST_MAIN(Test_lab)
 #include "test_lab.moc"

@@ -66,6 +66,7 @@ inline QString run_in_worker(QWidget* parent, const QString& title,
   QTimer timer;
   QObject::connect(&timer, &QTimer::timeout, [&] {
     if(!dialog) return;
+    if(dialog->wasCanceled()) shared->cancel = true;  // closed by Escape, say, not by its button
     std::lock_guard<std::mutex> lock(shared->mutex);
     dialog->setLabelText(title + " (" + QString::fromStdString(shared->phase) + ")");
     dialog->setValue(int(shared->fraction * 999));
