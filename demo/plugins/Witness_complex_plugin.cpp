@@ -62,6 +62,7 @@ private:
     Witness_settings s;
     s.k = default_intrinsic_dimension(*input, 27);
     s.landmarks = int(std::min<std::size_t>(n, 200));
+    if(s.k < 2) s.relaxation = 0;  // as the tool: curves need no relaxation to fill holes
     if(!scripted_run()) {
       Witness_dialog dialog(s, D, n, main_window_);
       if(dialog.exec() != QDialog::Accepted) return;

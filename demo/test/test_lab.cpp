@@ -208,6 +208,13 @@ private Q_SLOTS:
     });
     QCOMPARE(error, QString("cancelled"));
     QVERIFY(calls > 10);
+    qApp->setProperty("lab_scripted", true);
+    QCOMPARE(Lab::run_in_worker(&parent, "test", [](const CGAL::Simplicial_complex_d::Progress_callback&) { throw 1; }),
+             QString("unknown error (an exception that is not a std::exception)"));
+    QCOMPARE(Lab::run_in_worker(&parent, "test", [](const CGAL::Simplicial_complex_d::Progress_callback&) {
+               throw std::invalid_argument("bad input");
+             }), QString("bad input"));
+    qApp->setProperty("lab_scripted", false);
   }
 };
 

@@ -54,6 +54,8 @@ inline QString run_in_worker(QWidget* parent, const QString& title,
       shared->error = "cancelled";
     } catch(const std::exception& e) {
       shared->error = e.what();
+    } catch(...) {
+      shared->error = "unknown error (an exception that is not a std::exception)";
     }
   });
   std::unique_ptr<QProgressDialog> dialog;
