@@ -13,8 +13,9 @@
 #include <Lab/Scene_complex_item.h>
 
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
-#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 #include <CGAL/Tangential_complex_reconstruction.h>
+
+#include <sparsification_radius.h>
 
 #include <QElapsedTimer>
 
@@ -51,8 +52,7 @@ private:
   static void compute(const SC::Point_cloud_d& input, const Tangential_settings& s, const SC::Progress_callback& callback,
                       Result& r)
   {
-    const double radius = s.sparsify.isEmpty() ? 0. : s.sparsify == "auto" ? SC::median_nearest_neighbor_distance(input)
-                                                                           : s.sparsify.toDouble();
+    const double radius = manifold_tools::sparsification_radius(s.sparsify.toStdString(), input);
     auto run = [&](const auto& np) {
       TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, CGAL::Parallel_tag> tc(input, s.k, np);
       tc.compute_tangential_complex();

@@ -17,6 +17,7 @@
 #include "../common/progress_bar.h"
 #include "../common/write_complex_file.h"
 #include "../common/seconds_since.h"
+#include "../common/sparsification_radius.h"
 #include "../common/thread_limit.h"
 
 #include <boost/program_options.hpp>
@@ -45,19 +46,7 @@ struct Options
   bool quiet = false, no_repair = false;
 };
 
-// --sparsify RADIUS|auto: 'auto' is the median distance to the nearest neighbour.
-double sparsification_radius(const std::string& text, const SC::Point_cloud_d& points)
-{
-  if(text.empty()) return 0;
-  if(text == "auto") return SC::median_nearest_neighbor_distance(points);
-  std::size_t used = 0;
-  double r = -1;
-  try { r = std::stod(text, &used); } catch(const std::exception&) { used = 0; }
-  if(used != text.size() || !(r > 0) || !std::isfinite(r))
-    throw std::invalid_argument("--sparsify must be a positive radius or 'auto', got '" + text + "'");
-  return r;
-}
-
+using manifold_tools::sparsification_radius;
 using manifold_tools::since;
 
 template <class Concurrency>
