@@ -4,6 +4,7 @@
 #include <CGAL/Tangential_complex_reconstruction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
 #include <CGAL/Simplicial_complex_d/internal/Skyline.h>
 
@@ -164,6 +165,50 @@ TEST(HoleFilling, PinchedLinkIsRefused)
   hole.candidates = {Key{0, 1, 5}, Key{0, 2, 5}, Key{1, 2, 5}, Key{0, 3, 6}, Key{0, 4, 6}, Key{3, 4, 6}};
   TC::internal::Hole_filler filler(hole, 1000);
   EXPECT_FALSE(filler.solve());
+  // Checking the links at each choice refuses it before every edge is closed.
+  TC::internal::Hole_filling_options options;
+  options.check_links_on_choice = true;
+  TC::internal::Hole_filler checked(hole, 1000, options);
+  EXPECT_FALSE(checked.solve());
+  EXPECT_LT(checked.nodes(), filler.nodes());
+}
+
+TEST(HoleFilling, LeftOutVertex)
+{
+  // The octahedron without its south pole 1: the equator square 2 3 4 5 is
+  // the hole's boundary, and its two triangles close it without vertex 1.
+  using Key = TC::internal::Simplex_key;
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {1, 2, 3, 4, 5};
+  hole.kept = {Key{0, 2, 3}, Key{0, 3, 4}, Key{0, 4, 5}, Key{0, 2, 5}};
+  hole.candidates = {Key{2, 3, 4}, Key{2, 4, 5}};
+  TC::internal::Hole_filler strict(hole, 100);
+  EXPECT_FALSE(strict.solve());
+  TC::internal::Hole_filling_options options;
+  options.allow_uncovered_vertices = true;
+  TC::internal::Hole_filler lenient(hole, 100, options);
+  ASSERT_TRUE(lenient.solve());
+  EXPECT_EQ(lenient.chosen(), (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(LocalDelaunayFaces, TetrahedronAndItsCentreInR5)
+{
+  // A tetrahedron and its centre, in a 3-dimensional subspace of R^5: the
+  // Delaunay triangulation has 4 tetrahedra around the centre, so 4 outer
+  // and 6 inner triangles; without the centre allowed, only the outer 4.
+  const double corners[5][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0, 0, 0}};
+  SC::Point_cloud_d points(5);
+  for(const auto& c : corners)  // x, y, z on the orthonormal directions (e1 + e2) / sqrt 2, e3, e5
+    points.push_back(std::vector<double>{c[0] / std::sqrt(2.), c[0] / std::sqrt(2.), c[1], 0, c[2]});
+  using Key = TC::internal::Simplex_key;
+  std::vector<Key> faces = TC::internal::local_delaunay_faces(points, {0, 1, 2, 3, 4}, 2, {0, 1, 2, 3, 4});
+  EXPECT_EQ(faces.size(), 10u);
+  EXPECT_EQ(std::count_if(faces.begin(), faces.end(), [](const Key& f) { return f.back() == 4; }), 6);
+  std::vector<Key> outer = TC::internal::local_delaunay_faces(points, {0, 1, 2, 3, 4}, 2, {0, 1, 2, 3});
+  EXPECT_EQ(outer, (std::vector<Key>{Key{0, 1, 2}, Key{0, 1, 3}, Key{0, 2, 3}, Key{1, 2, 3}}));
+  // Too few points for a tetrahedron: no faces.
+  EXPECT_TRUE(TC::internal::local_delaunay_faces(points, {0, 1, 2}, 2, {0, 1, 2}).empty());
 }
 
 TEST(SimplexShape, RegularAndDegenerateSimplices)
@@ -235,6 +280,12 @@ TEST(InconsistencyRemoval, ManifoldsWithTheRightBettiNumbers)
   EXPECT_EQ(moved_klein.statistics().repair_regions, 0u);
   expect_manifold(klein, 2, Betti{1, 2, 1}, "Kl.off");
   expect_manifold(removed(read(data_dir + "tore3D_1307.off"), 2), 2, Betti{1, 2, 1}, "tore3D_1307");
+  // The scanned bunny: the stars disagree over its ears, and the region
+  // there is filled only when retriangulated (the last try of the repair).
+  auto bunny = removed(read(data_dir + "bunny_5000.off"), 2);
+  expect_manifold(bunny, 2, Betti{1, 0, 1}, "bunny_5000");
+  EXPECT_EQ(bunny.complex().number_of_vertices(), 5000u);  // no point left out
+  EXPECT_EQ(bunny.statistics().repaired_regions, bunny.statistics().repair_regions);
   expect_manifold(removed(read(data_dir + "S3_in_R4_2k_uniform.off"), 3), 3, Betti{1, 0, 0, 1}, "S3_in_R4_2k_uniform");
   const std::string klein5 = std::string(MR_SHARED_DATA_DIR) + "/gudhi/KleinBottle5D.off";
   if(std::ifstream(klein5)) expect_manifold(removed(read(klein5), 2), 2, Betti{1, 2, 1}, "KleinBottle5D");

@@ -7,6 +7,10 @@
 // hole), puts no face in three k-simplices, and gives every vertex of the
 // hole a link that is a (k-1)-sphere. A depth-first search, always on the
 // open face with the fewest usable candidates, with a limit on its nodes.
+// Two options for the hardest holes: a candidate is usable only if, once
+// chosen, every link it touches can still close into a sphere; and vertices
+// of the hole may be left out (the caller puts them back). A callback can
+// stop the search (a time limit).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_HOLE_FILLING_H
@@ -17,6 +21,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <set>
 #include <vector>
@@ -49,6 +54,13 @@ inline std::vector<Simplex_key> facets_of(const Simplex_key& s)
   return facets;
 }
 
+struct Hole_filling_options
+{
+  bool check_links_on_choice = false;
+  bool allow_uncovered_vertices = false;
+  std::function<bool()> go_on;  // if set, the search stops when it says no
+};
+
 class Hole_filler
 {
   struct Face
@@ -58,8 +70,9 @@ class Hole_filler
   };
 
 public:
-  Hole_filler(const Hole& hole, std::size_t node_limit)
-    : hole_(hole), node_limit_(node_limit), chosen_(hole.candidates.size(), 0), facets_(hole.candidates.size())
+  Hole_filler(const Hole& hole, std::size_t node_limit, Hole_filling_options options = {})
+    : hole_(hole), options_(options), node_limit_(node_limit), chosen_(hole.candidates.size(), 0),
+      facets_(hole.candidates.size())
   {
     for(const Simplex_key& s : hole.kept)
       for(const Simplex_key& f : facets_of(s))
@@ -73,6 +86,10 @@ public:
       }
     for(const auto& f : faces_)
       if(f.second.degree == 1) open_.insert(f.first);
+    for(std::size_t i = 0; i < hole.kept.size(); ++i)
+      for(std::uint32_t v : hole.kept[i]) kept_at_[v].push_back(i);
+    for(std::size_t c = 0; c < hole.candidates.size(); ++c)
+      for(std::uint32_t v : hole.candidates[c]) candidates_at_[v].push_back(c);
   }
 
   // Whether a filling was found within the node limit; then `chosen()` has it.
@@ -100,11 +117,51 @@ private:
     return true;
   }
 
-  bool usable(std::size_t c) const
+  bool usable(std::size_t c)
   {
     if(chosen_[c]) return false;
     for(const auto* f : facets_[c])
       if(f->second.degree >= 2) return false;
+    if(!options_.check_links_on_choice) return true;
+    set_chosen(c, true);
+    const bool possible = links_can_close(c);
+    set_chosen(c, false);
+    return possible;
+  }
+
+  // Whether the links of c's vertices can still become spheres: a part of a
+  // link with no open ridge can no longer grow, so it must be the whole link.
+  bool links_can_close(std::size_t c) const
+  {
+    if(hole_.k < 2) return true;
+    for(std::uint32_t v : hole_.candidates[c]) {
+      std::vector<Simplex_key> link;
+      auto add = [&](const Simplex_key& s) {
+        Simplex_key l;
+        for(std::uint32_t w : s)
+          if(w != v) l.push_back(w);
+        link.push_back(l);
+      };
+      auto kept = kept_at_.find(v);
+      if(kept != kept_at_.end())
+        for(std::size_t i : kept->second) add(hole_.kept[i]);
+      for(std::size_t d : candidates_at_.at(v))
+        if(chosen_[d]) add(hole_.candidates[d]);
+      Simplicial_complex_d::internal::Union_find<std::size_t> parts(link.size());
+      std::map<Simplex_key, std::pair<std::size_t, int>> ridges;  // owner, count
+      for(std::size_t i = 0; i < link.size(); ++i)
+        for(const Simplex_key& r : facets_of(link[i])) {
+          auto e = ridges.emplace(r, std::make_pair(i, 0)).first;
+          parts.unite(i, e->second.first);
+          ++e->second.second;
+        }
+      std::map<std::size_t, bool> closed;
+      for(std::size_t i = 0; i < link.size(); ++i) closed.emplace(parts.root(i), true);
+      for(const auto& r : ridges)
+        if(r.second.second == 1) closed[parts.root(r.second.first)] = false;
+      const bool any_closed = std::any_of(closed.begin(), closed.end(), [](const auto& e) { return e.second; });
+      if(any_closed && (closed.size() > 1 || !is_sphere(link))) return false;
+    }
     return true;
   }
 
@@ -122,11 +179,16 @@ private:
   bool search()
   {
     if(++nodes_ > node_limit_) return false;
+    if(options_.go_on && !options_.go_on()) {
+      nodes_ = node_limit_ + 1;  // unwinds the search as the node limit does
+      return false;
+    }
     if(open_.empty()) return links_are_spheres();
     // The open face with the fewest usable candidates (the first in key order on ties).
     std::vector<std::size_t> best;
     bool found = false;
-    for(const Simplex_key& f : open_) {
+    const std::vector<Simplex_key> open_now(open_.begin(), open_.end());  // usable() may touch open_
+    for(const Simplex_key& f : open_now) {
       std::vector<std::size_t> usable_here;
       for(std::size_t c : faces_.at(f).candidates)
         if(usable(c)) usable_here.push_back(c);
@@ -165,7 +227,7 @@ private:
     for(const Simplex_key& s : hole_.kept) add(s);
     for(std::size_t c = 0; c < chosen_.size(); ++c)
       if(chosen_[c]) add(hole_.candidates[c]);
-    if(links.size() != hole_.vertices.size()) return false;  // a vertex would leave the complex
+    if(links.size() != hole_.vertices.size() && !options_.allow_uncovered_vertices) return false;  // a vertex would leave the complex
     for(const auto& l : links)
       if(!is_sphere(l.second)) return false;
     return true;
@@ -200,11 +262,13 @@ private:
   }
 
   const Hole& hole_;
+  Hole_filling_options options_;
   std::size_t node_limit_, nodes_ = 0;
   std::vector<char> chosen_;
   std::map<Simplex_key, Face> faces_;  // the faces with all their vertices in the hole
   std::vector<std::vector<std::pair<const Simplex_key, Face>*>> facets_;  // of each candidate
   std::set<Simplex_key> open_;         // faces in exactly one k-simplex
+  std::map<std::uint32_t, std::vector<std::size_t>> kept_at_, candidates_at_;  // by vertex
 };
 
 } // namespace internal

@@ -86,7 +86,7 @@ public:
 
   Removal_outcome run()
   {
-    const auto start = Clock::now();
+    const auto start = start_ = Clock::now();
     Removal_outcome outcome;
     search_ = std::make_unique<Search>(s_.points);
     const std::size_t width = std::size_t(s_.k) + 1;
@@ -198,7 +198,11 @@ private:
   bool repair(Removal_outcome& outcome, bool keep_partial)
   {
     std::vector<std::vector<std::uint32_t>> stars = s_.stars;
-    Star_repair repairer(s_.points, stars, s_.k, [this] { return progress_.poll(); });
+    // Retriangulations (the repair's costly last try) stop at the time limit.
+    Star_repair repairer(s_.points, stars, s_.k, [this] { return progress_.poll(); }, [this] {
+      return settings_.time_limit_seconds <= 0 ||
+             std::chrono::duration<double>(Clock::now() - start_).count() < settings_.time_limit_seconds;
+    });
     Repair_outcome result = repairer.run(s_.inconsistent);
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
     std::vector<std::uint32_t> left = inconsistent_simplices<ConcurrencyTag>(stars, std::size_t(s_.k) + 1);
@@ -310,6 +314,7 @@ private:
   }
 
   Star_state& s_;
+  Clock::time_point start_ = Clock::now();
   Removal_settings settings_;
   Simplicial_complex_d::internal::Progress_reporter& progress_;
   std::vector<std::uint32_t> attempts_;

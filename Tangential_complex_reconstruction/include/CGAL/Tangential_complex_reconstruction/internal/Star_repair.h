@@ -5,15 +5,19 @@
 // inconsistent simplices is cut out of the complex, and the hole is filled
 // (internal/Hole_filling.h) with simplices that some of the stars proposed,
 // or, failing that, with new ones on the hole's vertices, or the region is
-// widened by a ring of simplices and tried again. The stars of the hole's
-// vertices become their stars in the filled complex, so they agree, and the
-// stars of all other points are untouched.
+// widened by a ring of simplices and tried again. The last try retriangulates
+// the region: the kept simplices at its pinched vertices go too, and the hole
+// is filled from the removed simplices and the local Delaunay faces
+// (internal/Local_delaunay_faces.h), smallest circumradius first. The stars of
+// the hole's vertices become their stars in the filled complex, so they
+// agree, and the stars of all other points are untouched.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
@@ -40,9 +44,12 @@ struct Repair_outcome
 class Star_repair
 {
 public:
+  // `go_on` stops the repair (cancellation); `may_retriangulate`, if set, the
+  // retriangulations (a time limit).
   Star_repair(const Simplicial_complex_d::Point_cloud_d& points, std::vector<std::vector<std::uint32_t>>& stars, int k,
-              std::function<bool()> go_on)
-    : points_(points), stars_(stars), k_(k), width_(std::size_t(k) + 1), go_on_(std::move(go_on))
+              std::function<bool()> go_on, std::function<bool()> may_retriangulate = {})
+    : points_(points), stars_(stars), k_(k), width_(std::size_t(k) + 1), go_on_(std::move(go_on)),
+      may_retriangulate_(std::move(may_retriangulate))
   {}
 
   // Repairs the regions of the inconsistent simplices `inconsistent` (flat),
@@ -68,6 +75,9 @@ private:
   // search nodes; a hole that needs more is rarely filled at all.
   static constexpr std::size_t node_limit = 2000;
   static constexpr std::size_t max_hole_vertices = 2000;
+  // The bunny's ears are retriangulated as a hole of about 310 points; the
+  // search's nodes cost more with the links checked, so larger holes are not tried.
+  static constexpr std::size_t max_retriangulated_vertices = 1000;
   static constexpr int widenings = 2;
 
   Simplex_key simplex_at(const std::vector<std::uint32_t>& flat, std::size_t i) const
@@ -105,25 +115,43 @@ private:
   }
 
   // Tries the region of `seed` with star candidates, then new ones, then
-  // widened; on success, rewrites the stars of the hole's vertices.
+  // widened, then retriangulated; on success, rewrites the stars of the hole's vertices.
   bool repair(const std::vector<std::uint32_t>& seed, Repair_outcome& outcome, std::vector<std::uint32_t>& touched)
   {
-    for(int level = 0; level <= widenings + 1; ++level) {
+    const int retriangulation = widenings + 2;
+    for(int level = 0; level <= retriangulation; ++level) {
+      const bool last = level == retriangulation;
+      if(last && may_retriangulate_ && !may_retriangulate_()) break;
       std::set<std::uint32_t> vertices(seed.begin(), seed.end());
       std::set<Simplex_key> removed;
       Hole hole;
-      if(!cut_out(vertices, removed, level < 2 ? 0 : level - 1, hole)) break;
+      if(!cut_out(vertices, removed, level < 2 || last ? 0 : level - 1, last, hole)) {
+        if(last) break;
+        level = retriangulation - 1;  // too large to widen: the retriangulation may still do
+        continue;
+      }
       if(level == 0) touched = hole.vertices;
       std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
-      hole.candidates = by_preference(from_stars);
-      if(level >= 1) {
-        std::vector<Simplex_key> made = new_candidates(hole, removed);
+      if(last) {
+        hole.candidates = by_circumradius(from_stars);
+        std::vector<Simplex_key> made = delaunay_candidates(hole, removed);
         hole.candidates.insert(hole.candidates.end(), made.begin(), made.end());
+      } else {
+        hole.candidates = by_preference(from_stars);
+        if(level >= 1) {
+          std::vector<Simplex_key> made = new_candidates(hole, removed);
+          hole.candidates.insert(hole.candidates.end(), made.begin(), made.end());
+        }
       }
-      Hole_filler filler(hole, node_limit);
+      Hole_filling_options options;
+      options.check_links_on_choice = options.allow_uncovered_vertices = last;
+      if(last)  // its nodes cost more: the limit is checked at each
+        options.go_on = [this] { return (!go_on_ || go_on_()) && (!may_retriangulate_ || may_retriangulate_()); };
+      Hole_filler filler(hole, node_limit, options);
       if(!filler.solve()) continue;
       std::vector<Simplex_key> chosen;
       for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
+      if(last) cover_left_out_vertices(hole, chosen);
       apply(hole, chosen, removed, outcome);
       touched.insert(touched.end(), hole.vertices.begin(), hole.vertices.end());
       return true;
@@ -134,8 +162,11 @@ private:
   // The hole around `vertices`: the simplices of their stars that are
   // inconsistent, or in `rings` rings around them, are removed, and the
   // vertices grow until every open face and every removed simplex has all
-  // its vertices in the hole. False when the hole grows too large.
-  bool cut_out(std::set<std::uint32_t>& vertices, std::set<Simplex_key>& removed, int rings, Hole& hole) const
+  // its vertices in the hole. With `drop_pinched`, so do the kept simplices
+  // of a hole vertex where they form several parts (a pinch: at most one
+  // part can be right). False when the hole grows too large.
+  bool cut_out(std::set<std::uint32_t>& vertices, std::set<Simplex_key>& removed, int rings, bool drop_pinched,
+               Hole& hole) const
   {
     for(int r = 0; r < rings; ++r) {
       std::vector<std::uint32_t> ring(vertices.begin(), vertices.end());
@@ -149,7 +180,7 @@ private:
     std::set<Simplex_key> kept;
     for(bool grew = true; grew;) {
       grew = false;
-      if(vertices.size() > max_hole_vertices) return false;
+      if(vertices.size() > (drop_pinched ? max_retriangulated_vertices : max_hole_vertices)) return false;
       kept.clear();
       for(std::uint32_t v : vertices)
         for(std::size_t i = 0; i < stars_[v].size(); i += width_) {
@@ -168,6 +199,18 @@ private:
       for(const Simplex_key& s : kept)
         for(const Simplex_key& f : facets_of(s))
           if(std::any_of(f.begin(), f.end(), [&](std::uint32_t w) { return vertices.count(w) != 0; })) ++degree[f];
+      if(drop_pinched) {
+        const std::vector<Simplex_key> pinched = kept_at_pinched_vertices(kept, vertices);
+        for(const Simplex_key& s : pinched) {
+          kept.erase(s);
+          removed.insert(s);
+          vertices.insert(s.begin(), s.end());
+        }
+        if(!pinched.empty()) {
+          grew = true;
+          continue;
+        }
+      }
       hole.open_faces.clear();
       for(const auto& f : degree)
         if(f.second == 1) {
@@ -179,6 +222,88 @@ private:
     hole.vertices.assign(vertices.begin(), vertices.end());
     hole.kept.assign(kept.begin(), kept.end());
     return true;
+  }
+
+  // The kept simplices at the vertices of the hole whose kept simplices form
+  // several parts, connected through the ridges of the vertex's link.
+  std::vector<Simplex_key> kept_at_pinched_vertices(const std::set<Simplex_key>& kept,
+                                                    const std::set<std::uint32_t>& vertices) const
+  {
+    std::map<std::uint32_t, std::vector<const Simplex_key*>> at;
+    for(const Simplex_key& s : kept)
+      for(std::uint32_t v : s)
+        if(vertices.count(v)) at[v].push_back(&s);
+    std::set<Simplex_key> result;
+    for(const auto& e : at) {
+      Simplicial_complex_d::internal::Union_find<std::size_t> parts(e.second.size());
+      std::map<Simplex_key, std::size_t> owner;  // ridge of the link -> a simplex that has it
+      for(std::size_t i = 0; i < e.second.size(); ++i) {
+        Simplex_key link;
+        for(std::uint32_t w : *e.second[i])
+          if(w != e.first) link.push_back(w);
+        for(const Simplex_key& r : facets_of(link)) parts.unite(i, owner.emplace(r, i).first->second);
+      }
+      bool several = false;
+      for(std::size_t i = 1; i < e.second.size(); ++i) several |= parts.root(i) != parts.root(0);
+      if(several)
+        for(const Simplex_key* s : e.second) result.insert(*s);
+    }
+    return std::vector<Simplex_key>(result.begin(), result.end());
+  }
+
+  std::vector<Simplex_key> by_circumradius(const std::vector<Simplex_key>& candidates) const
+  {
+    std::vector<std::pair<double, Simplex_key>> key;
+    for(const Simplex_key& s : candidates) key.emplace_back(circumradius(s), s);
+    std::sort(key.begin(), key.end());
+    std::vector<Simplex_key> sorted;
+    for(auto& e : key) sorted.push_back(std::move(e.second));
+    return sorted;
+  }
+
+  // The local Delaunay faces of the hole's points and its kept simplices'
+  // points, with all vertices in the hole, not kept or known; smallest circumradius first.
+  std::vector<Simplex_key> delaunay_candidates(const Hole& hole, const std::set<Simplex_key>& known) const
+  {
+    std::set<std::uint32_t> around(hole.vertices.begin(), hole.vertices.end());
+    for(const Simplex_key& s : hole.kept) around.insert(s.begin(), s.end());
+    const std::set<Simplex_key> kept(hole.kept.begin(), hole.kept.end());
+    std::vector<Simplex_key> faces;
+    for(Simplex_key& f : local_delaunay_faces(points_, std::vector<std::uint32_t>(around.begin(), around.end()), k_, hole.vertices))
+      if(!kept.count(f) && !known.count(f)) faces.push_back(std::move(f));
+    return by_circumradius(faces);
+  }
+
+  // A hole vertex the filling leaves out goes into the chosen simplex with
+  // the nearest centroid, which it subdivides (the complex stays a manifold).
+  void cover_left_out_vertices(const Hole& hole, std::vector<Simplex_key>& chosen) const
+  {
+    std::set<std::uint32_t> covered;
+    for(const Simplex_key& s : hole.kept) covered.insert(s.begin(), s.end());
+    for(const Simplex_key& s : chosen) covered.insert(s.begin(), s.end());
+    const std::size_t D = points_.dimension();
+    for(std::uint32_t v : hole.vertices) {
+      if(covered.count(v) || chosen.empty()) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      std::size_t at = 0;
+      for(std::size_t i = 0; i < chosen.size(); ++i) {
+        double d2 = 0;
+        for(std::size_t c = 0; c < D; ++c) {
+          double m = 0;
+          for(std::uint32_t w : chosen[i]) m += points_.coordinate(w, c);
+          m = m / double(width_) - points_.coordinate(v, c);
+          d2 += m * m;
+        }
+        if(d2 < nearest) { nearest = d2; at = i; }
+      }
+      const Simplex_key split = chosen[at];
+      chosen.erase(chosen.begin() + std::ptrdiff_t(at));
+      for(Simplex_key f : facets_of(split)) {
+        f.insert(std::upper_bound(f.begin(), f.end(), v), v);
+        chosen.push_back(f);
+      }
+      covered.insert(v);
+    }
   }
 
   // Candidates from the stars: the most votes first, then the smallest circumradius.
@@ -253,7 +378,7 @@ private:
   std::vector<std::vector<std::uint32_t>>& stars_;
   int k_;
   std::size_t width_;
-  std::function<bool()> go_on_;
+  std::function<bool()> go_on_, may_retriangulate_;
 };
 
 } // namespace internal
