@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Candidate k-simplices for a hole that the stars cannot fill: the k-faces of
-// the Delaunay triangulation of the hole's points projected onto their
+// the Delaunay triangulation of the points around it projected onto their
 // (k+1)-dimensional principal subspace. The projection is the identity when
 // D = k + 1 (a surface in R^3: the faces an advancing-front reconstruction
 // chooses from), and costs time linear in D otherwise.

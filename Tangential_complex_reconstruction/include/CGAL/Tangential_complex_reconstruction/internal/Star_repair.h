@@ -193,13 +193,7 @@ private:
           removed.insert(s);
           for(std::uint32_t w : s) grew |= vertices.insert(w).second;
         }
-      // Open faces of the kept simplices (a face with a vertex in the hole:
-      // all the simplices on it were seen); their vertices join the hole.
-      std::map<Simplex_key, int> degree;
-      for(const Simplex_key& s : kept)
-        for(const Simplex_key& f : facets_of(s))
-          if(std::any_of(f.begin(), f.end(), [&](std::uint32_t w) { return vertices.count(w) != 0; })) ++degree[f];
-      if(drop_pinched) {
+      if(drop_pinched) {  // before the open faces, which it changes
         const std::vector<Simplex_key> pinched = kept_at_pinched_vertices(kept, vertices);
         for(const Simplex_key& s : pinched) {
           kept.erase(s);
@@ -211,6 +205,12 @@ private:
           continue;
         }
       }
+      // Open faces of the kept simplices (a face with a vertex in the hole:
+      // all the simplices on it were seen); their vertices join the hole.
+      std::map<Simplex_key, int> degree;
+      for(const Simplex_key& s : kept)
+        for(const Simplex_key& f : facets_of(s))
+          if(std::any_of(f.begin(), f.end(), [&](std::uint32_t w) { return vertices.count(w) != 0; })) ++degree[f];
       hole.open_faces.clear();
       for(const auto& f : degree)
         if(f.second == 1) {
