@@ -240,6 +240,53 @@ TEST(Multiscale, ParallelEqualsSequential)
 }
 #endif
 
+// The steps of few landmarks, found from scratch, are those the counts give:
+// the same steps, plateau and complex with none, the default (16) and the
+// most (20), sequentially and with TBB. The strong complex's plateaus end at
+// 14 and 11 landmarks: their complex is one found from scratch.
+TEST(Multiscale, FewLandmarksFromScratchEqualTheCounts)
+{
+  const SC::Point_cloud_d sphere = SC::sample_sphere(4000, 2, 1., 5);
+  const WC::Euclidean_metric metric(sphere);
+  auto run = [&](WC::Multiscale_complex kind, double growth, std::size_t few, bool parallel) {
+    WC::Multiscale_options o = settings(growth, 0.1, kind);
+    o.few_landmarks = few;
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel) return WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, 150, 3, o);
+#endif
+    (void)parallel;
+    return WC::multiscale_witness_reconstruction(metric, 150, 3, o);
+  };
+  std::size_t plateaus_found_from_scratch = 0;
+  for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong})
+    for(double growth : {0., 0.3}) {
+      const WC::Multiscale_result counted = run(kind, growth, 0, false);
+      for(std::size_t few : {std::size_t(16), std::size_t(20)})
+        for(bool parallel : {false, true}) {
+          const WC::Multiscale_result r = run(kind, growth, few, parallel);
+          ASSERT_EQ(r.steps.size(), counted.steps.size());
+          for(std::size_t i = 0; i < r.steps.size(); ++i) {
+            EXPECT_EQ(r.steps[i].landmarks, counted.steps[i].landmarks);
+            EXPECT_EQ(r.steps[i].simplices, counted.steps[i].simplices) << WC::complex_name(kind) << ", step " << i;
+            EXPECT_EQ(r.steps[i].betti_numbers, counted.steps[i].betti_numbers) << WC::complex_name(kind) << ", step " << i;
+          }
+          EXPECT_EQ(r.plateau.landmarks_to, counted.plateau.landmarks_to);
+          EXPECT_EQ(r.plateau.betti_numbers, counted.plateau.betti_numbers);
+          ASSERT_EQ(r.complex.f_vector(), counted.complex.f_vector()) << WC::complex_name(kind) << ", few " << few;
+          for(int d = 0; d <= r.complex.dimension(); ++d)
+            for(SC::Simplex_handle s : r.complex.simplices(d)) ASSERT_TRUE(counted.complex.find(r.complex.vertices(s)));
+          if(r.plateau.landmarks_to <= few) ++plateaus_found_from_scratch;
+        }
+    }
+  EXPECT_GT(plateaus_found_from_scratch, 0u);
+  try {
+    run(WC::Multiscale_complex::weak, 0, 21, false);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "few_landmarks goes up to 20, got 21");
+  }
+}
+
 // The strong and lazy witness complexes find the sphere's plateau too.
 TEST(Multiscale, StrongAndLazyPlateauOnTheSphere)
 {

@@ -7,6 +7,7 @@
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Few_landmarks_complex.h>
 #include <CGAL/Witness_complex/internal/Witness_contributions.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
@@ -199,6 +200,14 @@ struct Multiscale_options
   /// longest run whose Betti numbers can be those of a closed
   /// `(max_dimension - 1)`-manifold (see `longest_plateau()`).
   bool closed_manifold = false;
+  /// Up to this many landmarks (at most 20), each recorded step's weak or
+  /// strong complex is found from scratch, in one pass over the witnesses
+  /// that marks each set of landmarks given in a byte array indexed by the
+  /// set. While there are few landmarks, most witnesses' lists change at
+  /// every insertion, and this costs less than updating the counts witness
+  /// by witness. The results do not depend on it; 0 updates the counts from
+  /// the first landmark. The lazy complex always updates them.
+  std::size_t few_landmarks = 16;
   /// Called with the progress of the phase `"landmarks"` (landmarks
   /// inserted, out of the maximum) about a hundred times; returning `false`
   /// stops the reconstruction, the steps so far kept.
@@ -301,7 +310,10 @@ The update is local: each simplex keeps the count of its witnesses; only
 the witnesses whose nearest landmarks changed are looked at again, and of
 what they give only the new simplices are looked up; as the relaxation
 shrinks, each witness drops what it gave with a larger value (a scan of the
-largest value each witness gives). Euclidean witnesses are renumbered inside
+largest value each witness gives). Up to `options.few_landmarks` landmarks,
+where most witnesses' lists change at every insertion, a step's complex is
+found from scratch instead, from one pass over the witnesses; the counts
+start after these steps. Euclidean witnesses are renumbered inside
 along a Hilbert curve for memory locality; results keep the input's
 numbering. Each step finds its complex and Betti
 numbers from the simplices counted now, through stored facet indices. The
@@ -314,7 +326,7 @@ order, so the result is the sequential one. A step's Betti numbers are
 found beside the next insertions (which do not touch the counts).
 \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`.
 \tparam Metric a model of `WitnessComplexTraits` (its distances are evaluated in one thread).
-\throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range, there
+\throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range (`few_landmarks` goes up to 20), there
 are no points, or all points are at distance 0 from each other.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric>
@@ -328,6 +340,9 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     throw std::invalid_argument("the strong witness complex needs a relaxation above 0 (without one it has only vertices)");
   if(options.lazy_nu < 0 || options.lazy_nu > 2)
     throw std::invalid_argument("the lazy witness complex takes nu = 0, 1 or 2, got " + std::to_string(options.lazy_nu));
+  if(options.few_landmarks > internal::Few_landmarks_complex::max_landmarks)
+    throw std::invalid_argument("few_landmarks goes up to " + std::to_string(internal::Few_landmarks_complex::max_landmarks) +
+                                ", got " + std::to_string(options.few_landmarks));
   using Vertex = Simplicial_complex_d::Vertex_id;
   const std::size_t n = metric.number_of_points();
   if(n == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
@@ -341,6 +356,10 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
 
   internal::Witness_counts counts;  // how many witnesses give each simplex
   internal::Witness_contributions contributions(n, table.list_size());
+  // Steps of at most `few` landmarks are found from scratch; the counts start after them.
+  const std::size_t few = options.complex == Multiscale_complex::lazy ? 0 : options.few_landmarks;
+  internal::Few_landmarks_complex few_landmarks_complex;
+  bool counting = false;
 
   Multiscale_result result;
   std::vector<Vertex> landmark_vertices;
@@ -348,12 +367,14 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   std::size_t kept_step = std::size_t(-1);
   internal::Witness_counts::Members kept_members;
   Simplicial_complex_d::Abstract_simplicial_complex kept_complex;
+  bool kept_as_complex = false;  // kept_complex, else kept_members
   std::size_t next = 0, recorded_at = 0;  // point 0, in both numberings
   double radius = std::numeric_limits<double>::infinity();
   double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
   const bool lazy = options.complex == Multiscale_complex::lazy;
-  // Records a step, the counts being those of its complex `c` (only built for the lazy complex and `on_step`).
-  auto record = [&](Scale_step step, Simplicial_complex_d::Abstract_simplicial_complex& c) {
+  // Records a step, the counts being those of its complex `c` (only built
+  // for the lazy complex and `on_step`), unless it was found from scratch (`scratch`).
+  auto record = [&](Scale_step step, Simplicial_complex_d::Abstract_simplicial_complex& c, bool scratch = false) {
     step.betti_numbers.resize(std::size_t(max_dimension), 0);
     result.steps.push_back(std::move(step));
     if(options.on_step) options.on_step(result.steps.back(), c);
@@ -361,7 +382,8 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     // last step, if that plateau ends here: keep this complex.
     if(longest_plateau(result.steps, options.closed_manifold).last_step == result.steps.size() - 1) {
       kept_step = result.steps.size() - 1;
-      if(lazy) kept_complex = std::move(c);
+      kept_as_complex = lazy || scratch;
+      if(kept_as_complex) kept_complex = std::move(c);
       else kept_members = counts.members();
     }
   };
@@ -382,7 +404,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     const double chosen_radius = radius;
     const std::uint32_t position = std::uint32_t(table.landmarks().size());
     table.insert(next, [&](std::size_t w, const std::vector<Landmark_distance>& before, const std::vector<Landmark_distance>& after) {
-      if(contributions.marked(w)) return;
+      if(!counting || contributions.marked(w)) return;
       const double d = std::find_if(after.begin(), after.end(), [&](const Landmark_distance& e) { return e.landmark == position; })->distance;
       if(d <= internal::multiscale_reach(before, table.list_size(), max_dimension, options, value_now)) contributions.mark(w);
     });
@@ -395,22 +417,35 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     if(internal::growth_due(options.growth, m, recorded_at) || m == max_landmarks || radius <= 0) {
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
       value_now = value;
-      finish_pending();
-      contributions.template shrink<ConcurrencyTag>(value, counts);
-      contributions.template redo_marked<ConcurrencyTag>([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
-                                vertex_of, [&](std::uint32_t w, auto out) {
-                                  internal::multiscale_witnessed(table.nearest(w), max_dimension, options, value, out);
-                                }, counts);
-      counts.update_complex();
       recorded_at = m;
-      if(lazy || options.on_step) {
-        Simplicial_complex_d::Abstract_simplicial_complex c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
-        record({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(),
-                lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers()}, c);
+      auto enumerate = [&](const std::vector<Landmark_distance>& list, auto out) {
+        internal::multiscale_witnessed(list, max_dimension, options, value, out);
+      };
+      if(m <= few) {
+        Simplicial_complex_d::Abstract_simplicial_complex c = few_landmarks_complex.template complex<ConcurrencyTag>(
+            n, m, [&](std::size_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); }, enumerate,
+            landmark_vertices);
+        std::vector<std::size_t> b = Simplicial_complex_d::betti_numbers(c);
+        record({m, chosen_radius, c.number_of_simplices(), std::move(b)}, c, true);
       } else {
-        pending = {m, chosen_radius, counts.number_of_simplices(), {}};
-        has_pending = true;
-        betti_task.run([&] { pending.betti_numbers = counts.betti_numbers(); });
+        if(!counting) {  // every witness gives its part of the counts
+          counting = true;
+          for(std::size_t w = 0; w < n; ++w) contributions.mark(w);
+        }
+        finish_pending();
+        contributions.template shrink<ConcurrencyTag>(value, counts);
+        contributions.template redo_marked<ConcurrencyTag>([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
+                                  vertex_of, [&](std::uint32_t w, auto out) { enumerate(table.nearest(w), out); }, counts);
+        counts.update_complex();
+        if(lazy || options.on_step) {
+          Simplicial_complex_d::Abstract_simplicial_complex c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
+          record({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(),
+                  lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers()}, c);
+        } else {
+          pending = {m, chosen_radius, counts.number_of_simplices(), {}};
+          has_pending = true;
+          betti_task.run([&] { pending.betti_numbers = counts.betti_numbers(); });
+        }
       }
     }
     const bool report = m == max_landmarks || (m * 100) / max_landmarks != ((m - 1) * 100) / max_landmarks;
@@ -423,7 +458,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   result.plateau = longest_plateau(result.steps, options.closed_manifold);
   for(std::size_t l : table.landmarks()) result.landmarks.push_back(renumbered.original(l));
   if(kept_step == result.plateau.last_step && !result.steps.empty()) {
-    result.complex = options.complex == Multiscale_complex::lazy ? std::move(kept_complex) : counts.complex(kept_members);
+    result.complex = kept_as_complex ? std::move(kept_complex) : counts.complex(kept_members);
   } else {
     const std::vector<std::size_t> at_plateau(result.landmarks.begin(),
                                               result.landmarks.begin() + std::ptrdiff_t(result.plateau.landmarks_to));
