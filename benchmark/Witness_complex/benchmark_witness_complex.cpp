@@ -10,9 +10,15 @@
 // sequential, then (with TBB) with the redone witnesses shared between the
 // machine's threads.
 //
-// Usage: benchmark_witness_complex [--witnesses N] [--landmarks L] [--alpha2 A] [--dimension D]
+// Each side runs --repeat times, in interleaved rounds (every side once, then
+// again), and its fastest run is reported: this machine's noise comes in
+// bursts of seconds that slow one run of a side by up to 2x, and the rounds
+// give every side the same chances.
+//
+// Usage: benchmark_witness_complex [--witnesses N] [--landmarks L] [--alpha2 A] [--dimension D] [--repeat R]
 //   defaults: 10^5 witnesses on the flat torus in R^4 (product of two unit
-//   circles), 2000 landmarks, alpha^2 = 0.02, complexes up to dimension 2.
+//   circles), 2000 landmarks, alpha^2 = 0.02, complexes up to dimension 2,
+//   3 rounds.
 #include <CGAL/Witness_complex.h>
 
 #include <CGAL/Simplicial_complex_d/Homology.h>
@@ -121,37 +127,51 @@ void print(const char* side, const Measure& m)
   std::printf("\n");
 }
 
+// Keeps the faster of two runs of one side (a failed run counts as none).
+void keep_fastest(Measure& best, const Measure& m)
+{
+  if(m.ran && (!best.ran || m.total < best.total)) best = m;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   std::size_t n = 100000, L = 2000;
   double alpha2 = 0.02;
-  int dimension = 2;
+  int dimension = 2, rounds = 3;
   for(int i = 1; i + 1 < argc; i += 2) {
     if(!std::strcmp(argv[i], "--witnesses")) n = std::strtoul(argv[i + 1], nullptr, 10);
     else if(!std::strcmp(argv[i], "--landmarks")) L = std::strtoul(argv[i + 1], nullptr, 10);
     else if(!std::strcmp(argv[i], "--alpha2")) alpha2 = std::strtod(argv[i + 1], nullptr);
     else if(!std::strcmp(argv[i], "--dimension")) dimension = std::atoi(argv[i + 1]);
+    else if(!std::strcmp(argv[i], "--repeat")) rounds = std::atoi(argv[i + 1]);
     else { std::fprintf(stderr, "benchmark_witness_complex: unknown option %s\n", argv[i]); return 2; }
   }
   const SC::Point_cloud_d points = SC::sample_flat_torus(n, 2, 1., 1);
   std::printf("flat torus in R^4: %zu witnesses, %zu landmarks, alpha^2 = %g, dimension <= %d\n", n, L, alpha2, dimension);
-  const Measure a = run_in_child<Measure>([&] { return ours(points, L, alpha2, dimension); });
-  if(a.ran) print("ours, single scale", a);
-  const Measure m1 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01, false); });
-  if(m1.ran) print("ours, multi-scale 1%", m1);
-  const Measure m0 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0., false); });
-  if(m0.ran) print("ours, multi-scale every", m0);
+  if(rounds < 1) { std::fprintf(stderr, "benchmark_witness_complex: --repeat needs at least 1, got %d\n", rounds); return 2; }
+  Measure a, m1, m0, p1, p0, g;
+  for(int round = 0; round < rounds; ++round) {
+    keep_fastest(a, run_in_child<Measure>([&] { return ours(points, L, alpha2, dimension); }));
+    keep_fastest(m1, run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01, false); }));
+    keep_fastest(m0, run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0., false); }));
 #ifdef CGAL_LINKED_WITH_TBB
-  // The redone witnesses shared between the machine's threads.
-  const Measure p1 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01, true); });
-  if(p1.ran) print("ours, multi-scale 1% par", p1);
-  const Measure p0 = run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0., true); });
-  if(p0.ran) print("ours, multi-scale ev. par", p0);
+    // The redone witnesses shared between the machine's threads.
+    keep_fastest(p1, run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0.01, true); }));
+    keep_fastest(p0, run_in_child<Measure>([&] { return ours_multiscale(points, L, dimension, 0., true); }));
 #endif
 #ifdef MR_WITH_GUDHI
-  const Measure g = run_in_child<Measure>([&] { return gudhi(points, L, alpha2, dimension); });
+    keep_fastest(g, run_in_child<Measure>([&] { return gudhi(points, L, alpha2, dimension); }));
+#endif
+  }
+  std::printf("  fastest of %d interleaved rounds for each side\n", rounds);
+  if(a.ran) print("ours, single scale", a);
+  if(m1.ran) print("ours, multi-scale 1%", m1);
+  if(m0.ran) print("ours, multi-scale every", m0);
+  if(p1.ran) print("ours, multi-scale 1% par", p1);
+  if(p0.ran) print("ours, multi-scale ev. par", p0);
+#ifdef MR_WITH_GUDHI
   if(g.ran) {
     print("GUDHI, single scale", g);
     if(a.ran)
