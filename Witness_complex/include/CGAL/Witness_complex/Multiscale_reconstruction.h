@@ -315,15 +315,18 @@ where most witnesses' lists change at every insertion, a step's complex is
 found from scratch instead, from one pass over the witnesses; the counts
 start after these steps. Euclidean witnesses are renumbered inside
 along a Hilbert curve for memory locality; results keep the input's
-numbering. Each step finds its complex and Betti
-numbers from the simplices counted now, through stored facet indices. The
+numbering. Each step after the first `options.few_landmarks` finds its
+complex and Betti numbers from the simplices counted now, through stored
+facet indices. The
 plateau is the longest run of equal Betti numbers in scale; its complex,
 kept from its last step, is the reconstruction.
 With `CGAL::Parallel_tag` (TBB), the witnesses redone at a step find what
 they give in parallel, in chunks of 256, and so do the witnesses the
 shrinking relaxation scans; the counts then take the changes in witness
-order, so the result is the sequential one. A step's Betti numbers are
-found beside the next insertions (which do not touch the counts).
+order, so the result is the sequential one. A counted step's Betti numbers
+are found beside the next insertions (which do not touch the counts). The
+steps found from scratch share their pass over the witnesses by chunks of
+1024.
 \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`.
 \tparam Metric a model of `WitnessComplexTraits` (its distances are evaluated in one thread).
 \throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range (`few_landmarks` goes up to 20), there
