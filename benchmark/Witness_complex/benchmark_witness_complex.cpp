@@ -148,9 +148,9 @@ int main(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--repeat")) rounds = std::atoi(argv[i + 1]);
     else { std::fprintf(stderr, "benchmark_witness_complex: unknown option %s\n", argv[i]); return 2; }
   }
+  if(rounds < 1) { std::fprintf(stderr, "benchmark_witness_complex: --repeat needs at least 1, got %d\n", rounds); return 2; }
   const SC::Point_cloud_d points = SC::sample_flat_torus(n, 2, 1., 1);
   std::printf("flat torus in R^4: %zu witnesses, %zu landmarks, alpha^2 = %g, dimension <= %d\n", n, L, alpha2, dimension);
-  if(rounds < 1) { std::fprintf(stderr, "benchmark_witness_complex: --repeat needs at least 1, got %d\n", rounds); return 2; }
   Measure a, m1, m0, p1, p0, g;
   for(int round = 0; round < rounds; ++round) {
     keep_fastest(a, run_in_child<Measure>([&] { return ours(points, L, alpha2, dimension); }));

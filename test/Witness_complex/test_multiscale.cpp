@@ -257,10 +257,10 @@ TEST(Multiscale, FewLandmarksFromScratchEqualTheCounts)
     (void)parallel;
     return WC::multiscale_witness_reconstruction(metric, 150, 3, o);
   };
-  std::size_t plateaus_found_from_scratch = 0;
   for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong})
     for(double growth : {0., 0.3}) {
       const WC::Multiscale_result counted = run(kind, growth, 0, false);
+      if(kind == WC::Multiscale_complex::strong) EXPECT_LE(counted.plateau.landmarks_to, 16u) << growth;
       for(std::size_t few : {std::size_t(16), std::size_t(20)})
         for(bool parallel : {false, true}) {
           const WC::Multiscale_result r = run(kind, growth, few, parallel);
@@ -275,10 +275,8 @@ TEST(Multiscale, FewLandmarksFromScratchEqualTheCounts)
           ASSERT_EQ(r.complex.f_vector(), counted.complex.f_vector()) << WC::complex_name(kind) << ", few " << few;
           for(int d = 0; d <= r.complex.dimension(); ++d)
             for(SC::Simplex_handle s : r.complex.simplices(d)) ASSERT_TRUE(counted.complex.find(r.complex.vertices(s)));
-          if(r.plateau.landmarks_to <= few) ++plateaus_found_from_scratch;
         }
     }
-  EXPECT_GT(plateaus_found_from_scratch, 0u);
   try {
     run(WC::Multiscale_complex::weak, 0, 21, false);
     FAIL();

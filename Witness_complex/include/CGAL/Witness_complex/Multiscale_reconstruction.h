@@ -359,8 +359,9 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
 
   internal::Witness_counts counts;  // how many witnesses give each simplex
   internal::Witness_contributions contributions(n, table.list_size());
+  const bool lazy = options.complex == Multiscale_complex::lazy;
   // Steps of at most `few` landmarks are found from scratch; the counts start after them.
-  const std::size_t few = options.complex == Multiscale_complex::lazy ? 0 : options.few_landmarks;
+  const std::size_t few = lazy ? 0 : options.few_landmarks;
   internal::Few_landmarks_complex few_landmarks_complex;
   bool counting = false;
 
@@ -374,7 +375,6 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   std::size_t next = 0, recorded_at = 0;  // point 0, in both numberings
   double radius = std::numeric_limits<double>::infinity();
   double value_now = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
-  const bool lazy = options.complex == Multiscale_complex::lazy;
   // Records a step, the counts being those of its complex `c` (only built
   // for the lazy complex and `on_step`), unless it was found from scratch (`scratch`).
   auto record = [&](Scale_step step, Simplicial_complex_d::Abstract_simplicial_complex& c, bool scratch = false) {
@@ -421,15 +421,14 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       const double value = std::isfinite(chosen_radius) ? options.relaxation * chosen_radius : 0.;
       value_now = value;
       recorded_at = m;
-      auto enumerate = [&](const std::vector<Landmark_distance>& list, auto out) {
-        internal::multiscale_witnessed(list, max_dimension, options, value, out);
+      auto list = [&](std::size_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); };
+      auto enumerate = [&](const std::vector<Landmark_distance>& nearest, auto out) {
+        internal::multiscale_witnessed(nearest, max_dimension, options, value, out);
       };
       if(m <= few) {
-        Simplicial_complex_d::Abstract_simplicial_complex c = few_landmarks_complex.template complex<ConcurrencyTag>(
-            n, m, [&](std::size_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); }, enumerate,
-            landmark_vertices);
-        std::vector<std::size_t> b = Simplicial_complex_d::betti_numbers(c);
-        record({m, chosen_radius, c.number_of_simplices(), std::move(b)}, c, true);
+        Simplicial_complex_d::Abstract_simplicial_complex c =
+            few_landmarks_complex.template complex<ConcurrencyTag>(n, m, list, enumerate, landmark_vertices);
+        record({m, chosen_radius, c.number_of_simplices(), Simplicial_complex_d::betti_numbers(c)}, c, true);
       } else {
         if(!counting) {  // every witness gives its part of the counts
           counting = true;
@@ -437,8 +436,8 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
         }
         finish_pending();
         contributions.template shrink<ConcurrencyTag>(value, counts);
-        contributions.template redo_marked<ConcurrencyTag>([&](std::uint32_t w) -> const std::vector<Landmark_distance>& { return table.nearest(w); },
-                                  vertex_of, [&](std::uint32_t w, auto out) { enumerate(table.nearest(w), out); }, counts);
+        contributions.template redo_marked<ConcurrencyTag>(list, vertex_of,
+                                                           [&](std::uint32_t w, auto out) { enumerate(list(w), out); }, counts);
         counts.update_complex();
         if(lazy || options.on_step) {
           Simplicial_complex_d::Abstract_simplicial_complex c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
