@@ -22,6 +22,14 @@ inline nlohmann::json check_to_json(const CGAL::Simplicial_complex_d::Check_resu
   return j;
 }
 
+// The boundary of the complex: its facets, components and Z/2 Betti numbers (empty list without boundary).
+inline nlohmann::json boundary_to_json(const CGAL::Simplicial_complex_d::Manifold_report& r)
+{
+  return {{"facets", r.pseudomanifold.boundary_facets.size()},
+          {"components", r.boundary_components},
+          {"betti_numbers_z2", r.boundary_betti_numbers}};
+}
+
 inline nlohmann::json report_to_json(const CGAL::Simplicial_complex_d::Manifold_report& r)
 {
   return {{"intrinsic_dimension", r.intrinsic_dimension},
@@ -31,6 +39,8 @@ inline nlohmann::json report_to_json(const CGAL::Simplicial_complex_d::Manifold_
           {"connected_components", r.connected_components},
           {"is_manifold", r.is_manifold()},
           {"boundary_facets", r.pseudomanifold.boundary_facets.size()},
+          {"has_boundary", r.has_boundary()},
+          {"boundary", boundary_to_json(r)},
           {"checks",
            {{"pure", check_to_json(r.pure)},
             {"pseudomanifold", check_to_json(r.pseudomanifold)},
@@ -66,6 +76,11 @@ inline void print_report(std::ostream& out, const CGAL::Simplicial_complex_d::Ma
   check("combinatorial manifold", r.combinatorial_manifold);
   check("orientable", r.orientable);
   out << "  boundary facets: " << r.pseudomanifold.boundary_facets.size() << "\n";
+  if(r.has_boundary())
+    out << "boundary: " << r.boundary_components << (r.boundary_components == 1 ? " component" : " components")
+        << ", Betti numbers (Z/2) " << list(r.boundary_betti_numbers) << "\n";
+  else
+    out << "boundary: none (a closed manifold if the checks pass)\n";
 }
 
 } // namespace manifold_tools

@@ -14,6 +14,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_checks.h>
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
+#include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Orientability.h>
 #include <CGAL/Simplicial_complex_d/Persistence.h>

@@ -38,6 +38,11 @@ struct Manifold_report
   Check_result combinatorial_manifold;
   /// Orientable (see `check_orientable()`).
   Check_result orientable;
+  /// The Z/2 Betti numbers of the boundary complex (the facets in a single top simplex and
+  /// their faces); empty when there is no boundary.
+  std::vector<std::size_t> boundary_betti_numbers;
+  /// Connected components of the boundary complex (0 without boundary).
+  std::size_t boundary_components = 0;
 
   /// Whether the complex is a combinatorial `k`-manifold (possibly with boundary).
   bool is_manifold() const { return combinatorial_manifold.passed && pseudomanifold.passed; }
@@ -61,6 +66,12 @@ inline Manifold_report manifold_report(const Abstract_simplicial_complex& comple
   r.pseudomanifold = check_pseudomanifold(complex, k);
   r.combinatorial_manifold = check_combinatorial_manifold(complex, k);
   r.orientable = check_orientable(complex, k);
+  if(r.has_boundary()) {
+    Abstract_simplicial_complex boundary;
+    for(const auto& f : r.pseudomanifold.boundary_facets) boundary.insert(f);
+    r.boundary_betti_numbers = betti_numbers(boundary);
+    r.boundary_components = connected_components(boundary).count;
+  }
   return r;
 }
 
