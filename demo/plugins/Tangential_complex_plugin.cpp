@@ -47,6 +47,7 @@ private:
     std::vector<std::vector<SC::Vertex_id>> inconsistent;
     std::size_t inconsistent_before = 0;
     SC::Manifold_report report;
+    std::vector<std::string> warnings;
   };
 
   static void compute(const SC::Point_cloud_d& input, const Tangential_settings& s, const SC::Progress_callback& callback,
@@ -62,6 +63,7 @@ private:
       r.complex = tc.complex();
       r.inconsistent = tc.inconsistent_simplices();
       r.points = std::make_shared<SC::Point_cloud_d>(tc.points());
+      r.warnings = tc.statistics().warnings;
     };
     const auto np = TC::parameters::callback(callback).sparsification_radius(radius);
     if(s.neighbors > 0) run(np.number_of_neighbors_for_pca(std::size_t(s.neighbors)));
@@ -98,11 +100,17 @@ private:
     const QString name = QString("tangential complex of %1 (k = %2)").arg(item->name()).arg(s.k);
     auto* complex_item = new Scene_complex_item(name, r.points, std::move(r.complex), r.inconsistent);
     complex_item->set_summary(QString("%1: %2 of %3 points used, %4 inconsistent simplices (%5 before removal, strategy %6), "
-                                      "f-vector %7, Z/2 Betti numbers %8, manifold: %9, %10 s")
+                                      "f-vector %7, Z/2 Betti numbers %8, manifold: %9, boundary: %10, %11 s")
                                 .arg(name).arg(r.points->size()).arg(n).arg(r.inconsistent.size()).arg(r.inconsistent_before)
                                 .arg(s.strategy).arg(numbers(r.report.f_vector)).arg(numbers(r.report.betti_numbers))
-                                .arg(r.report.is_manifold() ? "yes" : "no").arg(seconds, 0, 'f', 2));
+                                .arg(r.report.is_manifold() ? "yes" : "no")
+                                .arg(r.report.has_boundary() ? QString("%1 facets, Z/2 Betti numbers %2")
+                                                                 .arg(r.report.pseudomanifold.boundary_facets.size())
+                                                                 .arg(numbers(r.report.boundary_betti_numbers))
+                                                             : QString("none"))
+                                .arg(seconds, 0, 'f', 2));
     messages_->information(complex_item->summary());
+    for(const std::string& w : r.warnings) messages_->warning(name + ": " + QString::fromStdString(w));
     item->set_visible(false);  // the complex's vertices show the points
     scene_->item_changed(scene_->main_selection_index());
     scene_->add_item(complex_item);

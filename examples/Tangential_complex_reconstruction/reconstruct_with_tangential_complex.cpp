@@ -41,9 +41,10 @@ struct Options
   int threads = 0;
   unsigned seed = 0;
   double time_limit = 60;
+  double star_reach = TC::Tangential_complex<>::default_reach_factor;
   std::size_t max_rounds = 1000;
   int smooth = 0;
-  bool quiet = false, no_repair = false;
+  bool quiet = false, no_repair = false, closed = false;
 };
 
 using manifold_tools::sparsification_radius;
@@ -55,7 +56,7 @@ compute(const Options& o, const SC::Point_cloud_d& points, int k, double radius,
         std::size_t& before, double& removal_seconds)
 {
   auto tc = std::make_unique<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>(
-    points, k, TC::parameters::callback(callback).sparsification_radius(radius));
+    points, k, TC::parameters::callback(callback).sparsification_radius(radius).star_reach(o.star_reach));
   tc->compute_tangential_complex();
   before = tc->number_of_inconsistent_simplices();
   auto t = std::chrono::steady_clock::now();
@@ -63,7 +64,8 @@ compute(const Options& o, const SC::Point_cloud_d& points, int k, double radius,
                                .random_seed(o.seed)
                                .maximum_running_time(o.time_limit)
                                .number_of_iterations(o.max_rounds)
-                               .repair_inconsistencies(!o.no_repair));
+                               .repair_inconsistencies(!o.no_repair)
+                               .closed_manifold(o.closed));
   removal_seconds = since(t);
   return tc;
 }
@@ -88,6 +90,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
   if(!o.output.empty()) manifold_tools::write_complex_file(o.output, points, complex);
   const TC::Statistics& s = tc->statistics();
   report["strategy"] = o.strategy;
+  report["star_reach"] = std::isfinite(o.star_reach) ? nlohmann::json(o.star_reach) : nlohmann::json("inf");
   report["points_used"] = points.size();
   report["sparsification_radius"] = radius;
   report["inconsistent_simplices_before"] = before;
@@ -102,7 +105,15 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
                       {"regions", s.repair_regions},
                       {"repaired_regions", s.repaired_regions},
                       {"added_simplices", s.repair_added_simplices},
-                      {"removed_simplices", s.repair_removed_simplices}};
+                      {"removed_simplices", s.repair_removed_simplices},
+                      {"closed_manifold", o.closed},
+                      {"trimmed_rim_simplices", s.trimmed_rim_simplices},
+                      {"added_rim_simplices", s.added_rim_simplices},
+                      {"boundary_regions_left", s.repair_boundary_regions},
+                      {"refused_fillings", s.repair_refused_fillings},
+                      {"retriangulated_regions", s.repair_retriangulated_regions},
+                      {"reinserted_vertices", s.repair_reinserted_vertices},
+                      {"left_out_vertices", s.repair_left_out_vertices}};
   report["quality"] = {{"simplices", quality.simplices},
                        {"min_thickness", quality.min_thickness},
                        {"mean_thickness", quality.mean_thickness},
@@ -114,12 +125,15 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
   report["betti_numbers_z2"] = m.betti_numbers;
   report["is_pseudomanifold"] = m.pseudomanifold.passed;
   report["is_manifold"] = m.is_manifold();
+  report["has_boundary"] = m.has_boundary();
+  report["boundary"] = manifold_tools::boundary_to_json(m);
   report["manifold_checks"] = manifold_tools::report_to_json(m)["checks"];
   report["stars"] = {{"neighbor_search_dimension", s.neighbor_search_dimension},
                      {"mean_neighbors", s.mean_star_neighbors},
                      {"max_neighbors", s.max_star_neighbors},
                      {"neighborhood_enlargements", s.neighborhood_enlargements},
                      {"incomplete_stars", s.incomplete_stars},
+                     {"truncated_stars", s.truncated_stars},
                      {"empty_stars", s.empty_stars}};
   report["timings_seconds"] = {{"total", since(start)},
                                {"read", read_seconds},
@@ -130,6 +144,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
                                {"inconsistency_removal", removal_seconds},
                                {"homology_and_checks", homology_seconds},
                                {"quality", quality_seconds}};
+  report["long_simplices"] = s.long_simplices;
+  report["warnings"] = s.warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
   if(!o.report.empty()) manifold_tools::write_json_report(o.report, report);
   if(!o.quiet) {
@@ -151,7 +167,10 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
                 << s.inconsistent_simplices_before_repair << " inconsistent simplices before, "
                 << s.repair_removed_simplices << " simplices removed, " << s.repair_added_simplices << " added)\n";
     manifold_tools::print_report(std::cout, m);
-    std::cout << "manifold: " << (m.is_manifold() ? "yes" : "no") << "\n"
+    std::cout << "manifold: " << (m.is_manifold() ? (m.has_boundary() ? "yes, with boundary" : "yes, closed") : "no")
+              << "\n";
+    for(const std::string& w : s.warnings) std::cout << "warning: " << w << "\n";
+    std::cout
               << "time: " << report["timings_seconds"]["total"].get<double>() << " s (stars "
               << s.stars_seconds << " s), peak memory " << report["peak_memory_bytes"].get<std::size_t>() / (1 << 20)
               << " MB\n";
@@ -180,6 +199,10 @@ int main(int argc, char** argv)
     ("smooth", po::value(&o.smooth), "first denoise: passes of projection onto local PCA planes (default 0)")
     ("max-rounds", po::value(&o.max_rounds), "rounds of the inconsistency removal at most (default 1000)")
     ("no-repair", po::bool_switch(&o.no_repair), "leave the regions that weights and moves cannot make consistent as they are")
+    ("closed", po::bool_switch(&o.closed), "the manifold has no boundary: close holes (the repair may close the sample's boundary and retriangulate regions)")
+    ("star-reach", po::value(&o.star_reach),
+     "reach of a star in local spacings (distance to the 2k-th neighbour; default 3): farther cells are left out, "
+     "so that stars at the sample's boundary stay local; 'inf' keeps whole stars")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
   int k = 0;
@@ -194,6 +217,7 @@ int main(int argc, char** argv)
     if(!(o.time_limit >= 0) || !std::isfinite(o.time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
     TC::strategy_from_name(o.strategy);
     if(o.smooth < 0) throw po::error("--smooth must be a number of passes, at least 0");
+    if(!(o.star_reach > 0)) throw po::error("--star-reach must be positive");
     if(!o.output.empty()) manifold_tools::check_output_extension(o.output, k > 0 ? k : -1);
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";

@@ -1,5 +1,6 @@
 mr_add_gtest(test_tangential_complex Tangential_complex_reconstruction test_tangential_complex.cpp)
 mr_add_gtest(test_inconsistency_removal Tangential_complex_reconstruction test_inconsistency_removal.cpp)
+mr_add_gtest(test_manifolds_with_boundary Tangential_complex_reconstruction test_manifolds_with_boundary.cpp)
 
 # The command-line tool: results in its JSON report, outputs, errors.
 set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)
@@ -102,6 +103,18 @@ tc_tool_report(collinear_curve "--input;${tc_bad}/collinear.off;-k;1"
 tc_tool_report(planar_grid "--input;${tc_bad}/planar_grid.off;-k;2"
   "betti_numbers_z2=[1,0,0];is_manifold=ON;inconsistent_simplices=0;f_vector/0=64" "")
 set_tests_properties(tangential_tool_collinear_curve tangential_tool_planar_grid PROPERTIES LABELS fast)
+
+# A sample with boundary: a disk, its boundary a circle, reported as such; the
+# stars of boundary points are partial and stay local.
+tc_tool_report(hemisphere_boundary
+  "--input;${CMAKE_CURRENT_SOURCE_DIR}/data/hemisphere_2000.txt;-k;2"
+  "betti_numbers_z2=[1,0,0];is_manifold=ON;has_boundary=ON;boundary/components=1;boundary/betti_numbers_z2=[1,1];inconsistent_simplices=0;repair/retriangulated_regions=0;warnings=[];f_vector/0=2000"
+  "")
+tc_tool_report(torus_has_no_boundary
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2"
+  "has_boundary=OFF;boundary/facets=0;boundary/betti_numbers_z2=[];stars/truncated_stars=0;warnings=[]"
+  "")
+set_tests_properties(tangential_tool_hemisphere_boundary tangential_tool_torus_has_no_boundary PROPERTIES LABELS fast)
 
 add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
 set_tests_properties(tangential_tool_klein_removal tangential_tool_sparsified_sphere tangential_tool_smoothed_sphere tangential_tool_sparsify_keeps_fewer_points

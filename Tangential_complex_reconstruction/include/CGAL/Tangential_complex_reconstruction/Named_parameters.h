@@ -18,6 +18,8 @@ enum inconsistency_removal_strategy_t { inconsistency_removal_strategy };
 enum max_relative_weight_t { max_relative_weight };
 enum sparsification_radius_t { sparsification_radius };
 enum repair_inconsistencies_t { repair_inconsistencies };
+enum star_reach_t { star_reach };
+enum closed_manifold_t { closed_manifold };
 } // namespace internal_np
 
 // CGAL's Named_function_parameters, with chaining members for this
@@ -41,6 +43,8 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
   CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
   CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -80,6 +84,14 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight
 CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
 /// Whether the inconsistency removal repairs the regions that weights and moves leave inconsistent (a `bool`).
 CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
+/// The reach of a star (a `double`), in units of its point's local spacing (the distance to its
+/// `2k`-th nearest neighbour): the cells of a star whose power centre is farther from its point are
+/// left out, so that the stars at the boundary of the sample are partial (half-balls) and stay local.
+/// Infinity keeps whole stars.
+CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
+/// Whether the manifold is known to have no boundary (a `bool`): the repair may then close holes
+/// that the sample does not cover, by retriangulating their region.
+CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
 /// Seed of the random weights and moves (an `unsigned int`).
 CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
 /// Time limit in seconds of the inconsistency removal (a `double`; 0: none).

@@ -5,6 +5,8 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_STATISTICS_H
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
@@ -34,9 +36,12 @@ struct Statistics
   double mean_star_neighbors = 0;
   /// Largest number of neighbours a star used.
   std::size_t max_star_neighbors = 0;
-  /// Stars that stay unbounded, or do not span the tangent space, even with all points:
-  /// points on a boundary of the sample, or degenerate input.
+  /// Stars that do not span the tangent space, or stay unbounded with whole stars
+  /// (`star_reach` infinite), even with all points: degenerate input.
   std::size_t incomplete_stars = 0;
+  /// Stars with cells left out beyond their reach (see the named parameter `star_reach`):
+  /// points at the boundary of the sample.
+  std::size_t truncated_stars = 0;
   /// Stars without any `k`-simplex.
   std::size_t empty_stars = 0;
 
@@ -62,6 +67,32 @@ struct Statistics
   std::size_t repair_added_simplices = 0;
   /// Simplices the repair removed and did not put back.
   std::size_t repair_removed_simplices = 0;
+  /// Inconsistent regions at the boundary of the sample that the repair left as they are
+  /// (without the named parameter `closed_manifold`, it does not close the sample's boundary).
+  std::size_t repair_boundary_regions = 0;
+  /// Regions the repair retriangulated (only with `closed_manifold`).
+  std::size_t repair_retriangulated_regions = 0;
+  /// Vertices a retriangulation left out and put back by subdividing a simplex they project into.
+  std::size_t repair_reinserted_vertices = 0;
+  /// Vertices a retriangulation left out that project into none of its simplices: they stay out.
+  std::size_t repair_left_out_vertices = 0;
+  /// Fillings the repair refused because they would change the topology (`k = 2`: not planar).
+  std::size_t repair_refused_fillings = 0;
+  /// Inconsistent simplices at the rim of partial stars (at the boundary of the sample) taken out
+  /// of the stars that had them.
+  std::size_t trimmed_rim_simplices = 0;
+  /// Inconsistent simplices that fit at the rim of the partial stars that lacked them, put into those stars.
+  std::size_t added_rim_simplices = 0;
+  /// `k`-simplices of the complex with an edge longer than `long_simplex_factor` times the local
+  /// spacing of its vertices (the largest distance from one of them to its `2k`-th nearest neighbour).
+  std::size_t long_simplices = 0;
+  /// The factor of `long_simplices`.
+  static constexpr double long_simplex_factor = 4.;
+
+  /// What a user should read before trusting the result, in plain sentences with their numbers:
+  /// inconsistencies left, regions left open at the boundary of the sample or retriangulated,
+  /// refused fillings, long simplices, a sample that looks noisy. Empty when all is well.
+  std::vector<std::string> warnings;
 };
 
 } // namespace Tangential_complex_reconstruction

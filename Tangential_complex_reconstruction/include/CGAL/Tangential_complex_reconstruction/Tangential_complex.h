@@ -70,6 +70,8 @@ public:
   using Point_d = typename Traits::Point_d;
   /// A simplex as its sorted vertex ids (indices of the input points).
   using Simplex = std::vector<Simplicial_complex_d::Vertex_id>;
+  /// The default reach of a star, in units of the local spacing (see the named parameter `star_reach`).
+  static constexpr double default_reach_factor = 3.;
 
   /*!
   Takes the points of `points` (a range of `Point_d`) and the intrinsic dimension `k`.
@@ -148,6 +150,9 @@ public:
     callback_ = choose_parameter(get_parameter(np, CGAL::internal_np::callback), Simplicial_complex_d::Progress_callback());
     read_tangent_spaces(get_parameter(np, internal_np::tangent_space_map));
     input_size_ = n;
+    reach_factor_ = choose_parameter(get_parameter(np, internal_np::star_reach), default_reach_factor);
+    if(!(reach_factor_ > 0))
+      throw std::invalid_argument("star_reach must be positive, got " + std::to_string(reach_factor_));
     const double radius = choose_parameter(get_parameter(np, internal_np::sparsification_radius), 0.);
     if(radius != 0) {
       if(!given_bases_.empty())
@@ -197,7 +202,10 @@ public:
     if(bases.empty()) bases.assign(points_.size() * points_.dimension() * std::size_t(k_), 0.);
     std::vector<std::vector<std::uint32_t>> stars(points_.size());
     std::vector<double> max_squared_radius(points_.size()), nearest_squared_distance(points_.size());
-    star_pass(search, bases, stars, max_squared_radius, nearest_squared_distance, statistics, seconds(t));
+    std::vector<double> squared_spacing(points_.size());
+    std::vector<char> truncated(points_.size(), 0);
+    star_pass(search, bases, stars, max_squared_radius, nearest_squared_distance, squared_spacing, truncated, statistics,
+              seconds(t));
 
     t = Clock::now();
     std::vector<std::uint32_t> inconsistent = internal::inconsistent_simplices<ConcurrencyTag>(stars, std::size_t(k_) + 1);
@@ -208,12 +216,15 @@ public:
     inconsistent_.swap(inconsistent);
     max_squared_radius_.swap(max_squared_radius);
     nearest_squared_distance_.swap(nearest_squared_distance);
+    truncated_.swap(truncated);
+    squared_spacing_.swap(squared_spacing);
     squared_weights_.assign(points_.size(), 0.);
     if(!original_points_.empty()) points_ = original_points_;
     original_points_ = Simplicial_complex_d::Point_cloud_d();
     statistics.initial_inconsistent_simplices = inconsistent_.size() / (std::size_t(k_) + 1);
     statistics_ = statistics;
     computed_ = true;
+    update_warnings();
   }
 
   /*!
@@ -284,6 +295,7 @@ public:
     settings.time_limit_seconds = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), 0.);
     settings.max_rounds = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), std::size_t(1000));
     settings.repair = choose_parameter(get_parameter(np, internal_np::repair_inconsistencies), true);
+    settings.closed_manifold = choose_parameter(get_parameter(np, internal_np::closed_manifold), false);
     if(!(settings.omega > 0 && settings.omega < 0.5))
       throw std::invalid_argument("max_relative_weight must be in (0, 0.5), got " + std::to_string(settings.omega));
     const Simplicial_complex_d::Progress_callback callback =
@@ -293,9 +305,10 @@ public:
     Simplicial_complex_d::Point_cloud_d original = original_points_.empty() ? points_ : original_points_;
     std::vector<std::vector<std::uint32_t>> stars = stars_;
     std::vector<double> radius = max_squared_radius_, weights = squared_weights_;
+    std::vector<char> truncated = truncated_;
     std::vector<std::uint32_t> inconsistent = inconsistent_;
-    internal::Star_state state{points, original, bases_, stars, radius, weights, nearest_squared_distance_,
-                               inconsistent, k_, initial_neighbors()};
+    internal::Star_state state{points, original, bases_, stars, radius, truncated, weights, nearest_squared_distance_,
+                               inconsistent, k_, initial_neighbors(), reach_factor_};
     // Progress: the inconsistent simplices removed (the fewest left so far).
     Simplicial_complex_d::internal::Progress_reporter progress(callback, "inconsistencies", inconsistent.size() / (std::size_t(k_) + 1));
     internal::Removal_outcome outcome = internal::Inconsistency_remover<ConcurrencyTag>(state, settings, progress).run();
@@ -304,6 +317,7 @@ public:
     points_.swap(points);
     stars_.swap(stars);
     max_squared_radius_.swap(radius);
+    truncated_.swap(truncated);
     squared_weights_.swap(weights);
     inconsistent_.swap(inconsistent);
     statistics_.removal_rounds += outcome.rounds;
@@ -316,6 +330,14 @@ public:
     statistics_.repaired_regions = outcome.repair.repaired_regions;
     statistics_.repair_added_simplices = outcome.repair.added_simplices;
     statistics_.repair_removed_simplices = outcome.repair.removed_simplices;
+    statistics_.repair_boundary_regions = outcome.repair.boundary_regions;
+    statistics_.repair_retriangulated_regions = outcome.repair.retriangulated_regions;
+    statistics_.repair_reinserted_vertices = outcome.repair.reinserted_vertices;
+    statistics_.repair_left_out_vertices = outcome.repair.left_out_vertices;
+    statistics_.repair_refused_fillings = outcome.repair.refused_fillings;
+    statistics_.trimmed_rim_simplices = outcome.rim.trimmed;
+    statistics_.added_rim_simplices = outcome.rim.added;
+    update_warnings();
     return inconsistent_.empty();
   }
 
@@ -452,11 +474,13 @@ private:
   // to the CPU time of each step.
   void star_pass(const Simplicial_complex_d::Neighbor_search_d& search, std::vector<double>& bases,
                  std::vector<std::vector<std::uint32_t>>& stars, std::vector<double>& max_squared_radius,
-                 std::vector<double>& nearest_squared_distance, Statistics& statistics, double tree_seconds) const
+                 std::vector<double>& nearest_squared_distance, std::vector<double>& squared_spacing,
+                 std::vector<char>& truncated, Statistics& statistics, double tree_seconds) const
   {
     using Clock = std::chrono::steady_clock;
     const std::size_t n = points_.size();
     internal::Star_pass_input in{points_, search, k_, given_bases_.empty() ? pca_neighbors_ : 0, initial_neighbors()};
+    in.reach_factor = reach_factor_;
     std::vector<internal::Star_pass_output> out(n);
     auto t = Clock::now();
     {
@@ -475,12 +499,15 @@ private:
       }
     double neighbor = 0, tangent = 0, star = 0;
     for(std::size_t i = 0; i < n; ++i) {
-      max_squared_radius[i] = out[i].star.max_squared_radius;
+      max_squared_radius[i] = internal::reach_of_star(out[i]);
+      truncated[i] = out[i].star.truncated;
       nearest_squared_distance[i] = out[i].nearest_squared_distance;
+      squared_spacing[i] = out[i].squared_spacing;
       neighbor += out[i].neighbor_seconds;
       tangent += out[i].tangent_seconds;
       star += out[i].star_seconds;
-      statistics.incomplete_stars += !out[i].star.complete;
+      statistics.incomplete_stars += !out[i].star.complete && !out[i].star.truncated;
+      statistics.truncated_stars += out[i].star.truncated;
       statistics.neighborhood_enlargements += out[i].enlargements;
       statistics.mean_star_neighbors += double(out[i].neighbors_used) / double(n);
       statistics.max_star_neighbors = (std::max)(statistics.max_star_neighbors, std::size_t(out[i].neighbors_used));
@@ -499,6 +526,68 @@ private:
     return (std::min)(points_.size() - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 10 : k_ == 3 ? 36 : 12 * k_));
   }
 
+  // The k-simplices with an edge longer than `factor` times the largest local
+  // spacing of their vertices.
+  std::size_t count_long_simplices(double factor) const
+  {
+    const std::size_t w = std::size_t(k_) + 1, D = points_.dimension();
+    std::size_t count = 0;
+    for(std::size_t p = 0; p < stars_.size(); ++p)
+      for(std::size_t i = 0; i < stars_[p].size(); i += w) {
+        const std::uint32_t* s = stars_[p].data() + i;
+        if(std::any_of(s, s + w, [&](std::uint32_t v) { return v < p && internal::flat_contains(stars_[v], s, w); }))
+          continue;  // counted from a smaller vertex that has it
+        double spacing2 = 0, longest2 = 0;
+        for(std::size_t a = 0; a < w; ++a) {
+          spacing2 = (std::max)(spacing2, squared_spacing_[s[a]]);
+          for(std::size_t b = a + 1; b < w; ++b) {
+            double d2 = 0;
+            for(std::size_t c = 0; c < D; ++c) {
+              const double x = points_.coordinate(s[a], c) - points_.coordinate(s[b], c);
+              d2 += x * x;
+            }
+            longest2 = (std::max)(longest2, d2);
+          }
+        }
+        count += longest2 > factor * factor * spacing2;
+      }
+    return count;
+  }
+
+  // The plain sentences of Statistics::warnings, from the present state.
+  void update_warnings()
+  {
+    Statistics& s = statistics_;
+    s.long_simplices = count_long_simplices(Statistics::long_simplex_factor);
+    auto n = [](std::size_t x) { return std::to_string(x); };
+    std::vector<std::string>& w = s.warnings;
+    w.clear();
+    const std::size_t left = number_of_inconsistent_simplices(), points = points_.size();
+    if(2 * s.initial_inconsistent_simplices > points)
+      w.push_back(n(s.initial_inconsistent_simplices) + " inconsistent simplices for " + n(points) +
+                  " points before the removal (more than one for two points): the sample looks noisy; "
+                  "denoise it first (Simplicial_complex_d::smooth_by_local_pca(), the tool's --smooth)");
+    if(left > 0)
+      w.push_back(n(left) + " inconsistent simplices are left: the stars of their vertices disagree, "
+                  "and the complex is not a manifold there");
+    if(s.repair_boundary_regions > 0)
+      w.push_back(n(s.repair_boundary_regions) + " inconsistent regions at the boundary of the sample were left as they "
+                  "are; if the manifold has no boundary, say so (closed_manifold, the tool's --closed)");
+    if(s.repair_retriangulated_regions > 0)
+      w.push_back(n(s.repair_retriangulated_regions) + " regions were retriangulated from local Delaunay faces "
+                  "(closed_manifold): there the complex is not the tangential complex; " +
+                  n(s.repair_reinserted_vertices) + " vertices went back in by subdivision, " +
+                  n(s.repair_left_out_vertices) + " stayed out");
+    if(s.repair_refused_fillings > 0)
+      w.push_back(n(s.repair_refused_fillings) + " fillings of inconsistent regions were refused because they would "
+                  "add a handle or a cross-cap");
+    if(s.long_simplices > 0)
+      w.push_back(n(s.long_simplices) + " simplices have an edge longer than " +
+                  n(std::size_t(Statistics::long_simplex_factor)) + " times the local sample spacing");
+    if(s.removal_time_limit_reached)
+      w.push_back("the inconsistency removal stopped at its time limit");
+  }
+
   std::vector<Simplex> unflatten(const std::vector<std::uint32_t>& flat) const
   {
     const std::size_t w = std::size_t(k_) + 1;
@@ -515,6 +604,9 @@ private:
   std::vector<std::vector<std::uint32_t>> stars_;
   std::vector<std::uint32_t> inconsistent_;
   std::vector<double> max_squared_radius_, nearest_squared_distance_, squared_weights_;
+  std::vector<char> truncated_;  // stars with cells left out (beyond their reach)
+  std::vector<double> squared_spacing_;  // to each point's 2k-th nearest neighbour
+  double reach_factor_ = default_reach_factor;
   Simplicial_complex_d::Point_cloud_d original_points_;  // the input, once positions are perturbed
   Simplicial_complex_d::Point_cloud_d input_points_;     // all input points, when sparsified
   std::vector<std::uint32_t> kept_;                      // their indices kept by sparsification

@@ -61,6 +61,40 @@ struct Hole_filling_options
   std::function<bool()> go_on;  // if set, the search stops when it says no
 };
 
+// For k = 2: whether the chosen triangles form planar surfaces (Euler
+// characteristic 2 - b for each part with b boundary cycles): a filling
+// with a handle or a cross-cap changes the topology and is refused.
+inline bool is_planar_filling(const std::vector<Simplex_key>& chosen, int k)
+{
+  if(k != 2 || chosen.empty()) return true;
+  std::map<Simplex_key, int> edges;
+  std::set<std::uint32_t> vertices;
+  for(const Simplex_key& t : chosen) {
+    vertices.insert(t.begin(), t.end());
+    for(const Simplex_key& e : facets_of(t)) ++edges[e];
+  }
+  std::vector<std::uint32_t> ids(vertices.begin(), vertices.end());
+  auto index = [&](std::uint32_t v) { return std::size_t(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin()); };
+  Simplicial_complex_d::internal::Union_find<std::size_t> parts(ids.size()), rims(ids.size());
+  std::set<std::uint32_t> on_rim;
+  std::size_t rim_edges = 0;
+  for(const auto& e : edges) {
+    parts.unite(index(e.first[0]), index(e.first[1]));
+    if(e.second == 1) {
+      rims.unite(index(e.first[0]), index(e.first[1]));
+      on_rim.insert(e.first.begin(), e.first.end());
+      ++rim_edges;
+    }
+  }
+  std::set<std::size_t> part_roots, rim_roots;
+  for(std::size_t i = 0; i < ids.size(); ++i) part_roots.insert(parts.root(i));
+  for(std::uint32_t v : on_rim) rim_roots.insert(rims.root(index(v)));
+  // Cycles of the rim graph: a pinched rim (a vertex on two cycles) counts them all.
+  const long cycles = long(rim_edges) - long(on_rim.size()) + long(rim_roots.size());
+  const long euler = long(ids.size()) - long(edges.size()) + long(chosen.size());
+  return euler == 2 * long(part_roots.size()) - cycles;
+}
+
 class Hole_filler
 {
   struct Face

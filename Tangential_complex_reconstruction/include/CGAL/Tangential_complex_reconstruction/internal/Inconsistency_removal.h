@@ -12,6 +12,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Rim_trimming.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Skyline_weights.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
@@ -41,12 +42,14 @@ struct Star_state
   const Simplicial_complex_d::Point_cloud_d& original;
   std::vector<double>& bases;                       // D x k per point (not written: given to the star pass)
   std::vector<std::vector<std::uint32_t>>& stars;
-  std::vector<double>& max_squared_radius;          // of each star's cells
+  std::vector<double>& max_squared_radius;          // of each star's cells, or its reach (internal::reach_of_star())
+  std::vector<char>& truncated;                     // stars with cells left out beyond their reach
   std::vector<double>& squared_weights;
   const std::vector<double>& nearest_squared_distance;  // l_p^2
   std::vector<std::uint32_t>& inconsistent;
   int k;
   std::size_t initial_neighbors;
+  double reach_factor;  // of the stars, in units of the local spacing
 };
 
 struct Removal_settings
@@ -57,6 +60,7 @@ struct Removal_settings
   double time_limit_seconds = 0;  // 0: none
   std::size_t max_rounds = 1000;
   bool repair = true;  // fill the regions left inconsistent (internal/Star_repair.h)
+  bool closed_manifold = false;  // the repair may close the sample's boundary and retriangulate
 };
 
 struct Removal_outcome
@@ -65,6 +69,7 @@ struct Removal_outcome
   bool time_limit_reached = false, moved_points = false;
   double seconds = 0;
   std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
+  Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_trimming.h)
   Repair_outcome repair;
 };
 
@@ -79,7 +84,8 @@ public:
                         Simplicial_complex_d::internal::Progress_reporter& progress)
     : s_(state), settings_(settings), progress_(progress), attempts_(state.points.size(), 0),
       max_weight_(max_weight(state, settings.omega)),
-      touched_(state.points, state.bases, state.squared_weights, state.stars, state.max_squared_radius, state.k, max_weight_)
+      touched_(state.points, state.bases, state.squared_weights, state.stars, state.max_squared_radius, state.truncated,
+               state.k, max_weight_)
   {
     max_move_ = std::sqrt(max_weight_);  // moves are capped likewise
   }
@@ -144,6 +150,7 @@ public:
       s_.points = best_->points;
       s_.stars = best_->stars;
       s_.max_squared_radius = best_->max_squared_radius;
+      s_.truncated = best_->truncated;
       s_.squared_weights = best_->squared_weights;
       s_.inconsistent = best_->inconsistent;
       moving_ = best_->moving;
@@ -170,6 +177,7 @@ private:
     Simplicial_complex_d::Point_cloud_d points;
     std::vector<std::vector<std::uint32_t>> stars;
     std::vector<double> max_squared_radius, squared_weights;
+    std::vector<char> truncated;
     std::vector<std::uint32_t> inconsistent;
     bool moving;
   };
@@ -198,16 +206,22 @@ private:
   bool repair(Removal_outcome& outcome, bool keep_partial)
   {
     std::vector<std::vector<std::uint32_t>> stars = s_.stars;
+    // Without the closed hint, the rim inconsistencies of partial stars go first.
+    std::vector<std::uint32_t> inconsistent = s_.inconsistent;
+    const Rim_resolution rim = settings_.closed_manifold
+                                 ? Rim_resolution()
+                                 : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
     // Retriangulations (the repair's costly last try) stop at the time limit.
     Star_repair repairer(s_.points, stars, s_.k, [this] { return progress_.poll(); }, [this] {
       return settings_.time_limit_seconds <= 0 ||
              std::chrono::duration<double>(Clock::now() - start_).count() < settings_.time_limit_seconds;
-    });
-    Repair_outcome result = repairer.run(s_.inconsistent);
+    }, Repair_settings{settings_.closed_manifold, &s_.truncated});
+    Repair_outcome result = repairer.run(inconsistent);
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
     std::vector<std::uint32_t> left = inconsistent_simplices<ConcurrencyTag>(stars, std::size_t(s_.k) + 1);
     if(!left.empty() && !keep_partial) return false;
     outcome.inconsistent_before_repair = s_.inconsistent.size() / (std::size_t(s_.k) + 1);
+    outcome.rim = rim;
     outcome.repair = result;
     s_.stars.swap(stars);
     s_.inconsistent.swap(left);
@@ -221,7 +235,7 @@ private:
   std::unique_ptr<Snapshot> snapshot(bool moved) const
   {
     return std::make_unique<Snapshot>(
-      Snapshot{s_.points, s_.stars, s_.max_squared_radius, s_.squared_weights, s_.inconsistent, moved});
+      Snapshot{s_.points, s_.stars, s_.max_squared_radius, s_.squared_weights, s_.truncated, s_.inconsistent, moved});
   }
 
   void keep_if_best()
@@ -272,6 +286,7 @@ private:
   void recompute(const std::vector<std::uint32_t>& subset)
   {
     Star_pass_input in{s_.points, *search_, s_.k, 0, s_.initial_neighbors};
+    in.reach_factor = s_.reach_factor;
     in.squared_weights = &s_.squared_weights;
     in.max_squared_weight = max_weight_;
     std::vector<Star_pass_output> out(subset.size());
@@ -280,7 +295,8 @@ private:
     if(quiet.cancelled()) throw Simplicial_complex_d::Cancelled("inconsistencies");
     for(std::size_t j = 0; j < subset.size(); ++j) {
       s_.stars[subset[j]] = std::move(out[j].star.simplices);
-      s_.max_squared_radius[subset[j]] = out[j].star.max_squared_radius;
+      s_.max_squared_radius[subset[j]] = reach_of_star(out[j]);
+      s_.truncated[subset[j]] = out[j].star.truncated;
       touched_.forget(subset[j]);
     }
   }

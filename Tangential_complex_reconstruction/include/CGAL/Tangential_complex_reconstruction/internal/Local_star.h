@@ -41,6 +41,9 @@ struct Local_star_result
   std::vector<std::uint32_t> simplices;
   // The neighbours used span T_p and the star is bounded.
   bool complete = false;
+  // Cells were left out: unbounded, or with their power centre farther from
+  // p than the reach (a point at the boundary of the sample).
+  bool truncated = false;
   // Distance from p within which every point must have been used for the
   // star to be the one of all points (valid when complete).
   double certified_radius = 0;
@@ -111,11 +114,15 @@ public:
   }
 
   // The star of p among the points added so far; `max_squared_weight`
-  // bounds the weights of all points, added or not.
-  Local_star_result star(double max_squared_weight)
+  // bounds the weights of all points, added or not. Only the cells whose
+  // power centre is within `squared_reach` (squared) of p are kept: the star
+  // is exact once every point within reach + sqrt(reach^2 + max weight) of p
+  // has been added, whatever lies farther.
+  Local_star_result star(double max_squared_weight,
+                         double squared_reach = std::numeric_limits<double>::infinity())
   {
     if(filtered_ && k_ == 2 && cell_.compute(local_.data(), weights_.data(), ids_.size()))
-      return star_from_cell(max_squared_weight);
+      return star_from_cell(max_squared_weight, squared_reach);
     ++triangulated_;
     triangulate();
     Local_star_result result;
@@ -126,7 +133,7 @@ public:
     Eigen::VectorXd b(k_);
     double radius = 0, max_r2 = 0;
     for(auto c : star_cells()) {
-      if(rt_->is_infinite(c)) { result.complete = false; continue; }
+      if(rt_->is_infinite(c)) { result.complete = false; result.truncated = true; continue; }
       for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = c->vertex(i)->data().row;
       // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
       const double* x0 = local(simplex[0]);
@@ -141,6 +148,10 @@ public:
       // for every vertex q, with c~ the centre lifted into R^D.
       double r2 = -weights_[simplex[0]];
       for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[j]) * (centre(j) - x0[j]);
+      if(std::isfinite(r2) && centre.squaredNorm() > squared_reach) {  // p is at the origin
+        result.truncated = true;
+        continue;
+      }
       // A cell too flat for the solve gives no finite bound: the star is not certified.
       radius = (std::max)(radius, std::isfinite(r2) ? certified_bound(r2, max_squared_weight)
                                                     : std::numeric_limits<double>::infinity());
@@ -236,13 +247,17 @@ private:
 
   // The star read from p's power cell (k = 2): a triangle at each corner,
   // the corner being its power centre.
-  Local_star_result star_from_cell(double max_squared_weight) const
+  Local_star_result star_from_cell(double max_squared_weight, double squared_reach) const
   {
     Local_star_result result;
     result.complete = true;
     double radius = 0, max_r2 = 0;
     for(std::size_t i = 0; i < cell_.size(); ++i) {
       const double cx = cell_.corner_x(i), cy = cell_.corner_y(i);
+      if(!(cx * cx + cy * cy <= squared_reach)) {
+        result.truncated = true;
+        continue;
+      }
       const double r2 = cx * cx + cy * cy - weights_[0];  // power of the centre from p, at the origin
       radius = (std::max)(radius, certified_bound(r2, max_squared_weight));
       max_r2 = (std::max)(max_r2, r2);

@@ -38,6 +38,11 @@ struct Star_pass_input
   int k;
   std::size_t pca_neighbors;      // 0 when the tangent spaces are given
   std::size_t initial_neighbors;  // first neighbourhood of a star
+  // The reach of a star, in units of its point's local spacing (the
+  // distance to its 2k-th nearest neighbour): cells whose power centre is
+  // farther from the point are left out, so that a star at the boundary of
+  // the sample stays local. Infinite: whole stars.
+  double reach_factor = std::numeric_limits<double>::infinity();
   // The points' own squared weights (nullptr: all 0) and a bound on all of
   // them, present and future, which the certificates hold against.
   const std::vector<double>* squared_weights = nullptr;
@@ -53,8 +58,18 @@ struct Star_pass_output
   std::uint32_t enlargements = 0, neighbors_used = 0;
   std::uint32_t duplicate_of = std::uint32_t(-1);
   double nearest_squared_distance = 0;  // to p's nearest neighbour
+  double squared_spacing = 0;           // to p's 2k-th nearest neighbour
+  double squared_reach = std::numeric_limits<double>::infinity();  // of its star's cells
   double neighbor_seconds = 0, tangent_seconds = 0, star_seconds = 0;  // CPU time of each step
 };
+
+// The squared radius that bounds where the star's cells reach: its cells'
+// largest power radius, or the reach when cells were left out (a point
+// anywhere within the reach may then change the star).
+inline double reach_of_star(const Star_pass_output& out)
+{
+  return out.star.truncated ? out.squared_reach : out.star.max_squared_radius;
+}
 
 // Grows the star of point i from `nn` (its nearest neighbours, by
 // increasing distance) until it is certified: every point that could change
@@ -70,8 +85,12 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
   local.reset(in.points, std::uint32_t(i), basis, weight);
   std::size_t used = (std::min)(in.initial_neighbors, nn.size());
   local.add(nn, 0, used, weight);
+  const double reach2 = out.squared_reach;
+  // Every cell within reach is exact once the points this close are in.
+  const double bound = std::sqrt(reach2) + std::sqrt(reach2 + in.max_squared_weight);
+  const double truncation2 = bound * bound * (1 + 1e-9);
   for(;;) {
-    Local_star_result r = local.star(in.max_squared_weight);
+    Local_star_result r = local.star(in.max_squared_weight, reach2);
     // Every point not inserted is at least this far from p (squared).
     const double available = used < nn.size() ? nn[used].squared_distance
                              : used + 1 == n  ? std::numeric_limits<double>::infinity()
@@ -79,7 +98,7 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
     // The margin covers rounding in the power radius, and a point exactly at
     // the bound, which CGAL's symbolic perturbation may still let in.
     const double needed = r.certified_radius * r.certified_radius * (1 + 1e-9);
-    if(used + 1 == n || (r.complete && needed < available)) {
+    if(used + 1 == n || (r.complete && !r.truncated && needed < available) || truncation2 < available) {
       out.star = std::move(r);
       out.neighbors_used = std::uint32_t(used);
       return;
@@ -90,12 +109,15 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
     // Insert the points closer than the certified radius, but at most twice
     // as many as now: a thin cell with a huge orthoball, which the next
     // points usually destroy, must not pull in the whole cloud.
-    if(r.complete && needed <= nn.back().squared_distance) {
-      next = std::size_t(std::upper_bound(nn.begin(), nn.end(), needed,
-                                          [](double d, const Simplicial_complex_d::Neighbor& q) {
-                                            return d < q.squared_distance;
-                                          }) - nn.begin());
-      next = (std::min)((std::max)(next, used + 1), 2 * used);
+    const auto closer_than = [&nn](double d2) {
+      return std::size_t(std::upper_bound(nn.begin(), nn.end(), d2, [](double d, const Simplicial_complex_d::Neighbor& q) {
+                           return d < q.squared_distance;
+                         }) - nn.begin());
+    };
+    if(r.truncated && truncation2 < nn.back().squared_distance) {
+      next = (std::max)(closer_than(truncation2), used + 1);  // a truncated star needs no more
+    } else if(r.complete && !r.truncated && needed <= nn.back().squared_distance) {
+      next = (std::min)((std::max)(closer_than(needed), used + 1), 2 * used);
     } else {
       next = (std::min)(n - 1, 2 * used);
     }
@@ -122,6 +144,8 @@ void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_in
     out.duplicate_of = nn.front().index;
     return;
   }
+  out.squared_spacing = nn[(std::min)(nn.size(), 2 * std::size_t(in.k)) - 1].squared_distance;
+  if(std::isfinite(in.reach_factor)) out.squared_reach = in.reach_factor * in.reach_factor * out.squared_spacing;
   Eigen::Map<Eigen::MatrixXd> basis(bases.data() + i * D * std::size_t(in.k), Eigen::Index(D), in.k);
   if(in.pca_neighbors > 0) {
     t = Clock::now();

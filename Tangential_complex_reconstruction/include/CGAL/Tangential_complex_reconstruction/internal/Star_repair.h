@@ -23,6 +23,8 @@
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
 #include <CGAL/Simplicial_complex_d/internal/Union_find.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cstdint>
 #include <functional>
@@ -39,6 +41,21 @@ namespace internal {
 struct Repair_outcome
 {
   std::size_t regions = 0, repaired_regions = 0, added_simplices = 0, removed_simplices = 0;
+  // Regions at the boundary of the sample, left as they are (not closed over).
+  std::size_t boundary_regions = 0;
+  // Regions retriangulated (closed manifolds only), and the vertices that
+  // went back in by subdividing a simplex they project into, or stayed out.
+  std::size_t retriangulated_regions = 0, reinserted_vertices = 0, left_out_vertices = 0;
+  // Fillings refused because they were not planar (k = 2: a handle or a cross-cap).
+  std::size_t refused_fillings = 0;
+};
+
+struct Repair_settings
+{
+  // The manifold has no boundary: regions at the sample's boundary (with a
+  // truncated star) are repaired too, and regions may be retriangulated.
+  bool closed_manifold = false;
+  const std::vector<char>* truncated = nullptr;  // stars with cells left out (nullptr: none)
 };
 
 class Star_repair
@@ -47,9 +64,10 @@ public:
   // `go_on` stops the repair (cancellation); `may_retriangulate`, if set, the
   // retriangulations (a time limit).
   Star_repair(const Simplicial_complex_d::Point_cloud_d& points, std::vector<std::vector<std::uint32_t>>& stars, int k,
-              std::function<bool()> go_on, std::function<bool()> may_retriangulate = {})
+              std::function<bool()> go_on, std::function<bool()> may_retriangulate = {},
+              Repair_settings settings = Repair_settings{true, nullptr})
     : points_(points), stars_(stars), k_(k), width_(std::size_t(k) + 1), go_on_(std::move(go_on)),
-      may_retriangulate_(std::move(may_retriangulate))
+      may_retriangulate_(std::move(may_retriangulate)), settings_(settings)
   {}
 
   // Repairs the regions of the inconsistent simplices `inconsistent` (flat),
@@ -130,7 +148,14 @@ private:
         level = retriangulation - 1;  // too large to widen: the retriangulation may still do
         continue;
       }
-      if(level == 0) touched = hole.vertices;
+      if(level == 0) {
+        touched = hole.vertices;
+        if(!settings_.closed_manifold && at_sample_boundary(hole)) {
+          ++outcome.boundary_regions;
+          return false;
+        }
+      }
+      if(last && !settings_.closed_manifold) break;
       std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
       if(last) {
         hole.candidates = by_circumradius(from_stars);
@@ -151,7 +176,14 @@ private:
       if(!filler.solve()) continue;
       std::vector<Simplex_key> chosen;
       for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
-      if(last) cover_left_out_vertices(hole, chosen);
+      if(!is_planar_filling(chosen, k_)) {
+        ++outcome.refused_fillings;
+        continue;
+      }
+      if(last) {
+        cover_left_out_vertices(hole, chosen, outcome);
+        ++outcome.retriangulated_regions;
+      }
       apply(hole, chosen, removed, outcome);
       touched.insert(touched.end(), hole.vertices.begin(), hole.vertices.end());
       return true;
@@ -274,19 +306,30 @@ private:
     return by_circumradius(faces);
   }
 
-  // A hole vertex the filling leaves out goes into the chosen simplex with
-  // the nearest centroid, which it subdivides (the complex stays a manifold).
-  void cover_left_out_vertices(const Hole& hole, std::vector<Simplex_key>& chosen) const
+  // Whether a vertex of the hole has a truncated star (the hole reaches the
+  // boundary of the sample).
+  bool at_sample_boundary(const Hole& hole) const
+  {
+    if(!settings_.truncated) return false;
+    return std::any_of(hole.vertices.begin(), hole.vertices.end(),
+                       [&](std::uint32_t v) { return (*settings_.truncated)[v] != 0; });
+  }
+
+  // A hole vertex the filling leaves out goes into the chosen simplex it
+  // projects into (the nearest centroid among them), which it subdivides
+  // (the complex stays a manifold); with none, it stays out and is counted.
+  void cover_left_out_vertices(const Hole& hole, std::vector<Simplex_key>& chosen, Repair_outcome& outcome) const
   {
     std::set<std::uint32_t> covered;
     for(const Simplex_key& s : hole.kept) covered.insert(s.begin(), s.end());
     for(const Simplex_key& s : chosen) covered.insert(s.begin(), s.end());
     const std::size_t D = points_.dimension();
     for(std::uint32_t v : hole.vertices) {
-      if(covered.count(v) || chosen.empty()) continue;
+      if(covered.count(v)) continue;
       double nearest = std::numeric_limits<double>::infinity();
       std::size_t at = 0;
       for(std::size_t i = 0; i < chosen.size(); ++i) {
+        if(!projects_into(v, chosen[i])) continue;
         double d2 = 0;
         for(std::size_t c = 0; c < D; ++c) {
           double m = 0;
@@ -296,6 +339,11 @@ private:
         }
         if(d2 < nearest) { nearest = d2; at = i; }
       }
+      if(!(nearest < std::numeric_limits<double>::infinity())) {
+        ++outcome.left_out_vertices;
+        continue;
+      }
+      ++outcome.reinserted_vertices;
       const Simplex_key split = chosen[at];
       chosen.erase(chosen.begin() + std::ptrdiff_t(at));
       for(Simplex_key f : facets_of(split)) {
@@ -374,11 +422,25 @@ private:
     for(std::uint32_t v : hole.vertices) sort_flat_simplices(stars_[v], width_);
   }
 
+  // Whether v's orthogonal projection onto the affine hull of s lies in s
+  // (all barycentric coordinates at least -1e-9).
+  bool projects_into(std::uint32_t v, const Simplex_key& s) const
+  {
+    const Eigen::Index D = Eigen::Index(points_.dimension()), k = Eigen::Index(s.size()) - 1;
+    Eigen::Map<const Eigen::VectorXd> o(points_.point(s[0]), D);
+    Eigen::MatrixXd E(D, k);
+    for(Eigen::Index j = 0; j < k; ++j) E.col(j) = Eigen::Map<const Eigen::VectorXd>(points_.point(s[std::size_t(j) + 1]), D) - o;
+    const Eigen::VectorXd b = E.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(points_.point(v), D) - o);
+    if(!b.allFinite()) return false;
+    return b.minCoeff() >= -1e-9 && b.sum() <= 1 + 1e-9;
+  }
+
   const Simplicial_complex_d::Point_cloud_d& points_;
   std::vector<std::vector<std::uint32_t>>& stars_;
   int k_;
   std::size_t width_;
   std::function<bool()> go_on_, may_retriangulate_;
+  Repair_settings settings_;
 };
 
 } // namespace internal

@@ -32,8 +32,10 @@ public:
   // max_squared_radius: of each star's cells; max_weight: a bound on all weights.
   Touched_stars(const Simplicial_complex_d::Point_cloud_d& points, const std::vector<double>& bases,
                 const std::vector<double>& squared_weights, const std::vector<std::vector<std::uint32_t>>& stars,
-                const std::vector<double>& max_squared_radius, int k, double max_weight)
-    : points_(points), bases_(bases), weights_(squared_weights), stars_(stars), max_r2_(max_squared_radius), k_(k),
+                const std::vector<double>& max_squared_radius, const std::vector<char>& truncated, int k,
+                double max_weight)
+    : points_(points), bases_(bases), weights_(squared_weights), stars_(stars), max_r2_(max_squared_radius),
+      truncated_(truncated), k_(k),
       max_weight_(max_weight), centres_(points.size()), valid_(points.size(), 0)
   {}
 
@@ -107,8 +109,10 @@ private:
   }
 
   // Whether q, with its weight, breaks a cell of the star of p (a degenerate cell counts as broken).
+  // A truncated star may gain a cell from any point within its reach.
   bool breaks(std::uint32_t q, std::uint32_t p) const
   {
+    if(truncated_[p]) return true;
     const std::size_t D = points_.dimension();
     Eigen::Map<const Eigen::VectorXd> xq(points_.point(q), Eigen::Index(D));
     const std::vector<double>& cells = centres_[p];
@@ -142,6 +146,7 @@ private:
   const std::vector<double>& weights_;
   const std::vector<std::vector<std::uint32_t>>& stars_;
   const std::vector<double>& max_r2_;
+  const std::vector<char>& truncated_;
   int k_;
   double max_weight_;
   std::vector<std::vector<double>> centres_;  // of the stars, computed when needed

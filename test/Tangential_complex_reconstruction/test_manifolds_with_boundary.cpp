@@ -1,0 +1,159 @@
+// Manifolds with boundary, with default options: the stars of boundary points
+// are partial and local, the complex is a manifold with the right Betti
+// numbers and the right boundary, nothing is closed over; closed samples keep
+// their result and have no boundary; fillings that add a handle are refused.
+#include <CGAL/Tangential_complex_reconstruction.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+
+#include <CGAL/Simplicial_complex_d.h>
+#include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace TC = CGAL::Tangential_complex_reconstruction;
+using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
+using Betti = std::vector<std::size_t>;
+using Complex = TC::Tangential_complex<Kernel, CGAL::Parallel_tag>;
+
+namespace {
+
+const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
+
+// The defaults a user gets: a 60 s limit, as the tool's.
+template <class NP = CGAL::parameters::Default_named_parameters>
+std::unique_ptr<Complex> reconstructed(const SC::Point_cloud_d& points, int k,
+                                       const NP& np = CGAL::parameters::default_values())
+{
+  auto tc = std::make_unique<Complex>(points, k);
+  tc->compute_tangential_complex();
+  tc->remove_inconsistencies(np);
+  return tc;
+}
+
+// A manifold with the Betti numbers `betti` whose boundary has the Betti
+// numbers `boundary` (empty: no boundary).
+void expect_manifold(const Complex& tc, int k, const Betti& betti, const Betti& boundary, const std::string& what)
+{
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), 0u) << what;
+  const SC::Manifold_report r = SC::manifold_report(tc.complex(), k);
+  EXPECT_TRUE(r.is_manifold()) << what << ": " << r.pseudomanifold.reason << r.combinatorial_manifold.reason;
+  EXPECT_EQ(r.betti_numbers, betti) << what;
+  EXPECT_EQ(r.has_boundary(), !boundary.empty()) << what;
+  EXPECT_EQ(r.boundary_betti_numbers, boundary) << what;
+  EXPECT_EQ(tc.statistics().repair_retriangulated_regions, 0u) << what;  // nothing closed over
+  EXPECT_EQ(tc.statistics().warnings, std::vector<std::string>()) << what;
+}
+
+} // namespace
+
+TEST(ManifoldsWithBoundary, SurfacesWithDefaultOptions)
+{
+  auto hemisphere = reconstructed(SC::sample_hemisphere(5000, 2, 1., 11), 2);
+  expect_manifold(*hemisphere, 2, Betti{1, 0, 0}, Betti{1, 1}, "hemisphere");
+  // Boundary stars are partial and stay local (they grew to all 5000 points before).
+  EXPECT_GT(hemisphere->statistics().truncated_stars, 50u);
+  EXPECT_LT(hemisphere->statistics().max_star_neighbors, 1000u);
+  EXPECT_EQ(hemisphere->statistics().incomplete_stars, 0u);
+
+  const SC::Point_cloud_d disk = SC::sample_annulus(5000, 0., 1., 12);
+  expect_manifold(*reconstructed(SC::random_isometric_embedding(disk, 3, 13), 2), 2, Betti{1, 0, 0}, Betti{1, 1},
+                  "disk in R^3");
+  expect_manifold(*reconstructed(SC::random_isometric_embedding(disk, 10, 14), 2), 2, Betti{1, 0, 0}, Betti{1, 1},
+                  "disk in R^10");
+  const SC::Point_cloud_d annulus = SC::sample_annulus(5000, 0.5, 1., 15);
+  expect_manifold(*reconstructed(SC::random_isometric_embedding(annulus, 3, 16), 2), 2, Betti{1, 1, 0}, Betti{2, 2},
+                  "annulus");
+  expect_manifold(*reconstructed(SC::sample_cylinder(5000, 1., 1., 17), 2), 2, Betti{1, 1, 0}, Betti{2, 2}, "cylinder");
+  expect_manifold(*reconstructed(SC::sample_moebius_band(5000, 1., 0.4, 18), 2), 2, Betti{1, 1, 0}, Betti{1, 1},
+                  "Moebius band");
+  expect_manifold(*reconstructed(SC::sample_half_flat_torus(5000, 19), 2), 2, Betti{1, 1, 0}, Betti{2, 2},
+                  "half flat torus in R^4");
+  expect_manifold(*reconstructed(SC::sample_sphere_with_three_holes(5000, 0.5, 20), 2), 2, Betti{1, 2, 0},
+                  Betti{3, 3}, "sphere with three holes");
+}
+
+TEST(ManifoldsWithBoundary, AHalfThreeSphere)
+{
+  // k = 3: a 3-ball in R^4, its boundary a 2-sphere.
+  auto ball = reconstructed(SC::sample_hemisphere(5000, 3, 1., 21), 3);
+  expect_manifold(*ball, 3, Betti{1, 0, 0, 0}, Betti{1, 0, 1}, "half 3-sphere");
+  EXPECT_GT(ball->statistics().trimmed_rim_simplices + ball->statistics().added_rim_simplices, 0u);
+}
+
+TEST(ManifoldsWithBoundary, TheMoebiusBandIsNotOrientable)
+{
+  auto band = reconstructed(SC::sample_moebius_band(5000, 1., 0.4, 18), 2);
+  const SC::Manifold_report r = SC::manifold_report(band->complex(), 2);
+  EXPECT_FALSE(r.orientable.passed);
+  EXPECT_EQ(r.boundary_components, 1u);
+}
+
+TEST(ManifoldsWithBoundary, ClosedSamplesHaveNoBoundary)
+{
+  // Dense closed samples: no star is truncated, so nothing changes there.
+  for(const char* name : {"tore3D_1307.off", "sphere3D_2646.off", "Kl.off"}) {
+    auto tc = reconstructed(SC::IO::read_point_file(data_dir + name).points, 2);
+    EXPECT_EQ(tc->statistics().truncated_stars, 0u) << name;
+    const SC::Manifold_report r = SC::manifold_report(tc->complex(), 2);
+    EXPECT_TRUE(r.is_manifold()) << name;
+    EXPECT_FALSE(r.has_boundary()) << name;
+    EXPECT_TRUE(r.boundary_betti_numbers.empty()) << name;
+  }
+}
+
+TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
+{
+  const SC::Point_cloud_d bunny = SC::IO::read_point_file(data_dir + "bunny_5000.off").points;
+  // By default the region over the ears is left inconsistent, and the report says so.
+  auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(10.));
+  EXPECT_GT(open->number_of_inconsistent_simplices(), 0u);
+  EXPECT_EQ(open->statistics().repair_retriangulated_regions, 0u);
+  const std::vector<std::string>& w = open->statistics().warnings;
+  ASSERT_FALSE(w.empty());
+  EXPECT_NE(std::find_if(w.begin(), w.end(), [](const std::string& s) {
+              return s.find("inconsistent simplices are left") != std::string::npos;
+            }), w.end());
+  // With closed_manifold the region is retriangulated: a sphere, every point in it.
+  auto closed = reconstructed(bunny, 2, TC::parameters::closed_manifold(true));
+  EXPECT_EQ(closed->number_of_inconsistent_simplices(), 0u);
+  const SC::Manifold_report r = SC::manifold_report(closed->complex(), 2);
+  EXPECT_TRUE(r.is_manifold());
+  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+  const TC::Statistics& s = closed->statistics();
+  EXPECT_GT(s.repair_retriangulated_regions, 0u);
+  // A vertex the retriangulation leaves out is put back or counted: none lost silently.
+  EXPECT_EQ(closed->complex().number_of_vertices() + s.repair_left_out_vertices, bunny.size());
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings.front().find("regions were retriangulated"), std::string::npos) << s.warnings.front();
+}
+
+TEST(ManifoldsWithBoundary, AFillingWithAHandleIsRefused)
+{
+  // The 7-vertex torus with one triangle kept: the other 13 close every link
+  // (the filler accepts them), but the filling is a punctured torus, not a disk.
+  std::vector<TC::internal::Simplex_key> torus;
+  for(std::uint32_t i = 0; i < 7; ++i)
+    for(std::uint32_t j : {1u, 2u}) {
+      TC::internal::Simplex_key t = {i, (i + j) % 7, (i + 3) % 7};
+      std::sort(t.begin(), t.end());
+      torus.push_back(t);
+    }
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {0, 1, 2, 3, 4, 5, 6};
+  hole.kept = {torus.front()};
+  hole.open_faces = TC::internal::facets_of(torus.front());
+  hole.candidates.assign(torus.begin() + 1, torus.end());
+  TC::internal::Hole_filler filler(hole, 10000);
+  ASSERT_TRUE(filler.solve());
+  std::vector<TC::internal::Simplex_key> chosen;
+  for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
+  EXPECT_EQ(chosen.size(), 13u);
+  EXPECT_FALSE(TC::internal::is_planar_filling(chosen, 2));
+  // A disk and an annulus are planar.
+  EXPECT_TRUE(TC::internal::is_planar_filling({{0, 1, 2}, {0, 2, 3}}, 2));
+  EXPECT_TRUE(TC::internal::is_planar_filling({{0, 1, 3}, {1, 3, 4}, {1, 2, 4}, {2, 4, 5}, {0, 2, 5}, {0, 3, 5}}, 2));
+}
