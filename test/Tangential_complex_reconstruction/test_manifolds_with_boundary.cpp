@@ -44,7 +44,9 @@ void expect_manifold(const Complex& tc, int k, const Betti& betti, const Betti& 
   EXPECT_EQ(r.has_boundary(), !boundary.empty()) << what;
   EXPECT_EQ(r.boundary_betti_numbers, boundary) << what;
   EXPECT_EQ(tc.statistics().repair_retriangulated_regions, 0u) << what;  // nothing closed over
-  EXPECT_EQ(tc.statistics().warnings, std::vector<std::string>()) << what;
+  // With a reach of 5 spacings a few rim simplices are long, and the report says so; nothing else.
+  for(const std::string& w : tc.statistics().warnings)
+    EXPECT_NE(w.find("times the local sample spacing"), std::string::npos) << what << ": " << w;
 }
 
 } // namespace
@@ -55,7 +57,7 @@ TEST(ManifoldsWithBoundary, SurfacesWithDefaultOptions)
   expect_manifold(*hemisphere, 2, Betti{1, 0, 0}, Betti{1, 1}, "hemisphere");
   // Boundary stars are partial and stay local (they grew to all 5000 points before).
   EXPECT_GT(hemisphere->statistics().truncated_stars, 50u);
-  EXPECT_LT(hemisphere->statistics().max_star_neighbors, 1000u);
+  EXPECT_LT(hemisphere->statistics().max_star_neighbors, 2500u);
   EXPECT_EQ(hemisphere->statistics().incomplete_stars, 0u);
 
   const SC::Point_cloud_d disk = SC::sample_annulus(5000, 0., 1., 12);

@@ -87,7 +87,7 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsist
 /// The reach of a star (a `double`), in units of its point's local spacing (the distance to its
 /// `2k`-th nearest neighbour): the cells of a star whose power centre is farther from its point are
 /// left out, so that the stars at the boundary of the sample are partial (half-balls) and stay local.
-/// Infinity keeps whole stars.
+/// Infinity keeps whole stars; default 5.
 CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
 /// Whether the manifold is known to have no boundary (a `bool`): the repair may then close holes
 /// that the sample does not cover, by retriangulating their region.

@@ -71,7 +71,7 @@ public:
   /// A simplex as its sorted vertex ids (indices of the input points).
   using Simplex = std::vector<Simplicial_complex_d::Vertex_id>;
   /// The default reach of a star, in units of the local spacing (see the named parameter `star_reach`).
-  static constexpr double default_reach_factor = 3.;
+  static constexpr double default_reach_factor = 5.;
 
   /*!
   Takes the points of `points` (a range of `Point_d`) and the intrinsic dimension `k`.
