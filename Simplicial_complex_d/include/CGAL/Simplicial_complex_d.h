@@ -16,6 +16,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/Noise_estimate.h>
 #include <CGAL/Simplicial_complex_d/Orientability.h>
 #include <CGAL/Simplicial_complex_d/Persistence.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>

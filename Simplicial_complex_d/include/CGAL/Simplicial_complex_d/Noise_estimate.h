@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_NOISE_ESTIMATE_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_NOISE_ESTIMATE_H
+
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Simplicial_complex_d {
+
+/*!
+\ingroup PkgSimplicialComplexDRef
+
+How far the points of a sample of a `k`-manifold spread across it, relative
+to the sample spacing: at each of at most `max_points` evenly spaced points,
+the normal coordinates of the point and its nearest neighbours (in the frame
+of their `k` principal axes) are fitted by quadratic functions of their
+tangent coordinates, which absorbs the curvature; the root-mean-square
+residual, over the distance from the point to its `max(2k, 6)`-th neighbour,
+is the point's spread. The result is the median spread.
+
+Measured on 2026-12-16: below 0.02 on clean samples (0.015 on the coarse
+`tore3D_1307.off`, 0.009 on `Kl.off`, 0.001 on `SO3_10000.off`, 0 on exact
+spheres, disks and Moebius bands), 0.056 on the scanned `bunny_5000.off`,
+0.044 to 0.14 on spheres and tori with Gaussian noise of 0.3% to 1% of their
+size, where the tangential complex needs smoothing from about 0.07 on.
+
+Returns 0 when there are too few points for the fit (`3 (k+1)(k+2)/2 + 1`).
+\throws std::invalid_argument when `k` is not in [1, D).
+*/
+inline double estimate_normal_spread(const Point_cloud_d& points, const Neighbor_search_d& search, int k,
+                                     std::size_t max_points = 300)
+{
+  const std::size_t n = points.size(), D = points.dimension();
+  if(k < 1 || std::size_t(k) >= D)
+    throw std::invalid_argument("the noise estimate needs 1 <= k < D, got k = " + std::to_string(k) + " in R^" +
+                                std::to_string(D));
+  const std::size_t terms = std::size_t((k + 1) * (k + 2) / 2);  // 1, linear and quadratic monomials
+  const std::size_t spacing_rank = (std::max)(std::size_t(6), 2 * std::size_t(k));
+  const std::size_t m = (std::max)(3 * terms, spacing_rank);  // neighbours a fit uses
+  if(n < m + 1) return 0;
+  const std::size_t used = (std::min)(n, max_points);
+  std::vector<double> spread;
+  Eigen::MatrixXd X(Eigen::Index(m + 1), Eigen::Index(D)), A(Eigen::Index(m + 1), Eigen::Index(terms));
+  internal::Principal_axes pca;
+  for(std::size_t s = 0; s < used; ++s) {
+    const std::size_t i = used == n ? s : s * n / used;
+    const std::vector<Neighbor> nn = search.nearest_neighbors(i, m);
+    X.row(0) = Eigen::Map<const Eigen::RowVectorXd>(points.point(i), Eigen::Index(D));
+    for(std::size_t r = 0; r < m; ++r)
+      X.row(Eigen::Index(r + 1)) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[r].index), Eigen::Index(D));
+    X.rowwise() -= X.colwise().mean();
+    internal::principal_axes_of_rows(X, pca, k);
+    if(pca.axes.cols() < k) continue;  // a degenerate neighbourhood says nothing
+    const Eigen::MatrixXd T = X * pca.axes.leftCols(k);  // tangent coordinates
+    const Eigen::MatrixXd N = X - T * pca.axes.leftCols(k).transpose();  // normal parts, in R^D
+    for(Eigen::Index r = 0; r < A.rows(); ++r) {
+      Eigen::Index c = 0;
+      A(r, c++) = 1;
+      for(int a = 0; a < k; ++a) A(r, c++) = T(r, a);
+      for(int a = 0; a < k; ++a)
+        for(int b = a; b < k; ++b) A(r, c++) = T(r, a) * T(r, b);
+    }
+    const Eigen::MatrixXd residual = N - A * A.colPivHouseholderQr().solve(N);
+    const double spacing = std::sqrt(nn[spacing_rank - 1].squared_distance);
+    if(spacing > 0) spread.push_back(std::sqrt(residual.squaredNorm() / double(m + 1 - terms)) / spacing);
+  }
+  if(spread.empty()) return 0;
+  std::nth_element(spread.begin(), spread.begin() + std::ptrdiff_t(spread.size() / 2), spread.end());
+  return spread[spread.size() / 2];
+}
+
+} // namespace Simplicial_complex_d
+} // namespace CGAL
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_NOISE_ESTIMATE_H
