@@ -144,6 +144,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
                                {"inconsistency_removal", removal_seconds},
                                {"homology_and_checks", homology_seconds},
                                {"quality", quality_seconds}};
+  report["normal_spread"] = s.normal_spread;
   report["long_simplices"] = s.long_simplices;
   report["warnings"] = s.warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
@@ -166,6 +167,9 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, double radius, 
       std::cout << "repair: " << s.repaired_regions << " of " << s.repair_regions << " inconsistent regions filled ("
                 << s.inconsistent_simplices_before_repair << " inconsistent simplices before, "
                 << s.repair_removed_simplices << " simplices removed, " << s.repair_added_simplices << " added)\n";
+    if(s.trimmed_rim_simplices + s.added_rim_simplices > 0)
+      std::cout << "boundary stars: " << s.truncated_stars << " partial, " << s.trimmed_rim_simplices
+                << " inconsistent rim simplices taken out, " << s.added_rim_simplices << " put in\n";
     manifold_tools::print_report(std::cout, m);
     std::cout << "manifold: " << (m.is_manifold() ? (m.has_boundary() ? "yes, with boundary" : "yes, closed") : "no")
               << "\n";
@@ -201,7 +205,7 @@ int main(int argc, char** argv)
     ("no-repair", po::bool_switch(&o.no_repair), "leave the regions that weights and moves cannot make consistent as they are")
     ("closed", po::bool_switch(&o.closed), "the manifold has no boundary: close holes (the repair may close the sample's boundary and retriangulate regions)")
     ("star-reach", po::value(&o.star_reach),
-     "reach of a star in local spacings (distance to the 2k-th neighbour; default 5): farther cells are left out, "
+     "reach of a star in local spacings (distance to the max(2k, 6)-th neighbour; default 5): farther cells are left out, "
      "so that stars at the sample's boundary stay local; 'inf' keeps whole stars")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");

@@ -345,6 +345,11 @@ TEST(InconsistencyRemoval, NoisySamplesAfterSmoothing)
   TC::Tangential_complex<Kernel, CGAL::Parallel_tag> raw(sphere, 2);
   raw.compute_tangential_complex();
   EXPECT_GT(raw.number_of_inconsistent_simplices(), 10000u);
+  // The report says the sample looks noisy, with its measured spread.
+  EXPECT_GT(raw.statistics().normal_spread, TC::Statistics::noisy_spread);
+  ASSERT_FALSE(raw.statistics().warnings.empty());
+  EXPECT_EQ(raw.statistics().warnings.front().rfind("the sample looks noisy: its points spread across the manifold by 0.", 0), 0u)
+    << raw.statistics().warnings.front();
   const SC::Point_cloud_d smoothed = SC::smooth_by_local_pca(sphere, 2);
   double worst = 0;  // distance to the unit sphere, after
   for(std::size_t i = 0; i < smoothed.size(); ++i)

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -71,6 +72,10 @@ TEST(ManifoldsWithBoundary, SurfacesWithDefaultOptions)
   expect_manifold(*reconstructed(SC::sample_cylinder(5000, 1., 1., 17), 2), 2, Betti{1, 1, 0}, Betti{2, 2}, "cylinder");
   expect_manifold(*reconstructed(SC::sample_moebius_band(5000, 1., 0.4, 18), 2), 2, Betti{1, 1, 0}, Betti{1, 1},
                   "Moebius band");
+  expect_manifold(*reconstructed(SC::random_isometric_embedding(SC::sample_hemisphere(5000, 2, 1., 22), 50, 23), 2), 2,
+                  Betti{1, 0, 0}, Betti{1, 1}, "hemisphere in R^50");
+  expect_manifold(*reconstructed(SC::random_isometric_embedding(SC::sample_moebius_band(5000, 1., 0.4, 24), 20, 25), 2),
+                  2, Betti{1, 1, 0}, Betti{1, 1}, "Moebius band in R^20");
   expect_manifold(*reconstructed(SC::sample_half_flat_torus(5000, 19), 2), 2, Betti{1, 1, 0}, Betti{2, 2},
                   "half flat torus in R^4");
   expect_manifold(*reconstructed(SC::sample_sphere_with_three_holes(5000, 0.5, 20), 2), 2, Betti{1, 2, 0},
@@ -95,15 +100,45 @@ TEST(ManifoldsWithBoundary, TheMoebiusBandIsNotOrientable)
 
 TEST(ManifoldsWithBoundary, ClosedSamplesHaveNoBoundary)
 {
-  // Dense closed samples: no star is truncated, so nothing changes there.
+  // Dense closed samples: no star is truncated, so nothing changes there; none looks noisy.
   for(const char* name : {"tore3D_1307.off", "sphere3D_2646.off", "Kl.off"}) {
     auto tc = reconstructed(SC::IO::read_point_file(data_dir + name).points, 2);
     EXPECT_EQ(tc->statistics().truncated_stars, 0u) << name;
+    EXPECT_LT(tc->statistics().normal_spread, TC::Statistics::noisy_spread) << name;
     const SC::Manifold_report r = SC::manifold_report(tc->complex(), 2);
     EXPECT_TRUE(r.is_manifold()) << name;
     EXPECT_FALSE(r.has_boundary()) << name;
     EXPECT_TRUE(r.boundary_betti_numbers.empty()) << name;
   }
+}
+
+TEST(ManifoldsWithBoundary, RandomClosedSamplesAreNotTruncated)
+{
+  // Random samples have gaps; a reach of 5 spacings leaves their stars whole.
+  for(std::uint64_t seed : {3, 31, 32}) {
+    Complex sphere(SC::sample_sphere(2000, 2, 1., seed), 2);
+    sphere.compute_tangential_complex();
+    EXPECT_EQ(sphere.statistics().truncated_stars, 0u) << "sphere, seed " << seed;
+  }
+  Complex circle(SC::random_isometric_embedding(SC::sample_circle(2000, 1., 33), 100, 34), 1);
+  circle.compute_tangential_complex();
+  EXPECT_EQ(circle.statistics().truncated_stars, 0u) << "circle in R^100";
+  Complex klein(SC::sample_klein_bottle(10000, 2., 1., 35), 2);
+  klein.compute_tangential_complex();
+  EXPECT_EQ(klein.statistics().truncated_stars, 0u) << "Klein bottle in R^4";
+}
+
+TEST(ManifoldsWithBoundary, AnArcIsOneCurveWithTwoEnds)
+{
+  // k = 1: 2000 random points of a helical arc.
+  SC::Point_cloud_d arc(3);
+  const SC::Point_cloud_d circle = SC::sample_circle(2000, 1., 36);
+  for(std::size_t i = 0; i < circle.size(); ++i) {
+    const double t = 0.75 * (std::atan2(circle.point(i)[1], circle.point(i)[0]) + 3.14159265358979);  // in [0, 1.5 pi)
+    const double p[3] = {std::cos(t), std::sin(t), 0.3 * t};
+    arc.push_back(p);
+  }
+  expect_manifold(*reconstructed(arc, 1), 1, Betti{1, 0}, Betti{2}, "helical arc");
 }
 
 TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
@@ -113,6 +148,7 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
   auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(10.));
   EXPECT_GT(open->number_of_inconsistent_simplices(), 0u);
   EXPECT_EQ(open->statistics().repair_retriangulated_regions, 0u);
+  EXPECT_GT(open->statistics().repair_boundary_regions, 0u);  // regions that reach the truncated stars, left open
   const std::vector<std::string>& w = open->statistics().warnings;
   ASSERT_FALSE(w.empty());
   EXPECT_NE(std::find_if(w.begin(), w.end(), [](const std::string& s) {
@@ -128,8 +164,9 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
   EXPECT_GT(s.repair_retriangulated_regions, 0u);
   // A vertex the retriangulation leaves out is put back or counted: none lost silently.
   EXPECT_EQ(closed->complex().number_of_vertices() + s.repair_left_out_vertices, bunny.size());
-  ASSERT_FALSE(s.warnings.empty());
-  EXPECT_NE(s.warnings.front().find("regions were retriangulated"), std::string::npos) << s.warnings.front();
+  EXPECT_NE(std::find_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+              return w.find("regions were retriangulated") != std::string::npos;
+            }), s.warnings.end());
 }
 
 TEST(ManifoldsWithBoundary, AFillingWithAHandleIsRefused)

@@ -85,7 +85,7 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_ra
 /// Whether the inconsistency removal repairs the regions that weights and moves leave inconsistent (a `bool`).
 CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
 /// The reach of a star (a `double`), in units of its point's local spacing (the distance to its
-/// `2k`-th nearest neighbour): the cells of a star whose power centre is farther from its point are
+/// `max(2k, 6)`-th nearest neighbour): the cells of a star whose power centre is farther from its point are
 /// left out, so that the stars at the boundary of the sample are partial (half-balls) and stay local.
 /// Infinity keeps whole stars; default 5.
 CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)

@@ -7,6 +7,7 @@
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex.h>
 
 #include <Eigen/Dense>
 
@@ -46,20 +47,14 @@ namespace internal {
 inline double distance_to_simplex(const Simplicial_complex_d::Point_cloud_d& points, const std::uint32_t* ids,
                                   std::size_t width, const Eigen::Ref<const Eigen::VectorXd>& x)
 {
-  const Eigen::Index D = Eigen::Index(points.dimension());
   double best = std::numeric_limits<double>::infinity();
   for(unsigned mask = 1; mask < (1u << width); ++mask) {
     std::vector<std::uint32_t> face;
     for(std::size_t i = 0; i < width; ++i)
       if(mask & (1u << i)) face.push_back(ids[i]);
-    Eigen::Map<const Eigen::VectorXd> v0(points.point(face[0]), D);
-    const Eigen::Index j = Eigen::Index(face.size()) - 1;
-    if(j == 0) { best = (std::min)(best, (x - v0).norm()); continue; }
-    Eigen::MatrixXd E(D, j);
-    for(Eigen::Index c = 0; c < j; ++c) E.col(c) = Eigen::Map<const Eigen::VectorXd>(points.point(face[std::size_t(c + 1)]), D) - v0;
-    const Eigen::VectorXd a = E.colPivHouseholderQr().solve(x - v0);  // barycentrics of the projection
-    if(a.minCoeff() < 0 || a.sum() > 1) continue;  // outside this face: a smaller face is nearer
-    best = (std::min)(best, (x - v0 - E * a).norm());
+    const Projection_onto_simplex projection = project_onto_simplex(points, face.data(), face.size(), x);
+    if(!projection.inside()) continue;  // outside this face: a smaller face is nearer
+    best = (std::min)(best, projection.distance);
   }
   return best;
 }

@@ -84,14 +84,20 @@ struct Statistics
   /// Inconsistent simplices that fit at the rim of the partial stars that lacked them, put into those stars.
   std::size_t added_rim_simplices = 0;
   /// `k`-simplices of the complex with an edge longer than `long_simplex_factor` times the local
-  /// spacing of its vertices (the largest distance from one of them to its `2k`-th nearest neighbour).
+  /// spacing of its vertices (the largest distance from one of them to its `max(2k, 6)`-th nearest neighbour).
   std::size_t long_simplices = 0;
+  /// How far the points spread across the manifold, relative to the sample spacing
+  /// (`Simplicial_complex_d::estimate_normal_spread()`); above `noisy_spread` the sample looks noisy.
+  double normal_spread = 0;
+  /// The spread above which a warning advises denoising.
+  static constexpr double noisy_spread = 0.03;
   /// The factor of `long_simplices`.
   static constexpr double long_simplex_factor = 4.;
 
   /// What a user should read before trusting the result, in plain sentences with their numbers:
   /// inconsistencies left, regions left open at the boundary of the sample or retriangulated,
-  /// refused fillings, long simplices, a sample that looks noisy. Empty when all is well.
+  /// long simplices, a removal stopped by its time limit, a sample that looks noisy. Empty when
+  /// all is well.
   std::vector<std::string> warnings;
 };
 

@@ -11,11 +11,13 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_configurations.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Reconstruction_warnings.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
 #include <CGAL/Simplicial_complex_d/Coordinate_checks.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/Noise_estimate.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
@@ -197,6 +199,7 @@ public:
     auto t = Clock::now();
     Simplicial_complex_d::Neighbor_search_d search(points_);
     statistics.neighbor_search_dimension = search.projection_dimension();
+    statistics.normal_spread = Simplicial_complex_d::estimate_normal_spread(points_, search, k_);
 
     std::vector<double> bases = given_bases_;
     if(bases.empty()) bases.assign(points_.size() * points_.dimension() * std::size_t(k_), 0.);
@@ -526,66 +529,13 @@ private:
     return (std::min)(points_.size() - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 10 : k_ == 3 ? 36 : 12 * k_));
   }
 
-  // The k-simplices with an edge longer than `factor` times the largest local
-  // spacing of their vertices.
-  std::size_t count_long_simplices(double factor) const
-  {
-    const std::size_t w = std::size_t(k_) + 1, D = points_.dimension();
-    std::size_t count = 0;
-    for(std::size_t p = 0; p < stars_.size(); ++p)
-      for(std::size_t i = 0; i < stars_[p].size(); i += w) {
-        const std::uint32_t* s = stars_[p].data() + i;
-        if(std::any_of(s, s + w, [&](std::uint32_t v) { return v < p && internal::flat_contains(stars_[v], s, w); }))
-          continue;  // counted from a smaller vertex that has it
-        double spacing2 = 0, longest2 = 0;
-        for(std::size_t a = 0; a < w; ++a) {
-          spacing2 = (std::max)(spacing2, squared_spacing_[s[a]]);
-          for(std::size_t b = a + 1; b < w; ++b) {
-            double d2 = 0;
-            for(std::size_t c = 0; c < D; ++c) {
-              const double x = points_.coordinate(s[a], c) - points_.coordinate(s[b], c);
-              d2 += x * x;
-            }
-            longest2 = (std::max)(longest2, d2);
-          }
-        }
-        count += longest2 > factor * factor * spacing2;
-      }
-    return count;
-  }
-
-  // The plain sentences of Statistics::warnings, from the present state.
+  // Statistics::long_simplices and Statistics::warnings, from the present state.
   void update_warnings()
   {
-    Statistics& s = statistics_;
-    s.long_simplices = count_long_simplices(Statistics::long_simplex_factor);
-    auto n = [](std::size_t x) { return std::to_string(x); };
-    std::vector<std::string>& w = s.warnings;
-    w.clear();
-    const std::size_t left = number_of_inconsistent_simplices(), points = points_.size();
-    if(2 * s.initial_inconsistent_simplices > points)
-      w.push_back(n(s.initial_inconsistent_simplices) + " inconsistent simplices for " + n(points) +
-                  " points before the removal (more than one for two points): the sample looks noisy; "
-                  "denoise it first (Simplicial_complex_d::smooth_by_local_pca(), the tool's --smooth)");
-    if(left > 0)
-      w.push_back(n(left) + " inconsistent simplices are left: the stars of their vertices disagree, "
-                  "and the complex is not a manifold there");
-    if(s.repair_boundary_regions > 0)
-      w.push_back(n(s.repair_boundary_regions) + " inconsistent regions at the boundary of the sample were left as they "
-                  "are; if the manifold has no boundary, say so (closed_manifold, the tool's --closed)");
-    if(s.repair_retriangulated_regions > 0)
-      w.push_back(n(s.repair_retriangulated_regions) + " regions were retriangulated from local Delaunay faces "
-                  "(closed_manifold): there the complex is not the tangential complex; " +
-                  n(s.repair_reinserted_vertices) + " vertices went back in by subdivision, " +
-                  n(s.repair_left_out_vertices) + " stayed out");
-    if(s.repair_refused_fillings > 0)
-      w.push_back(n(s.repair_refused_fillings) + " fillings of inconsistent regions were refused because they would "
-                  "add a handle or a cross-cap");
-    if(s.long_simplices > 0)
-      w.push_back(n(s.long_simplices) + " simplices have an edge longer than " +
-                  n(std::size_t(Statistics::long_simplex_factor)) + " times the local sample spacing");
-    if(s.removal_time_limit_reached)
-      w.push_back("the inconsistency removal stopped at its time limit");
+    statistics_.long_simplices =
+      internal::count_long_simplices(points_, stars_, inconsistent_, squared_spacing_, k_, Statistics::long_simplex_factor);
+    statistics_.warnings =
+      internal::reconstruction_warnings(statistics_, number_of_inconsistent_simplices());
   }
 
   std::vector<Simplex> unflatten(const std::vector<std::uint32_t>& flat) const
@@ -605,7 +555,7 @@ private:
   std::vector<std::uint32_t> inconsistent_;
   std::vector<double> max_squared_radius_, nearest_squared_distance_, squared_weights_;
   std::vector<char> truncated_;  // stars with cells left out (beyond their reach)
-  std::vector<double> squared_spacing_;  // to each point's 2k-th nearest neighbour
+  std::vector<double> squared_spacing_;  // to each point's m-th nearest neighbour (internal::spacing_rank())
   double reach_factor_ = default_reach_factor;
   Simplicial_complex_d::Point_cloud_d original_points_;  // the input, once positions are perturbed
   Simplicial_complex_d::Point_cloud_d input_points_;     // all input points, when sparsified

@@ -12,7 +12,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Rim_trimming.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Rim_inconsistencies.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Skyline_weights.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
@@ -69,7 +69,7 @@ struct Removal_outcome
   bool time_limit_reached = false, moved_points = false;
   double seconds = 0;
   std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
-  Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_trimming.h)
+  Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_inconsistencies.h)
   Repair_outcome repair;
 };
 

@@ -39,7 +39,7 @@ struct Star_pass_input
   std::size_t pca_neighbors;      // 0 when the tangent spaces are given
   std::size_t initial_neighbors;  // first neighbourhood of a star
   // The reach of a star, in units of its point's local spacing (the
-  // distance to its 2k-th nearest neighbour): cells whose power centre is
+  // distance to its m-th nearest neighbour, spacing_rank()): cells whose power centre is
   // farther from the point are left out, so that a star at the boundary of
   // the sample stays local. Infinite: whole stars.
   double reach_factor = std::numeric_limits<double>::infinity();
@@ -58,10 +58,15 @@ struct Star_pass_output
   std::uint32_t enlargements = 0, neighbors_used = 0;
   std::uint32_t duplicate_of = std::uint32_t(-1);
   double nearest_squared_distance = 0;  // to p's nearest neighbour
-  double squared_spacing = 0;           // to p's 2k-th nearest neighbour
+  double squared_spacing = 0;           // to p's m-th nearest neighbour (spacing_rank())
   double squared_reach = std::numeric_limits<double>::infinity();  // of its star's cells
   double neighbor_seconds = 0, tangent_seconds = 0, star_seconds = 0;  // CPU time of each step
 };
+
+// The rank m of the neighbour whose distance is a point's local spacing:
+// 2k, but at least 6, since the gaps of a random sample of a curve make the
+// distance to a point's second neighbour vary too much.
+inline std::size_t spacing_rank(int k) { return (std::max)(std::size_t(6), 2 * std::size_t(k)); }
 
 // The squared radius that bounds where the star's cells reach: its cells'
 // largest power radius, or the reach when cells were left out (a point
@@ -144,7 +149,7 @@ void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_in
     out.duplicate_of = nn.front().index;
     return;
   }
-  out.squared_spacing = nn[(std::min)(nn.size(), 2 * std::size_t(in.k)) - 1].squared_distance;
+  out.squared_spacing = nn[(std::min)(nn.size(), spacing_rank(in.k)) - 1].squared_distance;
   if(std::isfinite(in.reach_factor)) out.squared_reach = in.reach_factor * in.reach_factor * out.squared_spacing;
   Eigen::Map<Eigen::MatrixXd> basis(bases.data() + i * D * std::size_t(in.k), Eigen::Index(D), in.k);
   if(in.pca_neighbors > 0) {

@@ -18,6 +18,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
@@ -62,10 +63,9 @@ class Star_repair
 {
 public:
   // `go_on` stops the repair (cancellation); `may_retriangulate`, if set, the
-  // retriangulations (a time limit).
+  // retriangulations (a time limit); `settings` say where it may close holes.
   Star_repair(const Simplicial_complex_d::Point_cloud_d& points, std::vector<std::vector<std::uint32_t>>& stars, int k,
-              std::function<bool()> go_on, std::function<bool()> may_retriangulate = {},
-              Repair_settings settings = Repair_settings{true, nullptr})
+              std::function<bool()> go_on, std::function<bool()> may_retriangulate, Repair_settings settings)
     : points_(points), stars_(stars), k_(k), width_(std::size_t(k) + 1), go_on_(std::move(go_on)),
       may_retriangulate_(std::move(may_retriangulate)), settings_(settings)
   {}
@@ -426,13 +426,8 @@ private:
   // (all barycentric coordinates at least -1e-9).
   bool projects_into(std::uint32_t v, const Simplex_key& s) const
   {
-    const Eigen::Index D = Eigen::Index(points_.dimension()), k = Eigen::Index(s.size()) - 1;
-    Eigen::Map<const Eigen::VectorXd> o(points_.point(s[0]), D);
-    Eigen::MatrixXd E(D, k);
-    for(Eigen::Index j = 0; j < k; ++j) E.col(j) = Eigen::Map<const Eigen::VectorXd>(points_.point(s[std::size_t(j) + 1]), D) - o;
-    const Eigen::VectorXd b = E.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(points_.point(v), D) - o);
-    if(!b.allFinite()) return false;
-    return b.minCoeff() >= -1e-9 && b.sum() <= 1 + 1e-9;
+    const Eigen::Map<const Eigen::VectorXd> x(points_.point(v), Eigen::Index(points_.dimension()));
+    return project_onto_simplex(points_, s.data(), s.size(), x).inside(1e-9);
   }
 
   const Simplicial_complex_d::Point_cloud_d& points_;

@@ -9,8 +9,8 @@
 // inside a star that has it, but fits at the rim of every partial star that
 // lacks it, it goes into those instead.
 
-#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RIM_TRIMMING_H
-#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RIM_TRIMMING_H
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RIM_INCONSISTENCIES_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RIM_INCONSISTENCIES_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 
@@ -22,24 +22,30 @@ namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
+// The simplices of `star` other than the one at `skip` that have the facet of
+// `s` without its vertex s[drop].
+inline std::size_t simplices_on_facet(const std::vector<std::uint32_t>& star, const std::uint32_t* s, std::size_t drop,
+                                      std::size_t width, std::size_t skip = std::size_t(-1))
+{
+  std::size_t count = 0;
+  for(std::size_t at = 0; at < star.size(); at += width) {
+    if(at == skip) continue;
+    const std::uint32_t* t = star.data() + at;
+    std::size_t common = 0;
+    for(std::size_t i = 0; i < width; ++i)
+      if(i != drop && std::find(t, t + width, s[i]) != t + width) ++common;
+    count += common == width - 1;
+  }
+  return count;
+}
+
 // Whether the simplex at `at` in the star of p has a facet through p that no
 // other simplex of the star has.
 inline bool at_rim(const std::vector<std::uint32_t>& star, std::size_t at, std::uint32_t p, std::size_t width)
 {
   const std::uint32_t* s = star.data() + at;
-  for(std::size_t drop = 0; drop < width; ++drop) {
-    if(s[drop] == p) continue;
-    bool shared = false;
-    for(std::size_t other = 0; other < star.size() && !shared; other += width) {
-      if(other == at) continue;
-      const std::uint32_t* t = star.data() + other;
-      std::size_t common = 0;
-      for(std::size_t i = 0; i < width; ++i)
-        if(i != drop && std::find(t, t + width, s[i]) != t + width) ++common;
-      shared = common == width - 1;
-    }
-    if(!shared) return true;
-  }
+  for(std::size_t drop = 0; drop < width; ++drop)
+    if(s[drop] != p && simplices_on_facet(star, s, drop, width, at) == 0) return true;
   return false;
 }
 
@@ -51,14 +57,7 @@ inline bool fits_at_rim(const std::vector<std::uint32_t>& star, const std::uint3
   bool touches = false;
   for(std::size_t drop = 0; drop < width; ++drop) {
     if(s[drop] == p) continue;
-    std::size_t on_facet = 0;
-    for(std::size_t at = 0; at < star.size(); at += width) {
-      const std::uint32_t* t = star.data() + at;
-      std::size_t common = 0;
-      for(std::size_t i = 0; i < width; ++i)
-        if(i != drop && std::find(t, t + width, s[i]) != t + width) ++common;
-      on_facet += common == width - 1;
-    }
+    const std::size_t on_facet = simplices_on_facet(star, s, drop, width);
     if(on_facet > 1) return false;
     touches |= on_facet == 1;
   }
@@ -133,4 +132,4 @@ inline Rim_resolution resolve_rim_inconsistencies(std::vector<std::vector<std::u
 } // namespace Tangential_complex_reconstruction
 } // namespace CGAL
 
-#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RIM_TRIMMING_H
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RIM_INCONSISTENCIES_H

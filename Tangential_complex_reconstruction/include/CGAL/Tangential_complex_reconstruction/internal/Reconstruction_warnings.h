@@ -1,0 +1,94 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What a user should read before trusting a tangential complex: the plain
+// sentences of Statistics::warnings, each with its number, and the count of
+// simplices much longer than the local sample spacing.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RECONSTRUCTION_WARNINGS_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RECONSTRUCTION_WARNINGS_H
+
+#include <CGAL/Tangential_complex_reconstruction/Statistics.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+// The k-simplices of the union of the stars with an edge longer than
+// `factor` times the largest local spacing of their vertices. Each is counted
+// once: from the star of its smallest vertex, or from `inconsistent` (flat)
+// when that star lacks it.
+inline std::size_t count_long_simplices(const Simplicial_complex_d::Point_cloud_d& points,
+                                        const std::vector<std::vector<std::uint32_t>>& stars,
+                                        const std::vector<std::uint32_t>& inconsistent,
+                                        const std::vector<double>& squared_spacing, int k, double factor)
+{
+  const std::size_t w = std::size_t(k) + 1, D = points.dimension();
+  auto is_long = [&](const std::uint32_t* s) {
+    double spacing2 = 0, longest2 = 0;
+    for(std::size_t a = 0; a < w; ++a) {
+      spacing2 = (std::max)(spacing2, squared_spacing[s[a]]);
+      for(std::size_t b = a + 1; b < w; ++b) {
+        double d2 = 0;
+        for(std::size_t c = 0; c < D; ++c) {
+          const double x = points.coordinate(s[a], c) - points.coordinate(s[b], c);
+          d2 += x * x;
+        }
+        longest2 = (std::max)(longest2, d2);
+      }
+    }
+    return longest2 > factor * factor * spacing2;
+  };
+  std::size_t count = 0;
+  for(std::uint32_t p = 0; p < stars.size(); ++p)
+    for(std::size_t i = 0; i < stars[p].size(); i += w)
+      if(stars[p][i] == p) count += is_long(stars[p].data() + i);
+  for(std::size_t i = 0; i < inconsistent.size(); i += w)
+    if(!flat_contains(stars[inconsistent[i]], inconsistent.data() + i, w)) count += is_long(inconsistent.data() + i);
+  return count;
+}
+
+// The sentences of Statistics::warnings for `s`, with `inconsistent_left`
+// inconsistent simplices.
+inline std::vector<std::string> reconstruction_warnings(const Statistics& s, std::size_t inconsistent_left)
+{
+  auto n = [](std::size_t x) { return std::to_string(x); };
+  std::vector<std::string> w;
+  if(s.normal_spread > Statistics::noisy_spread) {
+    char spread[32];
+    std::snprintf(spread, sizeof spread, "%.3f", s.normal_spread);
+    w.push_back(std::string("the sample looks noisy: its points spread across the manifold by ") + spread +
+                " times the local spacing (median, after a quadratic fit; clean samples stay below 0.02); "
+                "consider denoising it (Simplicial_complex_d::smooth_by_local_pca(), the tool's --smooth)");
+  }
+  if(inconsistent_left > 0)
+    w.push_back(n(inconsistent_left) + " inconsistent simplices are left: the stars of their vertices disagree, "
+                "and the complex is not a manifold there");
+  if(s.repair_boundary_regions > 0)
+    w.push_back(n(s.repair_boundary_regions) + " inconsistent regions at the boundary of the sample were left as they "
+                "are; if the manifold has no boundary, say so (closed_manifold, the tool's --closed)");
+  if(s.repair_retriangulated_regions > 0)
+    w.push_back(n(s.repair_retriangulated_regions) + " regions were retriangulated from local Delaunay faces "
+                "(closed_manifold): there the complex is not the tangential complex (vertices put back by "
+                "subdivision: " + n(s.repair_reinserted_vertices) + ", left out: " + n(s.repair_left_out_vertices) + ")");
+  if(s.long_simplices > 0)
+    w.push_back(n(s.long_simplices) + " simplices have an edge longer than " +
+                n(std::size_t(Statistics::long_simplex_factor)) + " times the local sample spacing");
+  if(s.removal_time_limit_reached) w.push_back("the inconsistency removal stopped at its time limit");
+  return w;
+}
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_RECONSTRUCTION_WARNINGS_H
