@@ -84,6 +84,8 @@ void Viewer::add_item(const Scene_item& item)
   for(std::uint32_t v : d.points) push(main.points, at(v));
   main.point_size = item.kind() == Scene_item::Kind::landmarks ? 7.f : item.kind() == Scene_item::Kind::points ? 3.f : 2.f;
   if(!d.marked_triangles.empty() || !d.marked_edges.empty()) add(d.marked_triangles, d.marked_edges, QColor(220, 30, 30));
+  if(!d.boundary_triangles.empty() || !d.boundary_edges.empty())
+    add(d.boundary_triangles, d.boundary_edges, QColor(30, 90, 220));
 }
 
 void Viewer::fit_to_scene()

@@ -98,7 +98,8 @@ private:
     }
     const double seconds = double(timer.elapsed()) / 1000;
     const QString name = QString("tangential complex of %1 (k = %2)").arg(item->name()).arg(s.k);
-    auto* complex_item = new Scene_complex_item(name, r.points, std::move(r.complex), r.inconsistent);
+    auto* complex_item = new Scene_complex_item(name, r.points, std::move(r.complex), r.inconsistent,
+                                                r.report.pseudomanifold.boundary_facets);
     complex_item->set_summary(QString("%1: %2 of %3 points used, %4 inconsistent simplices (%5 before removal, strategy %6), "
                                       "f-vector %7, Z/2 Betti numbers %8, manifold: %9, boundary: %10, %11 s")
                                 .arg(name).arg(r.points->size()).arg(n).arg(r.inconsistent.size()).arg(r.inconsistent_before)

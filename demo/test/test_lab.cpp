@@ -113,6 +113,13 @@ private Q_SLOTS:
     QCOMPARE(item.drawing().marked_edges.size(), std::size_t(2 * 3));
     QCOMPARE(item.drawing().marked_triangles, (std::vector<std::uint32_t>{0, 1, 2}));
     QCOMPARE(item.description(), QString("complex of dimension 3, f-vector 4 6 4 1, 1 marked simplices"));
+    QVERIFY(item.drawing().boundary_edges.empty());
+    // A triangle's boundary facets: its three edges, drawn apart.
+    SC::Abstract_simplicial_complex t;
+    t.insert({0, 1, 2});
+    Lab::Scene_complex_item triangle("triangle", points, t, {}, {{0, 1}, {1, 2}, {0, 2}});
+    QCOMPARE(triangle.drawing().boundary_edges, (std::vector<std::uint32_t>{0, 1, 1, 2, 0, 2}));
+    QVERIFY(triangle.drawing().boundary_triangles.empty());
   }
 
   void projection_onto_principal_axes()

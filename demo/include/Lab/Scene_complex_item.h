@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // A simplicial complex on points of R^D: its edges and triangles are drawn,
-// those of the marked simplices (say, the inconsistent ones) in red.
+// those of the marked simplices (say, the inconsistent ones) in red, those
+// of the boundary facets in blue.
 
 #ifndef MANIFOLD_LAB_SCENE_COMPLEX_ITEM_H
 #define MANIFOLD_LAB_SCENE_COMPLEX_ITEM_H
@@ -21,7 +22,8 @@ public:
   using Complex = CGAL::Simplicial_complex_d::Abstract_simplicial_complex;
   using Simplex = std::vector<CGAL::Simplicial_complex_d::Vertex_id>;
 
-  Scene_complex_item(QString name, Shared_points points, Complex complex, const std::vector<Simplex>& marked = {})
+  Scene_complex_item(QString name, Shared_points points, Complex complex, const std::vector<Simplex>& marked = {},
+                     const std::vector<Simplex>& boundary = {})
     : Scene_item(Kind::complex, std::move(name), std::move(points), QColor(120, 190, 120)), complex_(std::move(complex)),
       marked_(marked.size())
   {
@@ -30,7 +32,8 @@ public:
         std::vector<std::uint32_t>& out = d == 0 ? drawing_.points : d == 1 ? drawing_.edges : drawing_.triangles;
         for(auto v : complex_.vertices(s)) out.push_back(std::uint32_t(v));
       }
-    for(const Simplex& s : marked) add_marked_faces(s);
+    for(const Simplex& s : marked) add_faces(s, drawing_.marked_edges, drawing_.marked_triangles);
+    for(const Simplex& s : boundary) add_faces(s, drawing_.boundary_edges, drawing_.boundary_triangles);
   }
 
   const Complex& complex() const { return complex_; }
@@ -49,14 +52,13 @@ public:
 
 private:
   // The edges and triangles of `s` (all of it when it is one of them).
-  void add_marked_faces(const Simplex& s)
+  static void add_faces(const Simplex& s, std::vector<std::uint32_t>& edges, std::vector<std::uint32_t>& triangles)
   {
     for(std::size_t i = 0; i < s.size(); ++i)
       for(std::size_t j = i + 1; j < s.size(); ++j) {
-        drawing_.marked_edges.insert(drawing_.marked_edges.end(), {std::uint32_t(s[i]), std::uint32_t(s[j])});
+        edges.insert(edges.end(), {std::uint32_t(s[i]), std::uint32_t(s[j])});
         for(std::size_t l = j + 1; l < s.size(); ++l)
-          drawing_.marked_triangles.insert(drawing_.marked_triangles.end(),
-                                           {std::uint32_t(s[i]), std::uint32_t(s[j]), std::uint32_t(s[l])});
+          triangles.insert(triangles.end(), {std::uint32_t(s[i]), std::uint32_t(s[j]), std::uint32_t(s[l])});
       }
   }
 

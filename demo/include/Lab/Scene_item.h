@@ -26,6 +26,7 @@ using Shared_points = std::shared_ptr<const CGAL::Simplicial_complex_d::Point_cl
 struct Item_drawing
 {
   std::vector<std::uint32_t> points, edges, triangles, marked_edges, marked_triangles;
+  std::vector<std::uint32_t> boundary_edges, boundary_triangles;  // of the boundary facets, in a colour of their own
 };
 
 class Scene_item
