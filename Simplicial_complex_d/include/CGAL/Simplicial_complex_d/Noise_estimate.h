@@ -30,9 +30,9 @@ tangent coordinates, which absorbs the curvature; the root-mean-square
 residual, over the distance from the point to its `max(2k, 6)`-th neighbour,
 is the point's spread. The result is the median spread.
 
-Measured on 2026-12-16: below 0.02 on clean samples (0.015 on the coarse
-`tore3D_1307.off`, 0.009 on `Kl.off`, 0.001 on `SO3_10000.off`, 0 on exact
-spheres, disks and Moebius bands), 0.056 on the scanned `bunny_5000.off`,
+Measured on 2026-12-16: below 0.02 on clean samples (0.016 on the coarse
+`tore3D_1307.off`, 0.015 on `Kl.off`, 0.001 on `SO3_10000.off`, 0 to 0.002 on
+exact spheres, disks and Moebius bands), 0.055 on the scanned `bunny_5000.off`,
 0.044 to 0.14 on spheres and tori with Gaussian noise of 0.3% to 1% of their
 size, where the tangential complex needs smoothing from about 0.07 on.
 
