@@ -77,6 +77,8 @@ tc_tool_error(bad_sparsify "--sparsify must be a positive radius or 'auto', got 
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --sparsify -1)
 tc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --time-limit -3)
+tc_tool_error(bad_star_reach "--star-reach must be positive (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --star-reach 0)
 tc_tool_error(sparsify_too_much "the sparsification radius 100.000000 keeps 1 points, fewer than k + 2"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --sparsify 100)
 tc_tool_error(smooth_without_k "--smooth needs the intrinsic dimension: give -k"

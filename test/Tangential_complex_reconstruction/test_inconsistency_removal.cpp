@@ -449,6 +449,12 @@ TEST(InconsistencyRemoval, BadArguments)
   }
   for(Strategy s : {Strategy::automatic, Strategy::skyline_weights, Strategy::perturb_weights, Strategy::perturb_positions})
     EXPECT_EQ(TC::strategy_from_name(TC::strategy_name(s)), s);
+  try {
+    TC::Tangential_complex<> bad(read(data_dir + "tore3D_1307.off"), 2, TC::parameters::star_reach(0.));
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "star_reach must be positive, got 0.000000");
+  }
 }
 
 TEST(Sparsification, KeepsANetAndMeasuresTheDistanceToTheInput)

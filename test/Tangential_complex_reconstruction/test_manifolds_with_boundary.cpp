@@ -85,7 +85,7 @@ TEST(ManifoldsWithBoundary, SurfacesWithDefaultOptions)
 TEST(ManifoldsWithBoundary, AHalfThreeSphere)
 {
   // k = 3: a 3-ball in R^4, its boundary a 2-sphere.
-  auto ball = reconstructed(SC::sample_hemisphere(5000, 3, 1., 21), 3);
+  auto ball = reconstructed(SC::sample_hemisphere(2500, 3, 1., 21), 3);  // 5000 take 14 s, 7 min under ASan
   expect_manifold(*ball, 3, Betti{1, 0, 0, 0}, Betti{1, 0, 1}, "half 3-sphere");
   EXPECT_GT(ball->statistics().trimmed_rim_simplices + ball->statistics().added_rim_simplices, 0u);
 }
