@@ -24,6 +24,7 @@ void Betti_plot_widget::set_steps(std::vector<Betti_plot_step> steps, std::size_
   steps_ = std::move(steps);
   first_ = plateau_first;
   last_ = plateau_last;
+  has_runner_up_ = false;
   shown_ = plateau_last;
   lo_ = std::numeric_limits<double>::infinity();
   hi_ = -lo_;
@@ -62,7 +63,7 @@ void Betti_plot_widget::paintEvent(QPaintEvent*)
   const QRectF a = plot_area();
   p.setPen(Qt::black);
   p.drawRect(a);
-  p.drawText(QRectF(a.left(), a.bottom() + 4, a.width(), 20), Qt::AlignCenter, "1 / radius (log scale); click a scale to show its complex");
+  p.drawText(QRectF(a.left(), a.bottom() + 4, a.width(), 20), Qt::AlignCenter, "1 / radius (log scale): plateau yellow, runner-up blue, coarse grey; click a scale to show it");
   if(steps_.empty()) return;
   std::size_t top = 1;
   for(const Betti_plot_step& s : steps_)
@@ -70,6 +71,10 @@ void Betti_plot_widget::paintEvent(QPaintEvent*)
   auto y_of = [&](std::size_t b) { return a.bottom() - double(b) / double(top) * (a.height() - 8); };
   p.drawText(QRectF(0, a.top() - 6, 36, 14), Qt::AlignRight, QString::number(top));
   p.drawText(QRectF(0, a.bottom() - 8, 36, 14), Qt::AlignRight, "0");
+  for(std::size_t i = 0; i + 1 < steps_.size(); ++i)
+    if(steps_[i].coarse) p.fillRect(QRectF(QPointF(x_of(i), a.top()), QPointF(x_of(i + 1), a.bottom())), QColor(232, 232, 232));
+  if(has_runner_up_)
+    p.fillRect(QRectF(QPointF(x_of(runner_first_), a.top()), QPointF(x_of(runner_last_), a.bottom())), QColor(200, 222, 255));
   p.fillRect(QRectF(QPointF(x_of(first_), a.top()), QPointF(x_of(last_), a.bottom())), QColor(255, 230, 150));
   const std::size_t dimensions = steps_.back().betti.size();
   for(std::size_t d = 0; d < dimensions; ++d) {

@@ -37,7 +37,7 @@ struct Witness_settings
   QString complex = "weak";
   double relaxation = 0.1;
   double growth = 0.02;
-  bool closed = true;  // most samples are of closed manifolds: skip the contractible coarse scales
+  bool closed = false;  // a hint, as the tool's --closed: the coarse scales are left out without it
 };
 
 // The message the settings get refused with for `points` points of R^`dimension`, empty if they are fine.

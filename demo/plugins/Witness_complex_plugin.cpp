@@ -62,7 +62,7 @@ private:
     Witness_settings s;
     s.k = default_intrinsic_dimension(*input, 27);
     s.landmarks = int(std::min<std::size_t>(n, 200));
-    if(s.k < 2) s.relaxation = 0;  // as the tool: curves need no relaxation to fill holes
+    s.relaxation = WC::default_relaxation(WC::Multiscale_complex::weak, s.k + 1);  // as the tool
     if(!scripted_run()) {
       Witness_dialog dialog(s, D, n, main_window_);
       if(dialog.exec() != QDialog::Accepted) return;
@@ -94,11 +94,16 @@ private:
     shown_ = shown_landmarks_ = nullptr;
     show_step(result_.plateau.last_step, std::move(result_.complex));
     const WC::Betti_plateau& p = result_.plateau;
+    const WC::Betti_plateau& q = result_.runner_up;
     messages_->information(QString("witness complex of %1: %2, k = %3, %4 landmarks, %5 scales recorded, plateau Z/2 Betti numbers %6 "
-                                   "from %7 to %8 landmarks (length %9 in log scale), %10 s")
+                                   "from %7 to %8 landmarks (length %9 in log scale)%10, %11 s")
                              .arg(name_).arg(s.complex).arg(s.k).arg(result_.landmarks.size()).arg(result_.steps.size())
                              .arg(numbers(p.betti_numbers)).arg(p.landmarks_from).arg(p.landmarks_to).arg(p.length, 0, 'f', 2)
+                             .arg(q.found ? QString(", runner-up %1 from %2 to %3 landmarks (length %4)").arg(numbers(q.betti_numbers))
+                                              .arg(q.landmarks_from).arg(q.landmarks_to).arg(q.length, 0, 'f', 2)
+                                          : QString())
                              .arg(seconds, 0, 'f', 2));
+    for(const std::string& w : result_.warnings) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(w));
     show_plot();
   }
 
@@ -111,11 +116,16 @@ private:
       const double value = std::isfinite(st.radius) ? settings_.relaxation * st.radius : 0.;
       complex = WC::multiscale_complex_from_scratch(WC::Euclidean_metric(*input_), landmarks, settings_.k + 1, options_of(settings_), value);
     }
-    const std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    // Dimensions 0 to k: the (k+1)-simplices are there to fill k-cycles, and
+    // nothing fills theirs, so b_(k+1) means nothing.
+    std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    betti.resize(std::size_t(settings_.k) + 1, 0);
     const QString name = QString("witness complex of %1, %2 landmarks%3").arg(name_).arg(st.landmarks)
                            .arg(step == result_.plateau.last_step ? " (plateau)" : "");
     auto* item = new Scene_complex_item(name, input_, std::move(complex));
-    item->set_summary(QString("%1: radius %2, Z/2 Betti numbers %3").arg(name).arg(st.radius).arg(numbers(betti)));
+    item->set_summary(QString("%1: radius %2, Z/2 Betti numbers %3 (dimensions 0 to %4; its %5 simplices of dimension %6 fill %4-cycles)")
+                        .arg(name).arg(st.radius).arg(numbers(betti)).arg(settings_.k)
+                        .arg(complex.number_of_simplices(settings_.k + 1)).arg(settings_.k + 1));
     for(const Scene_item* old : {shown_landmarks_, shown_})
       for(int i = 0; i < scene_->number_of_items(); ++i)
         if(scene_->item(i) == old) { scene_->erase_item(i); break; }
@@ -130,7 +140,8 @@ private:
   void show_plot()
   {
     std::vector<Betti_plot_step> steps;
-    for(const WC::Scale_step& s : result_.steps) steps.push_back({s.landmarks, s.radius, s.betti_numbers});
+    const WC::Plateau_rule rule = WC::plateau_rule(options_of(settings_));
+    for(const WC::Scale_step& s : result_.steps) steps.push_back({s.landmarks, s.radius, s.betti_numbers, WC::coarse_step(s, rule)});
     if(!dock_) {
       dock_ = new QDockWidget("Betti numbers against scale", main_window_);
       plot_ = new Betti_plot_widget(dock_);
@@ -143,6 +154,7 @@ private:
       });
     }
     plot_->set_steps(std::move(steps), result_.plateau.first_step, result_.plateau.last_step);
+    if(result_.runner_up.found) plot_->set_runner_up(result_.runner_up.first_step, result_.runner_up.last_step);
     dock_->show();
   }
 

@@ -46,8 +46,11 @@ lab_run_test(lab_tangential_noisy_sphere tangential ${PROJECT_SOURCE_DIR}/test/T
   "tangential complex of noisy_sphere_3000.txt \\(k = 2\\): 3000 of 3000 points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 0 1, manifold: yes, boundary: none, [0-9.]+ s, smoothing passes: 1")
 lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
   "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from")
+# tore3D_1307 (tube radius 0.3, 1307 points) is too sparse for the fine scales:
+# the longest plateau is the coarse 1 1 0 (the solid torus's), and the demo
+# shows the runner-up 1 2 1 and the warning about the two.
 lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
-  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from")
+  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 1 0 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 2 1 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers")
 
 # Failures: exit code 1 and exactly one line on stderr.
 function(lab_error_test name expected)

@@ -208,7 +208,9 @@ private Q_SLOTS:
     QCOMPARE(window.scene().number_of_items(), 3);  // in place of the plateau's
     QCOMPARE(window.scene().item(2)->name(), QString("witness complex of sphere3D_2646.off, 1 landmarks"));
     QCOMPARE(window.scene().item(1)->name(), QString("landmarks of sphere3D_2646.off (1)"));
-    QVERIFY(window.messages().toPlainText().endsWith("witness complex of sphere3D_2646.off, 1 landmarks: radius inf, Z/2 Betti numbers 1"));
+    QVERIFY2(window.messages().toPlainText().endsWith("witness complex of sphere3D_2646.off, 1 landmarks: radius inf, Z/2 Betti numbers 1 0 0 "
+                                                      "(dimensions 0 to 2; its 0 simplices of dimension 3 fill 2-cycles)"),
+             qPrintable(window.messages().toPlainText()));
   }
 
   void cancel_stops_the_computation()

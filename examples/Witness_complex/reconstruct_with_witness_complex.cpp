@@ -124,13 +124,13 @@ int main(int argc, char** argv)
                 << " points: at most " << points.size() << " landmarks\n";
       max_landmarks = points.size();
     }
-    if(relaxation < 0) relaxation = complex_kind == "strong" || (complex_kind == "weak" && k >= 2) ? 0.1 : 0.;
     auto t = std::chrono::steady_clock::now();
     const WC::Euclidean_metric metric(points);
     WC::Multiscale_options settings;
     settings.complex = complex_kind == "strong" ? WC::Multiscale_complex::strong
                        : complex_kind == "lazy" ? WC::Multiscale_complex::lazy : WC::Multiscale_complex::weak;
     settings.growth = growth;
+    if(relaxation < 0) relaxation = WC::default_relaxation(settings.complex, k + 1);
     settings.relaxation = relaxation;
     settings.closed_manifold = closed;
     manifold_tools::Progress_bar bar(!quiet);
@@ -186,12 +186,18 @@ int main(int argc, char** argv)
     report["landmarks"] = r.landmarks.size();
     nlohmann::json scales = nlohmann::json::array();
     for(const auto& s : r.steps)
-      scales.push_back({{"landmarks", s.landmarks}, {"radius", s.radius}, {"simplices", s.simplices}, {"betti_numbers_z2", s.betti_numbers}});
+      scales.push_back({{"landmarks", s.landmarks}, {"radius", s.radius}, {"simplices", s.simplices}, {"betti_numbers_z2", s.betti_numbers},
+                        {"cone_fraction", s.cone_fraction}, {"coarse", WC::coarse_step(s, WC::plateau_rule(settings))}});
     report["scales"] = scales;
-    report["plateau"] = {{"betti_numbers_z2", r.plateau.betti_numbers}, {"landmarks_from", r.plateau.landmarks_from},
-                         {"landmarks_to", r.plateau.landmarks_to}, {"radius_from", r.plateau.radius_from},
-                         {"radius_to", r.plateau.radius_to}, {"length", r.plateau.length},
-                         {"closed_manifold_betti", r.plateau.closed_manifold_betti}};
+    const auto plateau_json = [](const WC::Betti_plateau& p) {
+      return nlohmann::json{{"betti_numbers_z2", p.betti_numbers}, {"landmarks_from", p.landmarks_from},
+                            {"landmarks_to", p.landmarks_to}, {"radius_from", p.radius_from}, {"radius_to", p.radius_to},
+                            {"length", p.length}, {"length_log_scale", p.length}, {"closed_manifold_betti", p.closed_manifold_betti}};
+    };
+    report["plateau"] = plateau_json(r.plateau);
+    report["plateau"]["coarse_cone_fraction"] = settings.coarse_cone_fraction;
+    report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
+    report["warnings"] = r.warnings;
     report["reconstruction"] = {{"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}};
     report["time_limit"] = {{"seconds", time_limit}, {"reached", time_limit_reached}};
     report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};
@@ -210,14 +216,21 @@ int main(int argc, char** argv)
       for(std::size_t b : r.plateau.betti_numbers) std::cout << ' ' << b;
       std::cout << ", landmarks " << r.plateau.landmarks_from << " to " << r.plateau.landmarks_to << ", length "
                 << r.plateau.length << "\n";
+      if(r.runner_up.found) {
+        std::cout << "runner-up: Betti numbers (Z/2)";
+        for(std::size_t b : r.runner_up.betti_numbers) std::cout << ' ' << b;
+        std::cout << ", landmarks " << r.runner_up.landmarks_from << " to " << r.runner_up.landmarks_to << ", length "
+                  << r.runner_up.length << "\n";
+      }
       if(weighted)
         std::cout << "weights: slivers " << w.slivers_without_weights << " without, " << w.slivers << " with\n";
       std::cout << (weighted ? "weighted complex" : "complex") << " of the plateau: " << complex.number_of_simplices()
                 << " simplices, Betti numbers (Z/2)";
       for(std::size_t b : betti) std::cout << ' ' << b;
       std::cout << "\n";
-      std::cout << "time: " << since(start) << " s\n";
+      std::cout << "time: " << since(start) << " s" << std::endl;
     }
+    for(const std::string& warning : r.warnings) std::cerr << tool << ": warning: " << warning << '\n';
     return 0;
   } catch(const SC::Cancelled& e) {
     std::cerr << tool << ": interrupted (" << e.what() << "): nothing written\n";

@@ -47,30 +47,42 @@ add_test(NAME witness_tool_three_sphere_strong
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 set_tests_properties(witness_tool_three_sphere_strong PROPERTIES LABELS fast)
 # SO(3) = RP^3 in R^9: the relaxed weak complex (the default) finds Betti numbers 1 1 1 1.
+# SO(3) in R^9 and the 3-sphere in R^4 with the file alone: the dimension
+# estimated, the defaults' plateau (the coarse steps, nearly cones, left out).
 add_test(NAME witness_tool_so3
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--max-landmarks;500;--growth;0.02;--quiet;--report;${wc_out}/so3.json"
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;--quiet;--report;${wc_out}/so3.json"
           -DREPORT=${wc_out}/so3.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];input/ambient_dimension=9;reconstruction/betti_numbers_z2=[1,1,1,1]"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];intrinsic_dimension/value=3;input/ambient_dimension=9;reconstruction/betti_numbers_z2=[1,1,1,1];complex/relaxed=ON;landmarks=1000;warnings=[]"
+          "-DLESS=runner_up/length_log_scale<plateau/length_log_scale"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+add_test(NAME witness_tool_three_sphere
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;--quiet;--report;${wc_out}/s3_defaults.json"
+          -DREPORT=${wc_out}/s3_defaults.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];intrinsic_dimension/value=3;scales/1/coarse=ON;scales/30/coarse=OFF"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+set_tests_properties(witness_tool_three_sphere PROPERTIES LABELS fast)
 # The Klein bottle in R^5 (Kl.off, 10^4 points of a 100 x 100 grid): relaxed by
-# a whole scale, 1 2 1 from about 1450 landmarks on; --closed skips the
-# longer contractible run of the coarsest scales (2 to 20 landmarks).
+# a whole scale, 1 2 1 from about 1450 landmarks on, without --closed (the
+# contractible start, 2 to 20 landmarks, is made of coarse steps). With the
+# defaults (relaxation 0.1, 1000 landmarks) this grid gives 1 0 1: the manual
+# says so.
 add_test(NAME witness_tool_klein_bottle
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--max-landmarks;6000;--growth;0.02;--relaxation;1;--closed;--quiet;--report;${wc_out}/klein.json"
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--max-landmarks;6000;--growth;0.02;--relaxation;1;--quiet;--report;${wc_out}/klein.json"
           -DREPORT=${wc_out}/klein.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,2,1];plateau/closed_manifold_betti=ON;complex/closed=ON;input/ambient_dimension=5;reconstruction/betti_numbers_z2=[1,2,1]"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,2,1];plateau/closed_manifold_betti=ON;complex/closed=OFF;input/ambient_dimension=5;reconstruction/betti_numbers_z2=[1,2,1]"
           "-DLESS=plateau/landmarks_from<plateau/landmarks_to"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-# Without --closed, the same run's plateau is that contractible start.
-add_test(NAME witness_tool_klein_bottle_without_closed
+# The planar grid (64 points) has no fine plateau: the coarse start is the
+# plateau, and the warnings say so.
+add_test(NAME witness_tool_warnings
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--max-landmarks;100;--growth;0.02;--relaxation;1;--quiet;--report;${wc_out}/klein_open.json"
-          -DREPORT=${wc_out}/klein_open.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,0];plateau/closed_manifold_betti=OFF;complex/closed=OFF;plateau/landmarks_to=20"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-set_tests_properties(witness_tool_klein_bottle_without_closed PROPERTIES LABELS fast)
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\n"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+set_tests_properties(witness_tool_warnings PROPERTIES LABELS fast)
 # Collinear points have no step with duality in dimension 2: a warning, and the longest run.
 add_test(NAME witness_tool_closed_without_dual_step
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
@@ -117,9 +129,9 @@ wc_tool_error(empty_file "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_in
               --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/off_empty.off -k 2)
 wc_tool_error(k_zero "--intrinsic-dimension must be a whole number of at least 1, or 'auto', got '0' (see --help)"
               --input ${wc_bad}/duplicates.off -k 0)
-# Only distances matter: collinear points, a planar grid (every square
-# cocircular) and duplicates give contractible plateaus, a duplicate is
-# never a second landmark.
+# Only distances matter: collinear points and a planar grid (every square
+# cocircular) give contractible plateaus, a duplicate is never a second
+# landmark.
 function(wc_tool_degenerate name file checks)
   add_test(NAME witness_tool_degenerate_${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool} "-DARGS=--input;${wc_bad}/${file};-k;2;--quiet;--report;${wc_out}/degenerate_${name}.json"
@@ -128,7 +140,8 @@ function(wc_tool_degenerate name file checks)
 endfunction()
 wc_tool_degenerate(collinear collinear.off "plateau/betti_numbers_z2=[1,0,0];landmarks=30")
 wc_tool_degenerate(planar_grid planar_grid.off "plateau/betti_numbers_z2=[1,0,0];landmarks=64")
-wc_tool_degenerate(duplicates duplicates.off "plateau/betti_numbers_z2=[1,0,0];landmarks=12;input/points=13")
+# The duplicates' 12 distinct points zigzag around a circle: its loop.
+wc_tool_degenerate(duplicates duplicates.off "plateau/betti_numbers_z2=[1,1,0];landmarks=12;input/points=13")
 wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be smaller than the ambient dimension D = 3"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 3)
 add_test(NAME witness_tool_more_landmarks_than_points

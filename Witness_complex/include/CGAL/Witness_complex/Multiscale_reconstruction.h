@@ -4,9 +4,11 @@
 #ifndef CGAL_WITNESS_COMPLEX_MULTISCALE_RECONSTRUCTION_H
 #define CGAL_WITNESS_COMPLEX_MULTISCALE_RECONSTRUCTION_H
 
+#include <CGAL/Witness_complex/Betti_plateau.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Cone_fraction.h>
 #include <CGAL/Witness_complex/internal/Few_landmarks_complex.h>
 #include <CGAL/Witness_complex/internal/Witness_contributions.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
@@ -31,74 +33,20 @@ namespace Witness_complex {
 
 /*!
 \ingroup PkgWitnessComplexRef
-One recorded step of the multi-scale reconstruction.
-*/
-struct Scale_step
-{
-  /// Landmarks so far.
-  std::size_t landmarks = 0;
-  /// Insertion radius of the last landmark: every point is within it of the
-  /// landmarks before it (the scale of the step).
-  double radius = 0;
-  /// Simplices of the witness complex.
-  std::size_t simplices = 0;
-  /// Its Z/2 Betti numbers in dimensions 0 to `max_dimension - 1` (the
-  /// simplices of the top dimension are there to fill the cycles below).
-  std::vector<std::size_t> betti_numbers;
-};
-
-/*!
-\ingroup PkgWitnessComplexRef
-The longest run of recorded steps with the same Betti numbers, measured in
-scale: `log(radius_from / radius_to)`.
-*/
-struct Betti_plateau
-{
-  /// Betti numbers on the plateau.
-  std::vector<std::size_t> betti_numbers;
-  /// First recorded step of the plateau (an index into `Multiscale_result::steps`).
-  std::size_t first_step = 0;
-  /// Last recorded step of the plateau.
-  std::size_t last_step = 0;
-  /// Landmarks at its first step.
-  std::size_t landmarks_from = 0;
-  /// Landmarks at its last step.
-  std::size_t landmarks_to = 0;
-  /// Insertion radius at its first step.
-  double radius_from = 0;
-  /// Insertion radius at its last step.
-  double radius_to = 0;
-  /// `log(radius_from / radius_to)`.
-  double length = 0;
-  /// Whether its Betti numbers can be those of a closed manifold (see `closed_manifold_betti_numbers()`).
-  bool closed_manifold_betti = false;
-};
-
-/*!
-\ingroup PkgWitnessComplexRef
-Whether `b` (the Z/2 Betti numbers in dimensions 0 to `k`) can be those of a
-closed `k`-manifold: at least one component, and Z/2 Poincare duality,
-`b_i = b_(k-i)` (every closed manifold, orientable or not, satisfies it over
-Z/2; so a closed `k`-manifold has `b_k = b_0`).
-*/
-inline bool closed_manifold_betti_numbers(const std::vector<std::size_t>& b)
-{
-  if(b.empty() || b[0] == 0) return false;
-  for(std::size_t i = 0; i < b.size(); ++i)
-    if(b[i] != b[b.size() - 1 - i]) return false;
-  return true;
-}
-
-/*!
-\ingroup PkgWitnessComplexRef
 What `multiscale_witness_reconstruction()` returns.
 */
 struct Multiscale_result
 {
   /// The recorded steps, by increasing number of landmarks.
   std::vector<Scale_step> steps;
-  /// The longest plateau.
+  /// The longest plateau (`longest_plateau()`).
   Betti_plateau plateau;
+  /// The longest plateau with other Betti numbers (`runner_up_plateau()`):
+  /// the answer the scales hold second.
+  Betti_plateau runner_up;
+  /// What a user should read before trusting the plateau, in plain sentences
+  /// with numbers (`plateau_warnings()`); empty when nothing is doubtful.
+  std::vector<std::string> warnings;
   /// The witness complex at the last step of the plateau: the reconstruction.
   Simplicial_complex_d::Abstract_simplicial_complex complex;
   /// The landmarks inserted, as point indices, in order (the complex at a
@@ -117,49 +65,6 @@ inline bool growth_due(double g, std::size_t m, std::size_t recorded_at)
 }
 
 } // namespace internal
-
-/*!
-\ingroup PkgWitnessComplexRef
-The longest plateau of `steps`. The first step, of radius infinite, is
-skipped, unless it is the only one (one landmark: a plateau of length 0).
-With `closed_manifold`, only the runs whose Betti numbers can be those of a
-closed manifold (`closed_manifold_betti_numbers()`) are taken, unless there
-is none: this skips the contractible complexes of the coarsest scales, and
-any run with `b_k = 0` or without duality.
-*/
-inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps, bool closed_manifold = false)
-{
-  Betti_plateau best;
-  best.length = -1;
-  std::size_t first = 0;
-  while(first < steps.size() && !std::isfinite(steps[first].radius)) ++first;
-  if(first == steps.size() && !steps.empty()) first = 0;  // one landmark: its step, of length 0
-  bool any_closed = false;
-  if(closed_manifold)
-    for(std::size_t i = first; i < steps.size() && !any_closed; ++i)
-      any_closed = closed_manifold_betti_numbers(steps[i].betti_numbers);
-  std::size_t i = first;
-  while(i < steps.size()) {
-    std::size_t j = i;
-    while(j + 1 < steps.size() && steps[j + 1].betti_numbers == steps[i].betti_numbers) ++j;
-    const double length = j == i ? 0. : std::log(steps[i].radius / steps[j].radius);
-    const bool closed = closed_manifold_betti_numbers(steps[i].betti_numbers);
-    if(length > best.length && (closed || !any_closed)) {
-      best.closed_manifold_betti = closed;
-      best.betti_numbers = steps[i].betti_numbers;
-      best.first_step = i;
-      best.last_step = j;
-      best.landmarks_from = steps[i].landmarks;
-      best.landmarks_to = steps[j].landmarks;
-      best.radius_from = steps[i].radius;
-      best.radius_to = steps[j].radius;
-      best.length = length;
-    }
-    i = j + 1;
-  }
-  if(best.length < 0) best.length = 0;
-  return best;
-}
 
 /*!
 \ingroup PkgWitnessComplexRef
@@ -189,8 +94,9 @@ struct Multiscale_options
 {
   /// The complex followed.
   Multiscale_complex complex = Multiscale_complex::weak;
-  /// `rho`: at a step of insertion radius `r`, the relaxation (on distances) is `rho * r`.
-  double relaxation = 0;
+  /// `rho`: at a step of insertion radius `r`, the relaxation (on distances)
+  /// is `rho * r`. Negative (the default): `default_relaxation()`.
+  double relaxation = -1;
   /// 0 records the Betti numbers after every insertion; `g > 0` each time
   /// the number of landmarks has grown by the factor `1 + g`.
   double growth = 0;
@@ -200,6 +106,10 @@ struct Multiscale_options
   /// longest run whose Betti numbers can be those of a closed
   /// `(max_dimension - 1)`-manifold (see `longest_plateau()`).
   bool closed_manifold = false;
+  /// Steps whose complex is at least this much a cone
+  /// (`Scale_step::cone_fraction`) are coarse: the landmarks do not sample
+  /// the manifold yet, and no plateau holds them (see `Plateau_rule`).
+  double coarse_cone_fraction = 0.5;
   /// Up to this many landmarks (at most 20), each recorded step's weak or
   /// strong complex is found from scratch, in one pass over the witnesses
   /// that marks each set of landmarks given in a byte array indexed by the
@@ -216,7 +126,37 @@ struct Multiscale_options
   std::function<void(const Scale_step&, const Simplicial_complex_d::Abstract_simplicial_complex&)> on_step;
 };
 
+/*!
+\ingroup PkgWitnessComplexRef
+The relaxation `rho` used when `Multiscale_options::relaxation` is negative:
+0.1 for the weak and strong complexes of dimension `max_dimension` at least
+3 (on surfaces and above, the weak witness complex keeps holes that a
+relaxation of a tenth of the scale fills; the strong one needs a relaxation),
+0 for curves' weak complex and for the lazy complex.
+*/
+inline double default_relaxation(Multiscale_complex complex, int max_dimension)
+{
+  if(complex == Multiscale_complex::strong) return 0.1;
+  return complex == Multiscale_complex::weak && max_dimension >= 3 ? 0.1 : 0.;
+}
+
+/// The rule of `longest_plateau()` that `options` set.
+inline Plateau_rule plateau_rule(const Multiscale_options& options)
+{
+  Plateau_rule rule;
+  rule.closed_manifold = options.closed_manifold;
+  rule.coarse_cone_fraction = options.coarse_cone_fraction;
+  return rule;
+}
+
 namespace internal {
+
+// `o` with its relaxation resolved (`default_relaxation()` when negative).
+inline Multiscale_options resolved(Multiscale_options o, int max_dimension)
+{
+  if(o.relaxation < 0) o.relaxation = default_relaxation(o.complex, max_dimension);
+  return o;
+}
 
 // The simplices (or, for the lazy complex, the edges) one witness gives at
 // relaxation `value`, as positions in its list: `out(size, increasing positions, value)`.
@@ -281,8 +221,9 @@ from nearest-landmark lists of the size the reconstruction uses.
 template <class Metric>
 Simplicial_complex_d::Abstract_simplicial_complex
 multiscale_complex_from_scratch(const Metric& metric, const std::vector<std::size_t>& landmarks, int max_dimension,
-                                const Multiscale_options& o, double value)
+                                const Multiscale_options& given_options, double value)
 {
+  const Multiscale_options o = internal::resolved(given_options, max_dimension);
   Nearest_landmark_table<Metric> table(metric, internal::multiscale_list_size(max_dimension, o));
   for(std::size_t l : landmarks) table.insert(l);
   internal::Witness_counts counts;
@@ -318,8 +259,12 @@ along a Hilbert curve for memory locality; results keep the input's
 numbering. Each step after the first `options.few_landmarks` finds its
 complex and Betti numbers from the simplices counted now, through stored
 facet indices. The
-plateau is the longest run of equal Betti numbers in scale; its complex,
-kept from its last step, is the reconstruction.
+plateau is the longest run of equal Betti numbers in scale
+(`longest_plateau()`), the steps whose complex is nearly a cone
+(`Scale_step::cone_fraction`, the coarse scales where the landmarks do not
+sample the manifold yet) left out; its complex, kept from its last step, is
+the reconstruction. The result also holds the runner-up plateau and the
+warnings a user should read (`plateau_warnings()`).
 With `CGAL::Parallel_tag` (TBB), the witnesses redone at a step find what
 they give in parallel, in chunks of 256, and so do the witnesses the
 shrinking relaxation scans; the counts then take the changes in witness
@@ -334,8 +279,10 @@ are no points, or all points are at distance 0 from each other.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric>
 Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::size_t max_landmarks, int max_dimension,
-                                                    const Multiscale_options& options = Multiscale_options())
+                                                    const Multiscale_options& given_options = Multiscale_options())
 {
+  const Multiscale_options options = internal::resolved(given_options, max_dimension);
+  const Plateau_rule rule = plateau_rule(options);
   if(max_dimension < 1) throw std::invalid_argument("max_dimension must be at least 1, got " + std::to_string(max_dimension));
   if(!(options.growth >= 0)) throw std::invalid_argument("growth must be at least 0, got " + std::to_string(options.growth));
   internal::check_relaxation(options.relaxation);
@@ -383,7 +330,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     if(options.on_step) options.on_step(result.steps.back(), c);
     // The last step of the longest plateau so far is the final plateau's
     // last step, if that plateau ends here: keep this complex.
-    if(longest_plateau(result.steps, options.closed_manifold).last_step == result.steps.size() - 1) {
+    if(longest_plateau(result.steps, rule).last_step == result.steps.size() - 1) {
       kept_step = result.steps.size() - 1;
       kept_as_complex = lazy || scratch;
       if(kept_as_complex) kept_complex = std::move(c);
@@ -428,7 +375,8 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
       if(m <= few) {
         Simplicial_complex_d::Abstract_simplicial_complex c =
             few_landmarks_complex.template complex<ConcurrencyTag>(n, m, list, enumerate, landmark_vertices);
-        record({m, chosen_radius, c.number_of_simplices(), Simplicial_complex_d::betti_numbers(c)}, c, true);
+        record({m, chosen_radius, c.number_of_simplices(), Simplicial_complex_d::betti_numbers(c),
+                internal::cone_fraction(max_dimension, c)}, c, true);
       } else {
         if(!counting) {  // every witness gives its part of the counts
           counting = true;
@@ -442,9 +390,11 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
         if(lazy || options.on_step) {
           Simplicial_complex_d::Abstract_simplicial_complex c = internal::multiscale_complex_of(counts, landmark_vertices, max_dimension, options);
           record({m, chosen_radius, lazy ? c.number_of_simplices() : counts.number_of_simplices(),
-                  lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers()}, c);
+                  lazy ? Simplicial_complex_d::betti_numbers(c) : counts.betti_numbers(),
+                  internal::cone_fraction(max_dimension, c)}, c);
         } else {
-          pending = {m, chosen_radius, counts.number_of_simplices(), {}};
+          pending = {m, chosen_radius, counts.number_of_simplices(), {},
+                     internal::cone_fraction(max_dimension, [&](auto f) { counts.for_each_member(f); })};
           has_pending = true;
           betti_task.run([&] { pending.betti_numbers = counts.betti_numbers(); });
         }
@@ -457,7 +407,9 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     }
   }
   finish_pending();
-  result.plateau = longest_plateau(result.steps, options.closed_manifold);
+  result.plateau = longest_plateau(result.steps, rule);
+  result.runner_up = runner_up_plateau(result.steps, result.plateau, rule);
+  result.warnings = plateau_warnings(result.steps, result.plateau, result.runner_up, max_dimension, n, rule);
   for(std::size_t l : table.landmarks()) result.landmarks.push_back(renumbered.original(l));
   if(kept_step == result.plateau.last_step && !result.steps.empty()) {
     result.complex = kept_as_complex ? std::move(kept_complex) : counts.complex(kept_members);

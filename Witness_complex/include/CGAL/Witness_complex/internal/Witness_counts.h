@@ -112,6 +112,14 @@ public:
     return m;
   }
 
+  // Calls `f(size, sorted vertices)` for each simplex of the complex found last.
+  template <class F>
+  void for_each_member(const F& f) const
+  {
+    for(std::size_t d = 0; d < levels_.size(); ++d)
+      for(Index i : levels_[d].members) f(d + 1, levels_[d].table.vertices(i));
+  }
+
   std::size_t number_of_simplices() const
   {
     std::size_t n = 0;
