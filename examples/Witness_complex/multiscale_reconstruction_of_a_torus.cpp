@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
 
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -17,10 +18,10 @@ int main()
 {
   const SC::Point_cloud_d torus = SC::sample_torus_of_revolution(15000, 2., 0.8, 3);
 
+  // The defaults: the weak complex relaxed by a tenth of the scale (a surface
+  // needs it), the coarse steps (complexes nearly a cone) on no plateau.
   WC::Multiscale_options options;
-  options.complex = WC::Multiscale_complex::weak;
-  options.relaxation = 0.1;  // a tenth of the scale: a surface needs it
-  options.growth = 0.02;     // Betti numbers each time the landmarks grow by 2%
+  options.growth = 0.02;  // Betti numbers each time the landmarks grow by 2%
   // Complexes up to dimension 3, so that the Betti numbers of dimensions 0 to 2 are right.
   const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(torus), 500, 3, options);
 
@@ -32,5 +33,7 @@ int main()
   betti.resize(3, 0);
   for(std::size_t b : betti) std::cout << ' ' << b;
   std::cout << '\n';
+  // What to read before trusting the plateau (a runner-up nearly as long, a short plateau...).
+  for(const std::string& w : r.warnings) std::cout << "warning: " << w << '\n';
   return 0;
 }

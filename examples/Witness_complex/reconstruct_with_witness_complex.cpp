@@ -63,7 +63,7 @@ int main(int argc, char** argv)
     ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
     ("relaxation", po::value(&relaxation), "relaxation as a fraction of the scale (default 0.1 for weak and strong with k >= 2, else 0)")
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
-    ("closed", po::bool_switch(&closed), "the manifold has no boundary: the plateau is the longest run whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1), skipping the contractible complexes of the coarsest scales")
+    ("closed", po::bool_switch(&closed), "a hint, not needed for a right answer: the manifold has no boundary, so the plateau is the longest run whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1)")
     ("time-limit", po::value(&time_limit), "stop inserting landmarks (and weighting them) after this many seconds, checked at each percent of the work; the steps so far give the plateau (default 0: none)")
     ("weighted", po::bool_switch(&weighted), "reconstruct with the weighted witness complex at the plateau's landmarks, weights removing slivers (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
@@ -209,7 +209,7 @@ int main(int argc, char** argv)
       manifold_tools::write_complex_file(output, points, e == ".off" || e == ".ply" ? skeleton(complex, k) : complex);
     if(!report_path.empty()) manifold_tools::write_json_report(report_path, report);
     if(!quiet) {
-      std::cout << input << ": " << points.size() << " points in R^" << points.dimension() << ", k = " << k << "\n"
+      std::cout << input << ": " << points.size() << " points in R^" << points.dimension() << ", k = " << k << " (" << report["intrinsic_dimension"]["source"].get<std::string>() << ")\n"
                 << "landmarks: " << report["landmarks"].get<std::size_t>() << ", " << r.steps.size() << " steps recorded"
                 << (time_limit_reached ? " (time limit reached)" : "") << "\n"
                 << "plateau: Betti numbers (Z/2)";
