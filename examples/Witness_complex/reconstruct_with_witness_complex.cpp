@@ -197,8 +197,25 @@ int main(int argc, char** argv)
     report["plateau"] = plateau_json(r.plateau);
     report["plateau"]["coarse_cone_fraction"] = settings.coarse_cone_fraction;
     report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
-    report["warnings"] = r.warnings;
-    report["reconstruction"] = {{"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}};
+    // Whether the complex handed out is a k-manifold, and why it is not.
+    const SC::Manifold_report checks = SC::manifold_report(complex, k);
+    const std::size_t filling = complex.number_of_simplices(k + 1);
+    std::vector<std::string> warnings = r.warnings;
+    report["reconstruction"] = {{"complex", weighted ? "weighted witness complex at the plateau's landmarks" : "the plateau's witness complex"},
+                                {"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}, {"is_manifold", checks.is_manifold()},
+                                {"manifold_report", manifold_tools::report_to_json(checks)}};
+    if(!checks.is_manifold())
+      report["reconstruction"]["not_a_manifold_because"] =
+          filling > 0 ? "it holds " + std::to_string(filling) + " simplices of dimension " + std::to_string(k + 1) + ", there to fill " +
+                            std::to_string(k) + "-cycles" + (weighted ? "" : ": its homology is the reconstruction's")
+          : !checks.pure.passed          ? checks.pure.reason
+          : !checks.pseudomanifold.passed ? checks.pseudomanifold.reason
+                                          : checks.combinatorial_manifold.reason;
+    if(weighted && betti != r.plateau.betti_numbers)
+      warnings.push_back("the weighted witness complex has the Betti numbers " + WC::internal::betti_text(betti) +
+                         ", not the plateau's " + WC::internal::betti_text(r.plateau.betti_numbers) +
+                         ": it does not reconstruct this sample (the plateau's complex does, without --weighted)");
+    report["warnings"] = warnings;
     report["time_limit"] = {{"seconds", time_limit}, {"reached", time_limit_reached}};
     report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};
     report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
@@ -227,10 +244,13 @@ int main(int argc, char** argv)
       std::cout << (weighted ? "weighted complex" : "complex") << " of the plateau: " << complex.number_of_simplices()
                 << " simplices, Betti numbers (Z/2)";
       for(std::size_t b : betti) std::cout << ' ' << b;
-      std::cout << "\n";
+      std::cout << (checks.is_manifold() ? ", a combinatorial " + std::to_string(k) + "-manifold"
+                                         : ", not a " + std::to_string(k) + "-manifold: " +
+                                               report["reconstruction"]["not_a_manifold_because"].get<std::string>())
+                << "\n";
       std::cout << "time: " << since(start) << " s" << std::endl;
     }
-    for(const std::string& warning : r.warnings) std::cerr << tool << ": warning: " << warning << '\n';
+    for(const std::string& warning : warnings) std::cerr << tool << ": warning: " << warning << '\n';
     return 0;
   } catch(const SC::Cancelled& e) {
     std::cerr << tool << ": interrupted (" << e.what() << "): nothing written\n";

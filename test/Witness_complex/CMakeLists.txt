@@ -8,7 +8,7 @@ add_test(NAME witness_tool_sphere_report
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere.json;--betti-csv;${wc_out}/sphere.csv;--betti-plot;${wc_out}/sphere.svg;--output;${wc_out}/sphere.txt"
           -DREPORT=${wc_out}/sphere.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2=[1,0,1]"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2=[1,0,1];reconstruction/is_manifold=OFF;reconstruction/manifold_report/checks/pure/passed=OFF"
           "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 # The intrinsic dimension is estimated when it is not given.
@@ -29,6 +29,15 @@ add_test(NAME witness_tool_sphere_weighted
           "-DLESS=weighted/slivers<weighted/slivers_without_weights"
           "-DFILES=${wc_out}/sphere_weighted.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+# The weighted complex does not reconstruct the sphere at this density
+# (1 0 0, not 1 0 1): the report says which complex it is and whether it is
+# a manifold, and the tool warns.
+add_test(NAME witness_tool_sphere_weighted_warns
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--weighted" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the weighted witness complex has the Betti numbers 1 0 0, not the plateau's 1 0 1: it does not reconstruct this sample (the plateau's complex does, without --weighted)\n"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+set_tests_properties(witness_tool_sphere_weighted_warns PROPERTIES LABELS fast)
 # The strong and lazy complexes on the same sphere: the same plateau.
 foreach(kind strong lazy)
   add_test(NAME witness_tool_sphere_${kind}

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
 #include <string>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -219,6 +220,83 @@ TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
       EXPECT_EQ(coarse.plateau.betti_numbers, (Betti{1, 0, 0})) << c.name << ", every step";
     }
   }
+}
+
+// The multi-scale complex, counted from the first landmark (no step found
+// from scratch), equals the definition's at every step: the sets of at most
+// max_dimension + 1 landmarks all of whose faces some witness has within
+// d_ref + rho r, d_ref over all the step's landmarks (the |s|-th nearest for
+// the weak complex of Guibas and Oudot, the nearest for the strong one),
+// r the step's radius; for rho = 0, 0.1 and a whole scale.
+TEST(Multiscale, IncrementalComplexEqualsTheDefinition)
+{
+  const SC::Point_cloud_d points = SC::sample_sphere(300, 2, 1., 21);
+  const WC::Euclidean_metric metric(points);
+  const int max_dimension = 3;
+  using Simplices = std::set<std::vector<SC::Vertex_id>>;
+  for(const WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong})
+    for(const double rho : {0., 0.1, 1.}) {
+      if(kind == WC::Multiscale_complex::strong && rho == 0) continue;
+      WC::Multiscale_options o = settings(0., rho, kind);
+      o.few_landmarks = 0;
+      std::vector<std::pair<WC::Scale_step, Simplices>> seen;
+      o.on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
+        Simplices all;
+        for(int d = 0; d <= c.dimension(); ++d)
+          for(SC::Simplex_handle h : c.simplices(d)) all.insert(std::vector<SC::Vertex_id>(c.vertices(h).begin(), c.vertices(h).end()));
+        seen.push_back({step, all});
+      };
+      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 12, max_dimension, o);
+      ASSERT_EQ(seen.size(), 12u);
+      std::size_t missed = 0, total = 0;
+      for(const auto& [step, got] : seen) {
+        const unsigned m = unsigned(step.landmarks);
+        const double value = std::isfinite(step.radius) ? rho * step.radius : 0.;
+        std::vector<std::vector<double>> d(points.size()), sorted(points.size());
+        for(std::size_t w = 0; w < points.size(); ++w) {
+          for(unsigned i = 0; i < m; ++i) d[w].push_back(metric.distance(w, r.landmarks[i]));
+          sorted[w] = d[w];
+          std::sort(sorted[w].begin(), sorted[w].end());
+        }
+        auto witnessed = [&](unsigned mask) {
+          const std::size_t j = std::size_t(__builtin_popcount(mask));
+          for(std::size_t w = 0; w < points.size(); ++w) {
+            double far_in = 0;
+            for(unsigned i = 0; i < m; ++i)
+              if(mask & (1u << i)) far_in = std::max(far_in, d[w][i]);
+            const double reference = kind == WC::Multiscale_complex::weak ? sorted[w][j - 1] : sorted[w][0];
+            if(far_in <= reference + value) return true;
+          }
+          return false;
+        };
+        std::vector<char> is_witnessed(std::size_t(1) << m, 0);
+        Simplices expected;
+        for(unsigned mask = 1; mask < (1u << m); ++mask) {
+          if(__builtin_popcount(mask) > max_dimension + 1) continue;
+          is_witnessed[mask] = witnessed(mask);
+          bool all_faces = true;
+          for(unsigned f = mask; f && all_faces; f = (f - 1) & mask) all_faces = is_witnessed[f] != 0;
+          if(!all_faces) continue;
+          std::vector<SC::Vertex_id> v;
+          for(unsigned i = 0; i < m; ++i)
+            if(mask & (1u << i)) v.push_back(SC::Vertex_id(r.landmarks[i]));
+          std::sort(v.begin(), v.end());
+          expected.insert(v);
+        }
+        if(rho < 1) {
+          EXPECT_EQ(got, expected) << WC::complex_name(kind) << ", rho " << rho << ", " << m << " landmarks";
+          continue;
+        }
+        // Relaxed by a whole scale, a witness can have more landmarks within
+        // reach than its list holds (max_dimension + 4): the complex is then
+        // a subcomplex of the definition's (the manual says so).
+        EXPECT_TRUE(std::includes(expected.begin(), expected.end(), got.begin(), got.end())) << WC::complex_name(kind) << ", " << m;
+        missed += expected.size() - got.size();
+        total += expected.size();
+      }
+      // Measured: 86 of 2366 (weak) and 75 of 2022 (strong) over the 12 steps.
+      if(rho == 1) EXPECT_LT(missed * 20, total) << WC::complex_name(kind);
+    }
 }
 
 // The weak witness complex on curves.
