@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/sanitizers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -310,6 +312,7 @@ TEST(InconsistencyRemoval, ConfigurationsBeforeRemoval)
 
 TEST(InconsistencyRemoval, RepairWhereWeightsAndMovesFail)
 {
+  MR_SKIP_UNDER_SANITIZERS("8 minutes there; the repair is run under them by the smaller tests");
   // SO(3) as 3 x 3 matrices in R^9 and 2 x 10^4 random points of the flat
   // 3-torus in R^6: coarse samples, whose stars weights and moves leave
   // inconsistent (GUDHI's perturbation too). The repair fills the regions.

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/sanitizers.h"
+
 #include <cmath>
 #include <string>
 
@@ -84,6 +86,7 @@ TEST(ManifoldsWithBoundary, SurfacesWithDefaultOptions)
 
 TEST(ManifoldsWithBoundary, AHalfThreeSphere)
 {
+  MR_SKIP_UNDER_SANITIZERS("3 minutes there");
   // k = 3: a 3-ball in R^4, its boundary a 2-sphere.
   auto ball = reconstructed(SC::sample_hemisphere(2500, 3, 1., 21), 3);  // 5000 take 14 s, 7 min under ASan
   expect_manifold(*ball, 3, Betti{1, 0, 0, 0}, Betti{1, 0, 1}, "half 3-sphere");

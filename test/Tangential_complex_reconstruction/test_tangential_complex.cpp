@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/sanitizers.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -282,6 +284,7 @@ TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
 
 TEST(TangentialComplex, DynamicLocalKernelForK4)
 {
+  MR_SKIP_UNDER_SANITIZERS("7 minutes there for the dynamic-dimension kernel");
   // k = 4 takes the Epick_d<Dynamic_dimension_tag> local triangulations.
   SC::Point_cloud_d s4 = SC::sample_sphere(400, 4, 1., 14);
   TC::Tangential_complex<> tc(s4, 4);

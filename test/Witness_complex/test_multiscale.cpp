@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/sanitizers.h"
+
 #include <cmath>
 #include <functional>
 #include <set>
@@ -174,9 +176,7 @@ TEST(Multiscale, ConeFraction)
 // the contractible start on the torus and the noisy torus.
 TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
 {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "a minute of work under the sanitizers; the release build runs it";
-#endif
+  MR_SKIP_UNDER_SANITIZERS("a minute of work there");
   struct Case
   {
     const char* name;
