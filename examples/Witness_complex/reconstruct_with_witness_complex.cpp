@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
 #include <CGAL/Simplicial_complex_d/Homology.h>
+#include <CGAL/Simplicial_complex_d/Skeleton.h>
 
 #include "../common/intrinsic_dimension_option.h"
 #include "../common/manifold_report_json.h"
@@ -35,15 +36,6 @@ namespace {
 const char* tool = "reconstruct_with_witness_complex";
 
 using manifold_tools::since;
-
-// The simplices of dimension at most k: the reconstruction of a k-manifold.
-SC::Abstract_simplicial_complex skeleton(const SC::Abstract_simplicial_complex& c, int k)
-{
-  SC::Abstract_simplicial_complex out;
-  for(int d = 0; d <= std::min(k, c.dimension()); ++d)
-    for(SC::Simplex_handle s : c.simplices(d)) out.insert(c.vertices(s));
-  return out;
-}
 
 } // namespace
 
@@ -223,7 +215,7 @@ int main(int argc, char** argv)
     if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);
     if(!plot.empty()) manifold_tools::write_betti_svg(plot, r);
     if(!output.empty())
-      manifold_tools::write_complex_file(output, points, e == ".off" || e == ".ply" ? skeleton(complex, k) : complex);
+      manifold_tools::write_complex_file(output, points, e == ".off" || e == ".ply" ? SC::skeleton(complex, k) : complex);
     if(!report_path.empty()) manifold_tools::write_json_report(report_path, report);
     if(!quiet) {
       std::cout << input << ": " << points.size() << " points in R^" << points.dimension() << ", k = " << k << " (" << report["intrinsic_dimension"]["source"].get<std::string>() << ")\n"

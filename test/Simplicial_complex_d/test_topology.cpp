@@ -104,6 +104,18 @@ TEST(AbstractSimplicialComplex, MaximalSimplices)
   EXPECT_EQ(maximal, (std::vector<Complex::Simplex>{{7}, {2, 3}, {0, 1, 2}}));
 }
 
+// The k-skeleton keeps the simplices of dimension at most k.
+TEST(AbstractSimplicialComplex, Skeleton)
+{
+  SC::Abstract_simplicial_complex c;
+  c.insert({0, 1, 2, 3});
+  c.insert({3, 4});
+  EXPECT_EQ(SC::skeleton(c, 1).f_vector(), (std::vector<std::size_t>{5, 7}));
+  EXPECT_EQ(SC::skeleton(c, 2).f_vector(), (std::vector<std::size_t>{5, 7, 4}));
+  EXPECT_EQ(SC::skeleton(c, 5).f_vector(), c.f_vector());
+  EXPECT_EQ(SC::skeleton(c, 0).number_of_simplices(), 5u);
+}
+
 TEST(AbstractSimplicialComplex, MillionSimplicesStayCompact)
 {
   Complex c = SC::triangulated_torus(500, 334);

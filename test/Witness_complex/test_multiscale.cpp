@@ -7,6 +7,7 @@
 #include <CGAL/Simplicial_complex_d/Homology.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
+#include <CGAL/Simplicial_complex_d/Skeleton.h>
 
 #include <gtest/gtest.h>
 
@@ -206,8 +207,9 @@ TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
   for(const Case& c : cases) {
     const SC::Point_cloud_d points = c.points();
     const WC::Euclidean_metric metric(points);
-    const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 1000, c.k + 1, o);
+    const WC::Multiscale_result r = WC::multiscale_reconstruction_of_manifold(metric, c.k, 1000, o);
     EXPECT_EQ(r.plateau.betti_numbers, c.betti) << c.name;
+    EXPECT_EQ(SC::skeleton(r.complex, c.k).dimension(), c.k) << c.name;
     EXPECT_GE(r.plateau.length, 0.15) << c.name;
     EXPECT_FALSE(WC::coarse_step(r.steps[r.plateau.first_step], WC::plateau_rule(o))) << c.name;
     Betti b = SC::betti_numbers(r.complex);
@@ -576,4 +578,10 @@ TEST(Multiscale, DegenerateInput)
   SC::Point_cloud_d one(2);
   one.push_back(std::vector<double>{1, 2});
   EXPECT_EQ(WC::multiscale_witness_reconstruction(WC::Euclidean_metric(one), 10, 2).complex.number_of_simplices(), 1u);
+  try {
+    WC::multiscale_reconstruction_of_manifold(WC::Euclidean_metric(one), 0);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the intrinsic dimension k must be in [1, 27], got 0");
+  }
 }

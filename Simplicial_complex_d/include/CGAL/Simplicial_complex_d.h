@@ -20,6 +20,7 @@
 #include <CGAL/Simplicial_complex_d/Orientability.h>
 #include <CGAL/Simplicial_complex_d/Persistence.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/Skeleton.h>
 #include <CGAL/Simplicial_complex_d/Triangulation_generators.h>
 #include <CGAL/Simplicial_complex_d/IO/Complex_text_format.h>
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>

@@ -422,6 +422,23 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   return result;
 }
 
+/*!
+\ingroup PkgWitnessComplexRef
+The multi-scale reconstruction of a `k`-manifold with the tool's defaults:
+`multiscale_witness_reconstruction(metric, max_landmarks, k + 1, options)`
+(complexes up to dimension `k + 1`, whose simplices of that dimension fill
+the `k`-cycles; Betti numbers of dimensions 0 to `k`). Its
+`Simplicial_complex_d::skeleton(result.complex, k)` is `k`-dimensional.
+\throws std::invalid_argument when `k` is not in [1, 27], and as `multiscale_witness_reconstruction()`.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric>
+Multiscale_result multiscale_reconstruction_of_manifold(const Metric& metric, int k, std::size_t max_landmarks = 1000,
+                                                        const Multiscale_options& options = Multiscale_options())
+{
+  if(k < 1 || k > 27) throw std::invalid_argument("the intrinsic dimension k must be in [1, 27], got " + std::to_string(k));
+  return multiscale_witness_reconstruction<ConcurrencyTag>(metric, max_landmarks, k + 1, options);
+}
+
 } // namespace Witness_complex
 } // namespace CGAL
 
