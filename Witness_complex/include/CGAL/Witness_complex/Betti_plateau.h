@@ -188,9 +188,10 @@ The longest plateau of `steps`: the longest run of consecutive steps with
 equal Betti numbers, in scale. The first step, of radius infinite, is
 skipped, unless it is the only one (one landmark: a plateau of length 0).
 Coarse steps (`coarse_step()`) break runs and are on none, unless the
-other steps hold no plateau of positive length (`coarse_steps_needed()`). With `rule.closed_manifold`, only the runs whose Betti
-numbers can be those of a closed manifold (`closed_manifold_betti_numbers()`)
-are taken, unless there is none.
+other steps hold no plateau of positive length (`coarse_steps_needed()`).
+With `rule.closed_manifold`, only the runs whose Betti numbers can be those
+of a closed manifold (`closed_manifold_betti_numbers()`) are taken, unless
+there is none.
 */
 inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps, const Plateau_rule& rule = Plateau_rule())
 {
