@@ -213,7 +213,7 @@ int main(int argc, char** argv)
     report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
     manifold_tools::throw_if_interrupted("reconstruction");  // a stopped computation returned what it did
     if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);
-    if(!plot.empty()) manifold_tools::write_betti_svg(plot, r);
+    if(!plot.empty()) manifold_tools::write_betti_svg(plot, r, WC::plateau_rule(settings));
     if(!output.empty())
       manifold_tools::write_complex_file(output, points, e == ".off" || e == ".ply" ? SC::skeleton(complex, k) : complex);
     if(!report_path.empty()) manifold_tools::write_json_report(report_path, report);
