@@ -7,7 +7,6 @@
 
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
-#include <CGAL/Simplicial_complex_d/Homology.h>
 #include <CGAL/Simplicial_complex_d/Skeleton.h>
 
 #include "../common/intrinsic_dimension_option.h"
@@ -161,9 +160,11 @@ int main(int argc, char** argv)
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
     const SC::Abstract_simplicial_complex& complex = weighted ? w.complex : r.complex;
+    // Whether the complex handed out is a k-manifold (and why not), and its
     // Betti numbers 0 to k: the (k+1)-simplices are there to bound k-cycles,
     // and nothing bounds their own cycles, so b_{k+1} would mean nothing.
-    std::vector<std::size_t> betti = SC::betti_numbers(complex);
+    const SC::Manifold_report checks = SC::manifold_report(complex, k);
+    std::vector<std::size_t> betti = checks.betti_numbers;
     if(betti.size() > std::size_t(k) + 1) betti.resize(std::size_t(k) + 1);
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
@@ -177,9 +178,10 @@ int main(int argc, char** argv)
     report["seed"] = seed;
     report["landmarks"] = r.landmarks.size();
     nlohmann::json scales = nlohmann::json::array();
+    const WC::Plateau_rule rule = WC::plateau_rule(settings);
     for(const auto& s : r.steps)
       scales.push_back({{"landmarks", s.landmarks}, {"radius", s.radius}, {"simplices", s.simplices}, {"betti_numbers_z2", s.betti_numbers},
-                        {"cone_fraction", s.cone_fraction}, {"coarse", WC::coarse_step(s, WC::plateau_rule(settings))}});
+                        {"cone_fraction", s.cone_fraction}, {"coarse", WC::coarse_step(s, rule)}});
     report["scales"] = scales;
     const auto plateau_json = [](const WC::Betti_plateau& p) {
       return nlohmann::json{{"betti_numbers_z2", p.betti_numbers}, {"landmarks_from", p.landmarks_from},
@@ -189,8 +191,6 @@ int main(int argc, char** argv)
     report["plateau"] = plateau_json(r.plateau);
     report["plateau"]["coarse_cone_fraction"] = settings.coarse_cone_fraction;
     report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
-    // Whether the complex handed out is a k-manifold, and why it is not.
-    const SC::Manifold_report checks = SC::manifold_report(complex, k);
     const std::size_t filling = complex.number_of_simplices(k + 1);
     std::vector<std::string> warnings = r.warnings;
     report["reconstruction"] = {{"complex", weighted ? "weighted witness complex at the plateau's landmarks" : "the plateau's witness complex"},
@@ -213,7 +213,7 @@ int main(int argc, char** argv)
     report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
     manifold_tools::throw_if_interrupted("reconstruction");  // a stopped computation returned what it did
     if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);
-    if(!plot.empty()) manifold_tools::write_betti_svg(plot, r, WC::plateau_rule(settings));
+    if(!plot.empty()) manifold_tools::write_betti_svg(plot, r, rule);
     if(!output.empty())
       manifold_tools::write_complex_file(output, points, e == ".off" || e == ".ply" ? SC::skeleton(complex, k) : complex);
     if(!report_path.empty()) manifold_tools::write_json_report(report_path, report);
