@@ -11,6 +11,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
+#include "../common/estimated_dimension.h"
 #include "../common/intrinsic_dimension_option.h"
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
@@ -157,6 +158,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   report["long_simplices"] = s.long_simplices;
   std::vector<std::string> warnings = s.warnings;
   manifold_tools::add_smoothing_warnings(smoothing, warnings);
+  manifold_tools::add_dimension_warning(report, warnings);
   report["warnings"] = warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
   if(!o.report.empty()) manifold_tools::write_json_report(o.report, report);
@@ -258,14 +260,7 @@ int main(int argc, char** argv)
                        {"ambient_dimension", points.dimension()}};
     report["seed"] = o.seed;
     if(k == 0) {
-      SC::Neighbor_search_d search(points);
-      SC::Intrinsic_dimension_estimate e = SC::estimate_intrinsic_dimension(points, search);
-      k = e.dimension;
-      report["intrinsic_dimension"] = {{"value", k},
-                                       {"source", "estimated"},
-                                       {"mean_local_dimension", e.mean_local_dimension},
-                                       {"agreement", e.agreement},
-                                       {"method", "local PCA, 90% of the variance of 20 neighbours, majority vote"}};
+      k = manifold_tools::estimate_dimension_into(points, report);
       if(!o.output.empty()) manifold_tools::check_output_extension(o.output, k);
     } else {
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};

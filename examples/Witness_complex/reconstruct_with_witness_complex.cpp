@@ -9,6 +9,7 @@
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
 #include <CGAL/Simplicial_complex_d/Skeleton.h>
 
+#include "../common/estimated_dimension.h"
 #include "../common/intrinsic_dimension_option.h"
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
@@ -99,9 +100,7 @@ int main(int argc, char** argv)
     nlohmann::json report;
     report["input"] = {{"file", input}, {"format", content.format}, {"points", points.size()}, {"ambient_dimension", points.dimension()}};
     if(k == 0) {
-      SC::Neighbor_search_d search(points);
-      k = SC::estimate_intrinsic_dimension(points, search).dimension;
-      report["intrinsic_dimension"] = {{"value", k}, {"source", "estimated"}};
+      k = manifold_tools::estimate_dimension_into(points, report);
     } else {
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
     }
@@ -193,6 +192,7 @@ int main(int argc, char** argv)
     report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
     const std::size_t filling = complex.number_of_simplices(k + 1);
     std::vector<std::string> warnings = r.warnings;
+    manifold_tools::add_dimension_warning(report, warnings);
     report["reconstruction"] = {{"complex", weighted ? "weighted witness complex at the plateau's landmarks" : "the plateau's witness complex"},
                                 {"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}, {"is_manifold", checks.is_manifold()},
                                 {"manifold_report", manifold_tools::report_to_json(checks)}};

@@ -434,3 +434,36 @@ TEST(IntrinsicDimension, EstimatedOnTheSampleManifolds)
     EXPECT_GT(e.agreement, 0.8) << c.name;
   }
 }
+
+// A band 0.02 wide is a surface at 10 neighbours and a curve at 40: the
+// estimate at 20 is used and the warning says the scales disagree; on a
+// sphere they agree and there is no warning.
+TEST(IntrinsicDimension, ScalesThatDisagreeAreReported)
+{
+  const SC::Point_cloud_d band = SC::sample_annulus(2000, 1., 1.02, 7);
+  const SC::Neighbor_search_d band_search(band);
+  const SC::Intrinsic_dimension_across_scales b = SC::estimate_intrinsic_dimension_across_scales(band, band_search);
+  ASSERT_EQ(b.by_scale.size(), 3u);
+  EXPECT_EQ(b.by_scale[0].neighbors, 10u);
+  EXPECT_EQ(b.by_scale[0].dimension, 2);
+  EXPECT_EQ(b.by_scale[2].dimension, 1);
+  EXPECT_EQ(b.estimate.neighbors, 20u);
+  EXPECT_EQ(b.estimate.dimension, 1);
+  EXPECT_EQ(b.warning, "the estimated dimension differs between scales: 2 with 10 neighbours, 1 with 20, 1 with 40 "
+                       "(k = 1, the estimate at 20 neighbours, is used)");
+  const SC::Point_cloud_d sphere = SC::sample_sphere(2000, 2, 1., 7);
+  const SC::Neighbor_search_d sphere_search(sphere);
+  const SC::Intrinsic_dimension_across_scales s = SC::estimate_intrinsic_dimension_across_scales(sphere, sphere_search);
+  for(const SC::Intrinsic_dimension_estimate& e : s.by_scale) EXPECT_EQ(e.dimension, 2) << e.neighbors << " neighbours";
+  EXPECT_EQ(s.warning, "");
+  // 30 points allow 10 and 20 neighbours only; 10 points none.
+  const SC::Point_cloud_d few = SC::sample_sphere(30, 2, 1., 7);
+  const SC::Neighbor_search_d few_search(few);
+  const SC::Intrinsic_dimension_across_scales f = SC::estimate_intrinsic_dimension_across_scales(few, few_search);
+  ASSERT_EQ(f.by_scale.size(), 2u);
+  EXPECT_EQ(f.estimate.neighbors, 20u);
+  const SC::Point_cloud_d ten = SC::sample_sphere(10, 2, 1., 7);
+  const SC::Neighbor_search_d ten_search(ten);
+  EXPECT_EQ(message([&] { SC::estimate_intrinsic_dimension_across_scales(ten, ten_search); }),
+            "estimating the intrinsic dimension needs at least 11 points, there are 10");
+}

@@ -19,6 +19,15 @@ add_test(NAME witness_tool_dimension_by_default
           "-DCHECKS=intrinsic_dimension/source=estimated;intrinsic_dimension/value=2;plateau/betti_numbers_z2=[1,0,1]"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 set_tests_properties(witness_tool_dimension_by_default PROPERTIES LABELS fast)
+# A band 0.02 wide: the estimate at 20 neighbours (a curve) is used, and the
+# first warning says that 10 neighbours see a surface.
+add_test(NAME witness_tool_dimension_warning
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/thin_annulus_2000.txt;--max-landmarks;200;--quiet;--report;${wc_out}/band.json"
+          -DREPORT=${wc_out}/band.json
+          "-DCHECKS=intrinsic_dimension/value=1;intrinsic_dimension/by_neighbors/20=1;warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbours,1with20,1with40(k=1,theestimateat20neighbours,isused)"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+set_tests_properties(witness_tool_dimension_warning PROPERTIES LABELS fast)
 # The weighted complex at the sphere's plateau: its landmarks, fewer slivers
 # than without weights, and the file written is that complex.
 add_test(NAME witness_tool_sphere_weighted

@@ -29,6 +29,8 @@ struct Intrinsic_dimension_estimate
   double agreement;
   /// Number of points examined.
   std::size_t points_used;
+  /// Neighbours of each point examined: the scale of the estimate.
+  std::size_t neighbors = 0;
 };
 
 /*!
@@ -81,7 +83,58 @@ inline Intrinsic_dimension_estimate estimate_intrinsic_dimension(const Point_clo
     sum += double(d);
   }
   std::size_t best = std::size_t(std::max_element(votes.begin(), votes.end()) - votes.begin());
-  return {int(best), sum / double(used), double(votes[best]) / double(used), used};
+  return {int(best), sum / double(used), double(votes[best]) / double(used), used, neighbors};
+}
+
+/*!
+\ingroup PkgSimplicialComplexDRef
+The intrinsic dimension estimated at several neighbourhood sizes.
+*/
+struct Intrinsic_dimension_across_scales
+{
+  /// The estimate used: the one at the middle neighbourhood size.
+  Intrinsic_dimension_estimate estimate;
+  /// The estimate at each neighbourhood size, smallest first.
+  std::vector<Intrinsic_dimension_estimate> by_scale;
+  /// Empty when every scale gives `estimate.dimension`; otherwise a
+  /// sentence for the user ("the estimated dimension differs between
+  /// scales: 2 with 10 neighbours, 1 with 20, 1 with 40 (k = 1, the estimate
+  /// at 20 neighbours, is used)").
+  std::string warning;
+};
+
+/*!
+\ingroup PkgSimplicialComplexDRef
+
+`estimate_intrinsic_dimension()` with 10, 20 and 40 neighbours (those that
+the number of points allows, at least one); the estimate used is the one
+with 20 (or the middle size kept). A sample whose answer depends on the
+scale (a thin band that is a surface at 10 neighbours and a curve at 40, or
+noise of the size of the sampling step) gets a warning, since no single
+`k` describes it.
+
+\throws std::invalid_argument when there are fewer than 11 points.
+*/
+inline Intrinsic_dimension_across_scales estimate_intrinsic_dimension_across_scales(const Point_cloud_d& points,
+                                                                                   const Neighbor_search_d& search)
+{
+  std::vector<std::size_t> sizes;
+  for(std::size_t n : {10, 20, 40})
+    if(n < points.size() || sizes.empty()) sizes.push_back(n);
+  Intrinsic_dimension_across_scales r;
+  for(std::size_t n : sizes) r.by_scale.push_back(estimate_intrinsic_dimension(points, search, n));
+  r.estimate = r.by_scale[(r.by_scale.size() - 1) / 2 + (r.by_scale.size() == 2 ? 1 : 0)];
+  bool differ = false;
+  for(const Intrinsic_dimension_estimate& e : r.by_scale) differ = differ || e.dimension != r.estimate.dimension;
+  if(differ) {
+    r.warning = "the estimated dimension differs between scales:";
+    for(std::size_t i = 0; i < r.by_scale.size(); ++i)
+      r.warning += (i == 0 ? " " : ", ") + std::to_string(r.by_scale[i].dimension) + " with " +
+                   std::to_string(r.by_scale[i].neighbors) + (i == 0 ? " neighbours" : "");
+    r.warning += " (k = " + std::to_string(r.estimate.dimension) + ", the estimate at " +
+                 std::to_string(r.estimate.neighbors) + " neighbours, is used)";
+  }
+  return r;
 }
 
 } // namespace Simplicial_complex_d
