@@ -115,6 +115,16 @@ TEST(ManifoldsWithBoundary, ClosedSamplesHaveNoBoundary)
   }
 }
 
+// Samples no rule was tuned on: a surface of genus 2 and a flat torus 19
+// times denser on one side than on the other; closed manifolds with their
+// Betti numbers, with default options.
+TEST(ManifoldsWithBoundary, GenusTwoAndADensityGradient)
+{
+  expect_manifold(*reconstructed(SC::sample_double_torus(8000, 101), 2), 2, Betti{1, 4, 1}, Betti{}, "double torus");
+  expect_manifold(*reconstructed(SC::sample_flat_torus_with_density_gradient(8000, 19., 101), 2), 2, Betti{1, 2, 1}, Betti{},
+                  "flat torus with a 19x density gradient");
+}
+
 TEST(ManifoldsWithBoundary, RandomClosedSamplesAreNotTruncated)
 {
   // Random samples have gaps; a reach of 5 spacings leaves their stars whole.

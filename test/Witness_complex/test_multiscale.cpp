@@ -195,6 +195,8 @@ TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
       {"SO(3) in R^9", [&] { return SC::sample_SO3(10000, s); }, 3, {1, 1, 1, 1}},
       {"3-sphere", [&] { return SC::sample_sphere(8000, 3, 1., s); }, 3, {1, 0, 0, 1}},
       {"noisy torus", [&] { return SC::add_gaussian_noise(SC::sample_torus_of_revolution(8000, 2., 0.8, s), 0.02, s + 2); }, 2, {1, 2, 1}},
+      {"double torus", [&] { return SC::sample_double_torus(15000, s); }, 2, {1, 4, 1}},
+      {"flat torus with a 19x density gradient", [&] { return SC::sample_flat_torus_with_density_gradient(8000, 19., s); }, 2, {1, 2, 1}},
       {"hemisphere", [&] { return SC::sample_hemisphere(5000, 2, 1., s); }, 2, {1, 0, 0}},
       {"cylinder", [&] { return SC::sample_cylinder(5000, 1., 1., s); }, 2, {1, 1, 0}},
       {"Moebius band", [&] { return SC::sample_moebius_band(5000, 1., 0.4, s); }, 2, {1, 1, 0}},

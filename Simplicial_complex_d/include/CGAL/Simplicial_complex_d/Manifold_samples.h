@@ -71,6 +71,27 @@ inline Point_cloud_d sample_flat_torus(std::size_t n, std::size_t k, double radi
 }
 
 /// \ingroup PkgSimplicialComplexDSamples
+/// `n` points on the flat torus T^2 of unit circles in R^4 whose density varies
+/// with the first angle `a` as `1 + (ratio - 1) (1 - cos a) / 2`: `ratio` times
+/// denser at `a = pi` than at `a = 0`, to test rules against a density gradient.
+/// \pre `ratio >= 1`.
+inline Point_cloud_d sample_flat_torus_with_density_gradient(std::size_t n, double ratio, std::uint64_t seed)
+{
+  CGAL_precondition(ratio >= 1);
+  internal::Random_source random(seed);
+  Point_cloud_d cloud(4);
+  cloud.reserve(n);
+  const double two_pi = 6.283185307179586476925;
+  while(cloud.size() < n) {
+    const double a = random.uniform(0., two_pi), b = random.uniform(0., two_pi);
+    if(random.uniform() * ratio > 1 + (ratio - 1) * (1 - std::cos(a)) / 2) continue;
+    const double p[4] = {std::cos(a), std::sin(a), std::cos(b), std::sin(b)};
+    cloud.push_back(p);
+  }
+  return cloud;
+}
+
+/// \ingroup PkgSimplicialComplexDSamples
 /// `n` points uniformly distributed (for the area) on the torus of revolution
 /// of R^3 with major radius `R` and minor radius `r`. \pre `R > r > 0`.
 inline Point_cloud_d sample_torus_of_revolution(std::size_t n, double R, double r, std::uint64_t seed)
@@ -108,6 +129,57 @@ inline Point_cloud_d sample_klein_bottle(std::size_t n, double R, double r, std:
     if(random.uniform() * (R + r) > std::sqrt(a * a + b * b)) continue;
     double p[4] = {a * std::cos(u), a * std::sin(u), r * std::sin(v) * std::cos(u / 2), r * std::sin(v) * std::sin(u / 2)};
     cloud.push_back(p);
+  }
+  return cloud;
+}
+
+namespace internal {
+
+// The double torus as the zero set of a smooth minimum (width 0.15) of two
+// tori of revolution, major radius 1 and minor 0.4, centred at x = -1.15 and
+// x = 1.15 (their tubes cross at an angle: tangent rings would leave a thin
+// gap, a reach far below the tubes'); `gradient` receives its gradient.
+inline double double_torus_function(const double* p, double* gradient)
+{
+  double value[2], grad[2][3];
+  for(int t = 0; t < 2; ++t) {
+    const double x = p[0] - (t == 0 ? -1.15 : 1.15), q = std::sqrt(x * x + p[1] * p[1]) + 1e-300;
+    value[t] = (q - 1) * (q - 1) + p[2] * p[2] - 0.4 * 0.4;
+    grad[t][0] = 2 * (q - 1) * x / q;
+    grad[t][1] = 2 * (q - 1) * p[1] / q;
+    grad[t][2] = 2 * p[2];
+  }
+  const double width = 0.15, m = (std::min)(value[0], value[1]);
+  const double e0 = std::exp(-(value[0] - m) / width), e1 = std::exp(-(value[1] - m) / width);
+  for(int c = 0; c < 3; ++c) gradient[c] = (e0 * grad[0][c] + e1 * grad[1][c]) / (e0 + e1);
+  return m - width * std::log(e0 + e1);
+}
+
+} // namespace internal
+
+/// \ingroup PkgSimplicialComplexDSamples
+/// `n` points on a double torus (a closed orientable surface of genus 2) in
+/// R^3: two tori of revolution (major radius 1, minor radius 0.4, centres
+/// 2.3 apart) side by side, blended where they meet. The points are uniform in a shell of
+/// half-width 0.01 about the surface, then moved onto it along the gradient,
+/// so that their density is nearly uniform for the area.
+inline Point_cloud_d sample_double_torus(std::size_t n, std::uint64_t seed)
+{
+  internal::Random_source random(seed);
+  Point_cloud_d cloud(3);
+  cloud.reserve(n);
+  double g[3];
+  while(cloud.size() < n) {
+    double p[3] = {random.uniform(-2.8, 2.8), random.uniform(-1.6, 1.6), random.uniform(-0.6, 0.6)};
+    double f = internal::double_torus_function(p, g);
+    double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    if(!(std::abs(f) < 0.01 * std::sqrt(g2))) continue;
+    for(int step = 0; step < 20 && std::abs(f) > 1e-14; ++step) {
+      for(int c = 0; c < 3; ++c) p[c] -= f / g2 * g[c];
+      f = internal::double_torus_function(p, g);
+      g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    }
+    if(std::abs(f) < 1e-12) cloud.push_back(p);
   }
   return cloud;
 }
