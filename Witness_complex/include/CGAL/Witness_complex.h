@@ -16,5 +16,6 @@
 #include <CGAL/Witness_complex/Weighted_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/Witness_surface.h>
 
 #endif // CGAL_WITNESS_COMPLEX_H
