@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <iostream>
 
 namespace SC = CGAL::Simplicial_complex_d;
@@ -148,17 +149,27 @@ int main(int argc, char** argv)
     // distances: d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
     WC::Weighted_witness_result w;
     WC::Weighted_witness_options weighting;
+    const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
     if(weighted) {
-      const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
       weighting.relaxation = (std::pow(1 + relaxation, 2) - 1) * std::pow(r.plateau.radius_to, 2);
       weighting.callback = limited;
       w = WC::weighted_witness_complex(metric, at_plateau, k, weighting);
     }
+    // For a surface, the one extracted from the witness filtration at the
+    // plateau's landmarks: handed out when it is a manifold with the
+    // plateau's Betti numbers.
+    std::optional<WC::Witness_surface_result> surface;
+    std::optional<SC::Manifold_report> surface_checks;
+    if(k == 2 && !weighted && r.plateau.landmarks_to >= 3 && std::isfinite(r.plateau.radius_to)) {
+      surface = WC::witness_surface(metric, at_plateau, 4 * r.plateau.radius_to * r.plateau.radius_to);
+      surface_checks = SC::manifold_report(surface->complex, 2);
+    }
+    const bool use_surface = surface && surface_checks->is_manifold() && surface_checks->betti_numbers == r.plateau.betti_numbers;
     const double reconstruction_seconds = since(t);
     bar.done();
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
-    const SC::Abstract_simplicial_complex& complex = weighted ? w.complex : r.complex;
+    const SC::Abstract_simplicial_complex& complex = weighted ? w.complex : use_surface ? surface->complex : r.complex;
     // Whether the complex handed out is a k-manifold (and why not), and its
     // Betti numbers 0 to k: the (k+1)-simplices are there to bound k-cycles,
     // and nothing bounds their own cycles, so b_{k+1} would mean nothing.
@@ -193,7 +204,23 @@ int main(int argc, char** argv)
     const std::size_t filling = complex.number_of_simplices(k + 1);
     std::vector<std::string> warnings = r.warnings;
     manifold_tools::add_dimension_warning(report, warnings);
-    report["reconstruction"] = {{"complex", weighted ? "weighted witness complex at the plateau's landmarks" : "the plateau's witness complex"},
+    if(surface) {
+      report["surface"] = {{"f_vector", surface->complex.f_vector()}, {"betti_numbers_z2", surface_checks->betti_numbers},
+                           {"is_manifold", surface_checks->is_manifold()}, {"has_boundary", surface_checks->has_boundary()},
+                           {"boundary_betti_numbers_z2", surface_checks->boundary_betti_numbers},
+                           {"candidates", surface->candidates}, {"refused", surface->refused},
+                           {"unused_landmarks", surface->unused_landmarks}, {"is_the_output", use_surface}};
+      if(!use_surface)
+        warnings.push_back("the surface extracted from the witness filtration at the plateau's landmarks has the Betti numbers " +
+                           WC::internal::betti_text(surface_checks->betti_numbers) +
+                           (surface_checks->is_manifold() ? " (a manifold)" : " (not a manifold)") + ", not the plateau's " +
+                           WC::internal::betti_text(r.plateau.betti_numbers) + ": the complex handed out is the plateau's");
+    } else {
+      report["surface"] = nullptr;
+    }
+    report["reconstruction"] = {{"complex", weighted      ? "weighted witness complex at the plateau's landmarks"
+                                            : use_surface ? "surface from the witness filtration at the plateau's landmarks"
+                                                          : "the plateau's witness complex"},
                                 {"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}, {"is_manifold", checks.is_manifold()},
                                 {"manifold_report", manifold_tools::report_to_json(checks)}};
     if(!checks.is_manifold())
@@ -233,7 +260,8 @@ int main(int argc, char** argv)
       }
       if(weighted)
         std::cout << "weights: slivers " << w.slivers_without_weights << " without, " << w.slivers << " with\n";
-      std::cout << (weighted ? "weighted complex" : "complex") << " of the plateau: " << complex.number_of_simplices()
+      std::cout << (weighted ? "weighted complex of the plateau" : use_surface ? "surface at the plateau's landmarks" : "complex of the plateau")
+                << ": " << complex.number_of_simplices()
                 << " simplices, Betti numbers (Z/2)";
       for(std::size_t b : betti) std::cout << ' ' << b;
       std::cout << (checks.is_manifold() ? ", a combinatorial " + std::to_string(k) + "-manifold"

@@ -4,11 +4,13 @@ mr_add_gtest(test_witness_landmarks Witness_complex test_landmarks.cpp test_weak
 # The command-line tool: its JSON report, diagram files and errors.
 set(wc_tool $<TARGET_FILE:reconstruct_with_witness_complex>)
 set(wc_out ${CMAKE_CURRENT_BINARY_DIR})
+# The sphere: the complex written is the surface extracted from the witness
+# filtration at the plateau's 119 landmarks, a closed 2-manifold (V - E + F = 2).
 add_test(NAME witness_tool_sphere_report
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere.json;--betti-csv;${wc_out}/sphere.csv;--betti-plot;${wc_out}/sphere.svg;--output;${wc_out}/sphere.txt"
           -DREPORT=${wc_out}/sphere.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2=[1,0,1];reconstruction/is_manifold=OFF;reconstruction/manifold_report/checks/pure/passed=OFF"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2=[1,0,1];reconstruction/is_manifold=ON;reconstruction/f_vector=[119,351,234];surface/is_the_output=ON;surface/unused_landmarks=0;surface/has_boundary=OFF"
           "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 # The intrinsic dimension is estimated when it is not given.
@@ -98,7 +100,7 @@ add_test(NAME witness_tool_klein_bottle
 add_test(NAME witness_tool_warnings
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surface extracted from the witness filtration at the plateau's landmarks has the Betti numbers 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_warnings PROPERTIES LABELS fast)
 # Collinear points have no step with duality in dimension 2: a warning, and the longest run.
@@ -165,7 +167,7 @@ wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be
 add_test(NAME witness_tool_more_landmarks_than_points
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;-m;5000;--growth;0.05;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the surface extracted from the witness filtration at the plateau's landmarks has the Betti numbers 1 2 1 (a manifold), not the plateau's 1 1 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
 wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
