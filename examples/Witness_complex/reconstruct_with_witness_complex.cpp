@@ -173,7 +173,7 @@ int main(int argc, char** argv)
     // Whether the complex handed out is a k-manifold (and why not), and its
     // Betti numbers 0 to k: the (k+1)-simplices are there to bound k-cycles,
     // and nothing bounds their own cycles, so b_{k+1} would mean nothing.
-    const SC::Manifold_report checks = SC::manifold_report(complex, k);
+    const SC::Manifold_report checks = use_surface ? *surface_checks : SC::manifold_report(complex, k);
     std::vector<std::size_t> betti = checks.betti_numbers;
     if(betti.size() > std::size_t(k) + 1) betti.resize(std::size_t(k) + 1);
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/invalid_argument_message.h"
 #include "../common/sanitizers.h"
 
 #include <algorithm>
@@ -24,18 +25,6 @@ namespace {
 const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
 
 SC::Point_cloud_d read(const std::string& name) { return SC::IO::read_point_file(data_dir + name).points; }
-
-// The message of the std::invalid_argument that `run` throws, or "no error".
-template <class F>
-std::string message(F&& run)
-{
-  try {
-    run();
-  } catch(const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 // Angles on a jittered hexagonal lattice, n columns and an even number of
 // rows: a well-spaced sample of the flat torus of R^4 without the

@@ -1,0 +1,85 @@
+// witness_surface(): a 2-manifold from the witness filtration at the
+// landmarks of the multi-scale plateau, and its errors.
+
+#include <CGAL/Witness_complex.h>
+
+#include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+#include <CGAL/Simplicial_complex_d/Manifold_report.h>
+#include <CGAL/Simplicial_complex_d/Manifold_samples.h>
+#include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
+
+#include <gtest/gtest.h>
+
+#include "../common/invalid_argument_message.h"
+#include "../common/sanitizers.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace WC = CGAL::Witness_complex;
+using Betti = std::vector<std::size_t>;
+
+namespace {
+
+SC::Point_cloud_d read(const std::string& name)
+{
+  return SC::IO::read_point_file(std::string(MR_SOURCE_DIR) + "/data/gudhi/" + name).points;
+}
+
+} // namespace
+
+// The surface extracted from the witness filtration at the landmarks of the
+// defaults' plateau: a combinatorial 2-manifold with the plateau's Betti
+// numbers and the right boundary, closed or not, orientable or not, genus 2;
+// and on GUDHI's tore3D_1307.off, where the plateau is wrong (1 1 0), the
+// torus.
+TEST(WitnessSurface, AtThePlateausLandmarks)
+{
+  MR_SKIP_UNDER_SANITIZERS("seconds of work there");
+  struct Case
+  {
+    const char* name;
+    std::function<SC::Point_cloud_d()> points;
+    Betti betti, boundary;
+  };
+  const std::uint64_t s = 101;
+  const std::vector<Case> cases{
+      {"sphere", [&] { return SC::sample_sphere(5000, 2, 1., s); }, {1, 0, 1}, {}},
+      {"torus", [&] { return SC::sample_torus_of_revolution(8000, 2., 0.8, s); }, {1, 2, 1}, {}},
+      {"Klein bottle in R^4", [&] { return SC::sample_klein_bottle(8000, 2., 1., s); }, {1, 2, 1}, {}},
+      {"double torus", [&] { return SC::sample_double_torus(15000, s); }, {1, 4, 1}, {}},
+      {"hemisphere", [&] { return SC::sample_hemisphere(5000, 2, 1., s); }, {1, 0, 0}, {1, 1}},
+      {"cylinder", [&] { return SC::sample_cylinder(5000, 1., 1., s); }, {1, 1, 0}, {2, 2}},
+      {"Moebius band", [&] { return SC::sample_moebius_band(5000, 1., 0.4, s); }, {1, 1, 0}, {1, 1}},
+      {"tore3D_1307.off", [&] { return read("tore3D_1307.off"); }, {1, 2, 1}, {}}};
+  WC::Multiscale_options o;
+  o.growth = 0.02;
+  for(const Case& c : cases) {
+    const SC::Point_cloud_d points = c.points();
+    const WC::Euclidean_metric metric(points);
+    const WC::Multiscale_result r = WC::multiscale_reconstruction_of_manifold(metric, 2, 1000, o);
+    const std::vector<std::size_t> landmarks(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
+    const WC::Witness_surface_result w = WC::witness_surface(metric, landmarks, 4 * r.plateau.radius_to * r.plateau.radius_to);
+    const SC::Manifold_report m = SC::manifold_report(w.complex, 2);
+    EXPECT_TRUE(m.is_manifold()) << c.name;
+    EXPECT_EQ(m.betti_numbers, c.betti) << c.name;
+    EXPECT_EQ(m.boundary_betti_numbers, c.boundary) << c.name;
+    EXPECT_EQ(w.unused_landmarks, 0u) << c.name;
+    EXPECT_EQ(w.candidates, w.refused + w.complex.number_of_simplices(2)) << c.name;
+    if(c.boundary.empty())  // closed: V - E + F is the Euler characteristic, 3F = 2E
+      EXPECT_EQ(3 * w.complex.number_of_simplices(2), 2 * w.complex.number_of_simplices(1)) << c.name;
+  }
+}
+
+TEST(WitnessSurface, Errors)
+{
+  const SC::Point_cloud_d points = SC::sample_sphere(50, 2, 1., 3);
+  const WC::Euclidean_metric metric(points);
+  EXPECT_EQ(message([&] { WC::witness_surface(metric, {0, 1, 50}, 1.); }), "landmark 50 is not a point");
+  const WC::Witness_surface_result none = WC::witness_surface(metric, {}, 1.);
+  EXPECT_EQ(none.complex.number_of_simplices(), 0u);
+  EXPECT_EQ(none.candidates, 0u);
+}
+
