@@ -15,6 +15,7 @@
 #include <QString>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 namespace Lab {
@@ -52,15 +53,26 @@ protected:
   QAction* action_ = nullptr;
 };
 
-// The estimated intrinsic dimension, in [1, max]; 2 when there are too few points to estimate it.
-inline int default_intrinsic_dimension(const CGAL::Simplicial_complex_d::Point_cloud_d& points, int max)
+// The estimated intrinsic dimension, in [1, max] (2 when there are too few
+// points to estimate it), and the warning when 10, 20 and 40 neighbours
+// disagree, as in the tools.
+struct Estimated_dimension
 {
   int k = 2;
+  std::string warning;
+};
+
+inline Estimated_dimension default_intrinsic_dimension(const CGAL::Simplicial_complex_d::Point_cloud_d& points, int max)
+{
+  Estimated_dimension e;
   if(points.size() > 21) {
     const CGAL::Simplicial_complex_d::Neighbor_search_d search(points);
-    k = CGAL::Simplicial_complex_d::estimate_intrinsic_dimension(points, search).dimension;
+    const auto across = CGAL::Simplicial_complex_d::estimate_intrinsic_dimension_across_scales(points, search);
+    e.k = across.estimate.dimension;
+    e.warning = across.warning;
   }
-  return std::clamp(k, 1, std::max(1, max));
+  e.k = std::clamp(e.k, 1, std::max(1, max));
+  return e;
 }
 
 inline QString numbers(const std::vector<std::size_t>& v)

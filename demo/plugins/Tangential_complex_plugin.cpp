@@ -86,7 +86,8 @@ private:
     const Shared_points input = item->shared_points();
     const std::size_t D = input->dimension(), n = input->size();
     Tangential_settings s;
-    s.k = default_intrinsic_dimension(*input, int(D) - 1);
+    const Estimated_dimension estimated = default_intrinsic_dimension(*input, int(D) - 1);
+    s.k = estimated.k;
     if(!scripted_run()) {
       Tangential_dialog dialog(s, D, n, main_window_);
       if(dialog.exec() != QDialog::Accepted) return;
@@ -121,6 +122,7 @@ private:
                                 .arg(seconds, 0, 'f', 2)
                                 .arg(r.smoothing_passes));
     messages_->information(complex_item->summary());
+    if(s.k == estimated.k && !estimated.warning.empty()) messages_->warning(name + ": " + QString::fromStdString(estimated.warning));
     for(const std::string& w : r.warnings) messages_->warning(name + ": " + QString::fromStdString(w));
     item->set_visible(false);  // the complex's vertices show the points
     scene_->item_changed(scene_->main_selection_index());

@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The witness complex plugin: the multi-scale reconstruction of the
-// selected point set; shows its landmarks, the plateau's complex and the
+// selected point set; shows its landmarks, the plateau's complex, for k = 2
+// the surface at the plateau's landmarks (as the tool hands it out), and the
 // Betti diagram, where a click on a scale shows that scale's complex.
 
 #include "Betti_plot_widget.h"
 #include "Plugin_support.h"
 #include "Reconstruction_dialogs.h"
+#include "plateau_surface.h"
 
 #include <Lab/Plugin_interface.h>
 #include <Lab/Run_in_worker.h>
@@ -21,6 +23,7 @@
 #include <QElapsedTimer>
 
 #include <memory>
+#include <optional>
 
 namespace Lab {
 
@@ -60,7 +63,8 @@ private:
     const Shared_points input = item->shared_points();
     const std::size_t D = input->dimension(), n = input->size();
     Witness_settings s;
-    s.k = default_intrinsic_dimension(*input, 27);
+    const Estimated_dimension estimated = default_intrinsic_dimension(*input, 27);
+    s.k = estimated.k;
     s.landmarks = int(std::min<std::size_t>(n, 200));
     s.relaxation = WC::default_relaxation(WC::Multiscale_complex::weak, s.k + 1);  // as the tool
     if(!scripted_run()) {
@@ -72,6 +76,7 @@ private:
       return;
     }
     WC::Multiscale_result r;
+    std::optional<manifold_tools::Plateau_surface> surface;
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
@@ -79,6 +84,19 @@ private:
       o.callback = callback;
       r = WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(WC::Euclidean_metric(*input), std::size_t(s.landmarks), s.k + 1, o);
       if(r.stopped) throw SC::Cancelled("landmarks");
+      if(s.k == 2 && r.plateau.landmarks_to >= 3 && std::isfinite(r.plateau.radius_to)) {
+        const WC::Euclidean_metric metric(*input);
+        const std::vector<std::size_t> at(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
+        std::vector<double> weights;
+        surface = manifold_tools::plateau_surface(metric, at, 4 * r.plateau.radius_to * r.plateau.radius_to, r.plateau.betti_numbers,
+                                                  false, [&]() -> const std::vector<double>& {
+                                                    WC::Weighted_witness_options w;
+                                                    w.relaxation = manifold_tools::power_relaxation(s.relaxation, r.plateau.radius_to);
+                                                    w.callback = callback;
+                                                    weights = WC::weighted_witness_complex(metric, at, 2, w).weights;
+                                                    return weights;
+                                                  });
+      }
     });
     if(!error.isEmpty()) {
       messages_->error("witness complex of " + item->name() + ": " + error);
@@ -91,7 +109,7 @@ private:
     name_ = item->name();
     item->set_visible(false);  // the landmarks and the complex show it
     scene_->item_changed(scene_->main_selection_index());
-    shown_ = shown_landmarks_ = nullptr;
+    shown_ = shown_landmarks_ = surface_ = nullptr;
     show_step(result_.plateau.last_step, std::move(result_.complex));
     const WC::Betti_plateau& p = result_.plateau;
     const WC::Betti_plateau& q = result_.runner_up;
@@ -103,7 +121,10 @@ private:
                                               .arg(q.landmarks_from).arg(q.landmarks_to).arg(q.length, 0, 'f', 2)
                                           : QString())
                              .arg(seconds, 0, 'f', 2));
+    if(s.k == estimated.k && !estimated.warning.empty())
+      messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(estimated.warning));
     for(const std::string& w : result_.warnings) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(w));
+    if(surface) show_surface(*surface);
     show_plot();
   }
 
@@ -137,6 +158,38 @@ private:
     messages_->information(item->summary());
   }
 
+  // The surface at the plateau's landmarks, shown when it is a manifold
+  // with the plateau's Betti numbers; otherwise the warning the tool gives.
+  void show_surface(manifold_tools::Plateau_surface& surface)
+  {
+    if(!surface.found) {
+      messages_->warning("witness complex of " + name_ + ": " +
+                         QString::fromStdString(manifold_tools::plateau_surface_warning(surface, result_.plateau.betti_numbers, "shown")));
+      return;
+    }
+    manifold_tools::Tried_surface& t = surface.tried.back();
+    const QString name = QString("surface of %1 at the plateau's %2 landmarks%3")
+                           .arg(name_).arg(result_.plateau.landmarks_to).arg(t.weighted ? " (weighted)" : "");
+    const SC::Manifold_report& m = t.checks;
+    auto* item = new Scene_complex_item(name, input_, std::move(t.surface.complex));
+    item->set_summary(QString("%1: f-vector %2, Z/2 Betti numbers %3, a combinatorial 2-manifold, boundary: %4")
+                        .arg(name).arg(numbers(m.f_vector)).arg(numbers(m.betti_numbers))
+                        .arg(m.has_boundary() ? "Z/2 Betti numbers " + numbers(m.boundary_betti_numbers) : QString("none")));
+    set_item_visible(shown_, false);  // the plateau's complex stays in the list
+    surface_ = item;
+    scene_->add_item(item);
+    messages_->information(item->summary());
+  }
+
+  void set_item_visible(const Scene_item* which, bool visible)
+  {
+    for(int i = 0; i < scene_->number_of_items(); ++i)
+      if(scene_->item(i) == which) {
+        scene_->item(i)->set_visible(visible);
+        scene_->item_changed(i);
+      }
+  }
+
   void show_plot()
   {
     std::vector<Betti_plot_step> steps;
@@ -150,6 +203,7 @@ private:
       main_window_->addDockWidget(Qt::BottomDockWidgetArea, dock_);
       connect(plot_, &Betti_plot_widget::step_clicked, this, [this](int step) {
         plot_->set_shown_step(std::size_t(step));
+        set_item_visible(surface_, false);  // the scale clicked is what is shown
         show_step(std::size_t(step), {});
       });
     }
@@ -166,7 +220,7 @@ private:
   WC::Multiscale_result result_;
   QString name_;
   // The complex and landmark items shown (the scene owns them).
-  const Scene_item *shown_ = nullptr, *shown_landmarks_ = nullptr;
+  const Scene_item *shown_ = nullptr, *shown_landmarks_ = nullptr, *surface_ = nullptr;
 };
 
 } // namespace Lab

@@ -44,13 +44,24 @@ lab_run_test(lab_tangential_klein_bottle_R5 tangential ${data}/Kl.off
 # Noise by default: the plugin smooths a noisy sphere (sigma 0.01) by one pass, as the tool does.
 lab_run_test(lab_tangential_noisy_sphere tangential ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/noisy_sphere_3000.txt
   "tangential complex of noisy_sphere_3000.txt \\(k = 2\\): 3000 of 3000 points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 0 1, manifold: yes, boundary: none, [0-9.]+ s, smoothing passes: 1")
+# For k = 2 the surface at the plateau's landmarks is shown, as the tool writes it.
 lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
-  "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from")
+  "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from.*surface of sphere3D_2646.off at the plateau's 119 landmarks: f-vector 119 351 234, Z/2 Betti numbers 1 0 1, a combinatorial 2-manifold, boundary: none")
 # tore3D_1307 (tube radius 0.3, 1307 points) is too sparse for the fine scales:
 # the longest plateau is the coarse 1 1 0 (the solid torus's), and the demo
-# shows the runner-up 1 2 1 and the warning about the two.
+# shows the runner-up 1 2 1, the warning about the two, and the one that
+# the surfaces at the plateau's landmarks (1 2 1) disagree with it.
 lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
-  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 1 0 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 2 1 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers")
+  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 1 0 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 2 1 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers.*warning: witness complex of tore3D_1307.off: the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing weights, have the Betti numbers 1 2 1 \\(a manifold\\) and 1 2 1 \\(a manifold\\), not the plateau's 1 1 0: the complex shown is the plateau's")
+
+# A band 0.02 wide: k = 1 is estimated and the dimension warning shown, as in
+# the tools (no screenshot check: a curve's complex is not shaded).
+add_test(NAME lab_witness_dimension_warning
+  COMMAND ${lab} --run-plugin witness --screenshot ${CMAKE_CURRENT_BINARY_DIR}/lab_witness_dimension_warning.png
+          ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/thin_annulus_2000.txt)
+set_tests_properties(lab_witness_dimension_warning PROPERTIES
+  PASS_REGULAR_EXPRESSION "witness complex of thin_annulus_2000.txt: weak, k = 1, .*warning: witness complex of thin_annulus_2000.txt: the estimated dimension differs between scales: 2 with 10 neighbours, 1 with 20, 1 with 40.*screenshot written to"
+  FAIL_REGULAR_EXPRESSION "error:" ENVIRONMENT "${lab_test_environment}" LABELS demo RESOURCE_LOCK xvfb)
 
 # Failures: exit code 1 and exactly one line on stderr.
 function(lab_error_test name expected)

@@ -200,14 +200,19 @@ private Q_SLOTS:
     // By name: the plugin has its own copy of the widget's class (no qobject_cast across it).
     auto* plot = window.findChild<QWidget*>("betti_plot");
     QVERIFY2(plot, qPrintable(window.messages().toPlainText()));
-    // Items: the hidden points, then the plateau's landmarks and complex.
-    QCOMPARE(window.scene().number_of_items(), 3);
+    // Items: the hidden points, the plateau's landmarks and complex (hidden),
+    // and the surface at the plateau's landmarks.
+    QCOMPARE(window.scene().number_of_items(), 4);
     QVERIFY(window.scene().item(2)->name().endsWith("landmarks (plateau)"));
+    QVERIFY(!window.scene().item(2)->visible());
+    QCOMPARE(window.scene().item(3)->name(), QString("surface of sphere3D_2646.off at the plateau's 119 landmarks"));
+    QVERIFY(window.scene().item(3)->visible());
     plot->resize(600, 200);
     QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, QPoint(42, 100));  // the left end: the first step
-    QCOMPARE(window.scene().number_of_items(), 3);  // in place of the plateau's
-    QCOMPARE(window.scene().item(2)->name(), QString("witness complex of sphere3D_2646.off, 1 landmarks"));
-    QCOMPARE(window.scene().item(1)->name(), QString("landmarks of sphere3D_2646.off (1)"));
+    QCOMPARE(window.scene().number_of_items(), 4);  // in place of the plateau's; the surface hidden
+    QVERIFY(!window.scene().item(1)->visible());
+    QCOMPARE(window.scene().item(3)->name(), QString("witness complex of sphere3D_2646.off, 1 landmarks"));
+    QCOMPARE(window.scene().item(2)->name(), QString("landmarks of sphere3D_2646.off (1)"));
     QVERIFY2(window.messages().toPlainText().endsWith("witness complex of sphere3D_2646.off, 1 landmarks: radius inf, Z/2 Betti numbers 1 0 0 "
                                                       "(dimensions 0 to 2; its 0 simplices of dimension 3 fill 2-cycles)"),
              qPrintable(window.messages().toPlainText()));

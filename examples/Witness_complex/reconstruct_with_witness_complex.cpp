@@ -16,6 +16,7 @@
 #include "../common/progress_bar.h"
 #include "../common/write_complex_file.h"
 #include "betti_diagram.h"
+#include "../common/plateau_surface.h"
 #include "../common/seconds_since.h"
 #include "../common/thread_limit.h"
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv)
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
     ("closed", po::bool_switch(&closed), "a hint, not needed for a right answer: the manifold has no boundary, so the plateau is the longest run whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1)")
     ("time-limit", po::value(&time_limit), "stop inserting landmarks (and weighting them) after this many seconds, checked at each percent of the work; the steps so far give the plateau (default 0: none)")
-    ("weighted", po::bool_switch(&weighted), "reconstruct with the weighted witness complex at the plateau's landmarks, weights removing slivers (--complex weak only)")
+    ("weighted", po::bool_switch(&weighted), "reconstruct with sliver-removing weights at the plateau's landmarks: for k = 2 the surface from the weighted witness filtration, otherwise the weighted witness complex (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
     ("betti-plot", po::value(&plot), "write the Betti diagram as SVG")
     ("betti-csv", po::value(&csv), "write the Betti diagram as CSV")
@@ -145,46 +146,53 @@ int main(int argc, char** argv)
     if(closed && !r.plateau.closed_manifold_betti && !r.steps.empty())
       std::cerr << tool << ": warning: --closed: no step has Betti numbers satisfying Z/2 Poincare duality; "
                 << "the plateau is the longest run of any Betti numbers\n";
-    // The weighted complex at the plateau's end. Its relaxation is on power
-    // distances: d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
+    // The weighted complex at the plateau's end, relaxed on power distances
+    // as much as the plateau's complex is on distances.
     WC::Weighted_witness_result w;
     WC::Weighted_witness_options weighting;
+    bool weights_computed = false;
     const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
-    if(weighted) {
-      weighting.relaxation = (std::pow(1 + relaxation, 2) - 1) * std::pow(r.plateau.radius_to, 2);
-      weighting.callback = limited;
-      w = WC::weighted_witness_complex(metric, at_plateau, k, weighting);
-    }
+    const auto weights = [&]() -> const std::vector<double>& {
+      if(!weights_computed) {
+        weighting.relaxation = manifold_tools::power_relaxation(relaxation, r.plateau.radius_to);
+        weighting.callback = limited;
+        w = WC::weighted_witness_complex(metric, at_plateau, k, weighting);
+        weights_computed = true;
+      }
+      return w.weights;
+    };
+    if(weighted) weights();
     // For a surface, the one extracted from the witness filtration at the
-    // plateau's landmarks: handed out when it is a manifold with the
-    // plateau's Betti numbers.
-    std::optional<WC::Witness_surface_result> surface;
-    std::optional<SC::Manifold_report> surface_checks;
-    if(k == 2 && !weighted && r.plateau.landmarks_to >= 3 && std::isfinite(r.plateau.radius_to)) {
-      surface = WC::witness_surface(metric, at_plateau, 4 * r.plateau.radius_to * r.plateau.radius_to);
-      surface_checks = SC::manifold_report(surface->complex, 2);
-    }
-    const bool use_surface = surface && surface_checks->is_manifold() && surface_checks->betti_numbers == r.plateau.betti_numbers;
+    // plateau's landmarks, or else from the weighted one: handed out when it
+    // is a manifold with the plateau's Betti numbers.
+    std::optional<manifold_tools::Plateau_surface> surface;
+    if(k == 2 && r.plateau.landmarks_to >= 3 && std::isfinite(r.plateau.radius_to))
+      surface = manifold_tools::plateau_surface(metric, at_plateau, 4 * r.plateau.radius_to * r.plateau.radius_to,
+                                                r.plateau.betti_numbers, weighted, weights);
+    const bool use_surface = surface && surface->found;
+    const bool weighted_complex_out = weighted && !surface;  // k != 2
     const double reconstruction_seconds = since(t);
     bar.done();
     // OFF and PLY hold at most triangles: they get the k-skeleton, the dD text format all of it.
     const std::string e = output.empty() ? "" : manifold_tools::extension_of(output);
-    const SC::Abstract_simplicial_complex& complex = weighted ? w.complex : use_surface ? surface->complex : r.complex;
+    const SC::Abstract_simplicial_complex& complex = use_surface ? surface->tried.back().surface.complex
+                                                     : weighted_complex_out ? w.complex : r.complex;
     // Whether the complex handed out is a k-manifold (and why not), and its
     // Betti numbers 0 to k: the (k+1)-simplices are there to bound k-cycles,
     // and nothing bounds their own cycles, so b_{k+1} would mean nothing.
-    const SC::Manifold_report checks = use_surface ? *surface_checks : SC::manifold_report(complex, k);
+    const SC::Manifold_report checks = use_surface ? surface->tried.back().checks : SC::manifold_report(complex, k);
     std::vector<std::size_t> betti = checks.betti_numbers;
     if(betti.size() > std::size_t(k) + 1) betti.resize(std::size_t(k) + 1);
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
     report["complex"]["weighted"] = weighted;
-    if(weighted)
+    if(weights_computed)
       report["weighted"] = {{"landmarks", r.plateau.landmarks_to}, {"relaxation_squared", weighting.relaxation},
                             {"max_relative_weight", weighting.max_relative_weight}, {"sliver_bound", weighting.sliver_bound},
                             {"passes", weighting.passes}, {"slivers_without_weights", w.slivers_without_weights},
                             {"slivers", w.slivers}, {"landmarks_left_with_slivers", w.landmarks_left_with_slivers},
-                            {"largest_weight", w.weights.empty() ? 0. : *std::max_element(w.weights.begin(), w.weights.end())}};
+                            {"largest_weight", w.weights.empty() ? 0. : *std::max_element(w.weights.begin(), w.weights.end())},
+                            {"witnesses_per_landmark", at_plateau.empty() ? 0. : double(points.size()) / double(at_plateau.size())}};
     report["seed"] = seed;
     report["landmarks"] = r.landmarks.size();
     nlohmann::json scales = nlohmann::json::array();
@@ -205,32 +213,31 @@ int main(int argc, char** argv)
     std::vector<std::string> warnings = r.warnings;
     manifold_tools::add_dimension_warning(report, warnings);
     if(surface) {
-      report["surface"] = {{"f_vector", surface->complex.f_vector()}, {"betti_numbers_z2", surface_checks->betti_numbers},
-                           {"is_manifold", surface_checks->is_manifold()}, {"has_boundary", surface_checks->has_boundary()},
-                           {"boundary_betti_numbers_z2", surface_checks->boundary_betti_numbers},
-                           {"candidates", surface->candidates}, {"refused", surface->refused},
-                           {"unused_landmarks", surface->unused_landmarks}, {"is_the_output", use_surface}};
-      if(!use_surface)
-        warnings.push_back("the surface extracted from the witness filtration at the plateau's landmarks has the Betti numbers " +
-                           WC::internal::betti_text(surface_checks->betti_numbers) +
-                           (surface_checks->is_manifold() ? " (a manifold)" : " (not a manifold)") + ", not the plateau's " +
-                           WC::internal::betti_text(r.plateau.betti_numbers) + ": the complex handed out is the plateau's");
+      report["surface"] = manifold_tools::plateau_surface_json(*surface);
+      if(!use_surface) warnings.push_back(manifold_tools::plateau_surface_warning(*surface, r.plateau.betti_numbers));
     } else {
       report["surface"] = nullptr;
     }
-    report["reconstruction"] = {{"complex", weighted      ? "weighted witness complex at the plateau's landmarks"
-                                            : use_surface ? "surface from the witness filtration at the plateau's landmarks"
-                                                          : "the plateau's witness complex"},
+    const bool weighted_surface_out = use_surface && surface->tried.back().weighted;
+    report["reconstruction"] = {{"complex", weighted_surface_out ? "surface from the weighted witness filtration at the plateau's landmarks"
+                                            : use_surface          ? "surface from the witness filtration at the plateau's landmarks"
+                                            : weighted_complex_out ? "weighted witness complex at the plateau's landmarks"
+                                                                   : "the plateau's witness complex"},
                                 {"f_vector", complex.f_vector()}, {"betti_numbers_z2", betti}, {"is_manifold", checks.is_manifold()},
                                 {"manifold_report", manifold_tools::report_to_json(checks)}};
     if(!checks.is_manifold())
       report["reconstruction"]["not_a_manifold_because"] =
           filling > 0 ? "it holds " + std::to_string(filling) + " simplices of dimension " + std::to_string(k + 1) + ", there to fill " +
-                            std::to_string(k) + "-cycles" + (weighted ? "" : ": its homology is the reconstruction's")
+                            std::to_string(k) + "-cycles" + (weighted_complex_out ? "" : ": its homology is the reconstruction's")
           : !checks.pure.passed          ? checks.pure.reason
           : !checks.pseudomanifold.passed ? checks.pseudomanifold.reason
                                           : checks.combinatorial_manifold.reason;
-    if(weighted && betti != r.plateau.betti_numbers)
+    if(weighted_complex_out && w.slivers > 0)
+      warnings.push_back("the weighted witness complex keeps " + std::to_string(w.slivers) + " of the " +
+                         std::to_string(w.slivers_without_weights) + " slivers there are without weights: the guarantee of " +
+                         "Boissonnat, Guibas and Oudot needs witnesses much denser than the " +
+                         std::to_string(at_plateau.empty() ? 0 : points.size() / at_plateau.size()) + " per landmark here");
+    if(weighted_complex_out && betti != r.plateau.betti_numbers)
       warnings.push_back("the weighted witness complex has the Betti numbers " + WC::internal::betti_text(betti) +
                          ", not the plateau's " + WC::internal::betti_text(r.plateau.betti_numbers) +
                          ": it does not reconstruct this sample (the plateau's complex does, without --weighted)");
@@ -258,9 +265,12 @@ int main(int argc, char** argv)
         std::cout << ", landmarks " << r.runner_up.landmarks_from << " to " << r.runner_up.landmarks_to << ", length "
                   << r.runner_up.length << "\n";
       }
-      if(weighted)
+      if(weights_computed)
         std::cout << "weights: slivers " << w.slivers_without_weights << " without, " << w.slivers << " with\n";
-      std::cout << (weighted ? "weighted complex of the plateau" : use_surface ? "surface at the plateau's landmarks" : "complex of the plateau")
+      std::cout << (weighted_surface_out ? "weighted surface at the plateau's landmarks"
+                    : use_surface        ? "surface at the plateau's landmarks"
+                    : weighted_complex_out ? "weighted complex of the plateau"
+                                           : "complex of the plateau")
                 << ": " << complex.number_of_simplices()
                 << " simplices, Betti numbers (Z/2)";
       for(std::size_t b : betti) std::cout << ' ' << b;
@@ -268,6 +278,8 @@ int main(int argc, char** argv)
                                          : ", not a " + std::to_string(k) + "-manifold: " +
                                                report["reconstruction"]["not_a_manifold_because"].get<std::string>())
                 << "\n";
+      if(use_surface && surface->tried.size() > 1)
+        std::cout << "(the surface without weights: Betti numbers (Z/2) " << manifold_tools::surface_betti_text(surface->tried[0]) << ")\n";
       std::cout << "time: " << since(start) << " s" << std::endl;
     }
     for(const std::string& warning : warnings) std::cerr << tool << ": warning: " << warning << '\n';

@@ -30,25 +30,37 @@ add_test(NAME witness_tool_dimension_warning
           "-DCHECKS=intrinsic_dimension/value=1;intrinsic_dimension/by_neighbors/20=1;warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbours,1with20,1with40(k=1,theestimateat20neighbours,isused)"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 set_tests_properties(witness_tool_dimension_warning PROPERTIES LABELS fast)
-# The weighted complex at the sphere's plateau: its landmarks, fewer slivers
-# than without weights, and the file written is that complex.
+# --weighted at the sphere's plateau: the weights remove slivers from the
+# weighted witness complex, and the file written is the surface from the
+# weighted witness filtration, a closed 2-manifold on the 119 landmarks.
 add_test(NAME witness_tool_sphere_weighted
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--weighted;--report;${wc_out}/sphere_weighted.json;--output;${wc_out}/sphere_weighted.txt"
           -DREPORT=${wc_out}/sphere_weighted.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];complex/weighted=ON;weighted/passes=3;plateau/landmarks_to=119;weighted/landmarks=119;reconstruction/f_vector/0=119"
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];complex/weighted=ON;weighted/passes=3;plateau/landmarks_to=119;weighted/landmarks=119;reconstruction/f_vector/0=119;reconstruction/betti_numbers_z2=[1,0,1];reconstruction/is_manifold=ON;reconstruction/complex=surfacefromtheweightedwitnessfiltrationattheplateau'slandmarks;surface/weighted=ON;surface/is_the_output=ON;surface/tried/0/weighted=ON"
           "-DLESS=weighted/slivers<weighted/slivers_without_weights"
           "-DFILES=${wc_out}/sphere_weighted.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-# The weighted complex does not reconstruct the sphere at this density
-# (1 0 0, not 1 0 1): the report says which complex it is and whether it is
-# a manifold, and the tool warns.
-add_test(NAME witness_tool_sphere_weighted_warns
+# On tore3D_1307.off the plateau is wrong (1 1 0) and the weighted surface
+# is the torus (1 2 1): they disagree, the tool warns and hands out the
+# plateau's complex.
+add_test(NAME witness_tool_weighted_warns
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--weighted" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the weighted witness complex has the Betti numbers 1 0 0, not the plateau's 1 0 1: it does not reconstruct this sample (the plateau's complex does, without --weighted)\n"
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--quiet;--weighted" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: two plateaus with different Betti numbers, the second 45% as long as the first: 1 1 0 (landmarks 12 to 47, length 0.61) and 1 2 1 (landmarks 72 to 113, length 0.28)\nreconstruct_with_witness_complex: warning: the surface extracted from the weighted witness filtration at the plateau's landmarks has the Betti numbers 1 2 1 (a manifold), not the plateau's 1 1 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
-set_tests_properties(witness_tool_sphere_weighted_warns PROPERTIES LABELS fast)
+set_tests_properties(witness_tool_weighted_warns PROPERTIES LABELS fast)
+# For k = 3 --weighted hands out the weighted witness complex: on the
+# 3-sphere at the plateau's 26 landmarks it has the Betti numbers 1 0 0 1,
+# with fewer slivers than without weights but some left, and the warning
+# says that the witnesses are too few for the theory's guarantee.
+add_test(NAME witness_tool_three_sphere_weighted
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;3;--max-landmarks;100;--weighted;--quiet;--report;${wc_out}/s3_weighted.json"
+          -DREPORT=${wc_out}/s3_weighted.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];reconstruction/complex=weightedwitnesscomplexattheplateau'slandmarks;reconstruction/betti_numbers_z2=[1,0,0,1];weighted/landmarks=26;warnings/1=theweightedwitnesscomplexkeeps187ofthe292sliverstherearewithoutweights:theguaranteeofBoissonnat,GuibasandOudotneedswitnessesmuchdenserthanthe76perlandmarkhere"
+          "-DLESS=weighted/slivers<weighted/slivers_without_weights"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 # The strong and lazy complexes on the same sphere: the same plateau.
 foreach(kind strong lazy)
   add_test(NAME witness_tool_sphere_${kind}
@@ -100,7 +112,7 @@ add_test(NAME witness_tool_klein_bottle
 add_test(NAME witness_tool_warnings
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surface extracted from the witness filtration at the plateau's landmarks has the Betti numbers 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing weights, have the Betti numbers 1 0 1 (a manifold) and 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_warnings PROPERTIES LABELS fast)
 # Collinear points have no step with duality in dimension 2: a warning, and the longest run.
@@ -167,7 +179,7 @@ wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be
 add_test(NAME witness_tool_more_landmarks_than_points
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;-m;5000;--growth;0.05;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the surface extracted from the witness filtration at the plateau's landmarks has the Betti numbers 1 2 1 (a manifold), not the plateau's 1 1 0: the complex handed out is the plateau's\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing weights, have the Betti numbers 1 2 1 (a manifold) and 1 2 1 (a manifold), not the plateau's 1 1 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
 wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace WC = CGAL::Witness_complex;
@@ -37,6 +38,27 @@ double value_at(const WC::Euclidean_metric& metric, std::size_t w, const Simplex
   else if(c == WC::Witness_condition::guibas_oudot) reference = all[s.size() - 1];
   else reference = all[0];
   return std::isinf(reference) ? 0. : std::max(0., measured(far, m) - measured(reference, m));
+}
+
+// The value of `s` at witness `w` on power distances d(w, l)^2 - omega(l)^2
+// (the weight of landmark `L[i]` is `omega[i]`), by the definition.
+double power_value_at(const WC::Euclidean_metric& metric, std::size_t w, const Simplex& s, const std::vector<std::size_t>& L,
+                      const std::vector<double>& omega, WC::Witness_condition c)
+{
+  double far = -INFINITY, reference = INFINITY;
+  std::vector<double> all;
+  for(std::size_t i = 0; i < L.size(); ++i) {
+    const double power = std::pow(metric.distance(w, L[i]), 2) - omega[i] * omega[i];
+    all.push_back(power);
+    if(std::find(s.begin(), s.end(), SC::Vertex_id(L[i])) == s.end()) {
+      if(c == WC::Witness_condition::weak) reference = std::min(reference, power);
+    } else {
+      far = std::max(far, power);
+    }
+  }
+  std::sort(all.begin(), all.end());
+  if(c == WC::Witness_condition::guibas_oudot) reference = all[s.size() - 1];
+  return std::isinf(reference) ? 0. : std::max(0., far - reference);
 }
 
 // Every subset of `L` of at most `max_size` vertices.
@@ -85,6 +107,17 @@ Values values_of(const SC::Filtration& f)
   return v;
 }
 
+std::set<Simplex> simplex_set(const SC::Abstract_simplicial_complex& c)
+{
+  std::set<Simplex> out;
+  for(int d = 0; d <= c.dimension(); ++d)
+    for(SC::Simplex_handle s : c.simplices(d)) {
+      auto r = c.vertices(s);
+      out.insert(Simplex(r.begin(), r.end()));
+    }
+  return out;
+}
+
 void expect_same(const Values& got, const Values& expected, const std::string& what)
 {
   for(const auto& e : expected) {
@@ -129,6 +162,42 @@ TEST(WitnessFiltration, EveryConditionAndMeasureEqualsTheDefinition)
       ASSERT_GT(expected.size(), 60u) << what;  // edges and triangles, not only vertices
       expect_same(values_of(WC::witness_filtration(metric, sample.landmarks, 2, max_value, c, m)), expected, what);
     }
+}
+
+// The weighted filtration, weak and Guibas-Oudot, against its definition,
+// with weights up to 0.45 times each landmark's spacing; at zero weights it
+// is the witness filtration on squared distances.
+TEST(WeightedWitnessFiltration, EqualsTheDefinition)
+{
+  const Sample sample;
+  const WC::Euclidean_metric metric(sample.points);
+  const std::vector<std::size_t>& L = sample.landmarks;
+  std::vector<double> omega;
+  for(std::size_t i = 0; i < L.size(); ++i) {
+    double gap = INFINITY;
+    for(std::size_t j = 0; j < L.size(); ++j)
+      if(j != i) gap = std::min(gap, metric.distance(L[i], L[j]));
+    omega.push_back(0.45 * gap * double((i * 7) % 10) / 9.);
+  }
+  for(WC::Witness_condition c : {WC::Witness_condition::weak, WC::Witness_condition::guibas_oudot}) {
+    const std::string what = std::string("weighted, ") + WC::condition_name(c);
+    auto own = [&](const Simplex& s) {
+      double best = INFINITY;
+      for(std::size_t w = 0; w < sample.points.size(); ++w) best = std::min(best, power_value_at(metric, w, s, L, omega, c));
+      return best;
+    };
+    const Values expected = brute_force(sample.all, own, 0.8);
+    ASSERT_GT(expected.size(), 60u) << what;
+    expect_same(values_of(WC::weighted_witness_filtration(metric, L, omega, 2, 0.8, c)), expected, what);
+    expect_same(values_of(WC::weighted_witness_filtration(metric, L, std::vector<double>(L.size(), 0.), 2, 0.8, c)),
+                values_of(WC::witness_filtration(metric, L, 2, 0.8, c)), what + ", zero weights");
+  }
+  // Its Guibas-Oudot sublevel complexes are the weighted witness complexes.
+  for(double nu : {0., 0.3}) {
+    const SC::Filtration f = WC::weighted_witness_filtration(metric, L, omega, 3, nu, WC::Witness_condition::guibas_oudot);
+    EXPECT_EQ(simplex_set(f.sublevel_complex(nu)), simplex_set(WC::weighted_witness_complex_of(metric, L, 2, omega, nu)))
+        << "sublevel at " << nu;
+  }
 }
 
 TEST(WitnessFiltration, AtZeroItIsTheWeakWitnessComplex)
@@ -208,4 +277,14 @@ TEST(WitnessFiltration, BadSettings)
   EXPECT_EQ(message([&] { WC::lazy_witness_filtration(metric, sample.landmarks, 2, 3, 0.5); }),
             "the lazy witness complex takes nu = 0, 1 or 2, got 3");
   EXPECT_EQ(message([&] { WC::witness_filtration(metric, {0, 250}, 2, 0.5); }), "landmark 250 is not a point");
+  const std::vector<double> two{0.1, 0.2};
+  EXPECT_EQ(message([&] { WC::weighted_witness_filtration(metric, {0, 1, 2}, two, 2, 0.5); }),
+            "there must be one weight per landmark: 2 weights for 3 landmarks");
+  EXPECT_EQ(message([&] { WC::weighted_witness_filtration(metric, {0, 1}, {0.1, -0.2}, 2, 0.5); }),
+            "weights must be at least 0, got -0.200000");
+  EXPECT_EQ(message([&] { WC::weighted_witness_filtration(metric, {0, 250}, two, 2, 0.5); }), "landmark 250 is not a point");
+  EXPECT_EQ(message([&] { WC::weighted_witness_filtration(metric, {0, 1}, two, 2, -1.); }),
+            "the relaxation must be at least 0, got -1.000000");
+  EXPECT_EQ(message([&] { WC::weighted_witness_filtration(metric, {0, 1}, two, -1, 0.5); }),
+            "max_dimension must be at least 0, got -1");
 }

@@ -28,10 +28,35 @@ SC::Point_cloud_d read(const std::string& name)
   return SC::IO::read_point_file(std::string(MR_SOURCE_DIR) + "/data/gudhi/" + name).points;
 }
 
+// The defaults' plateau of a sample and the surfaces at its landmarks,
+// unweighted or with the sliver-removing weights the tool uses.
+struct At_plateau
+{
+  const WC::Euclidean_metric metric;
+  WC::Multiscale_result r;
+  std::vector<std::size_t> landmarks;
+  explicit At_plateau(const SC::Point_cloud_d& points) : metric(points)
+  {
+    WC::Multiscale_options o;
+    o.growth = 0.02;
+    r = WC::multiscale_reconstruction_of_manifold(metric, 2, 1000, o);
+    landmarks.assign(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
+  }
+  Betti plateau_betti() const { return r.plateau.betti_numbers; }
+  WC::Witness_surface_result surface(bool weighted) const
+  {
+    const double spacing = r.plateau.radius_to * r.plateau.radius_to;
+    if(!weighted) return WC::witness_surface(metric, landmarks, 4 * spacing);
+    WC::Weighted_witness_options o;
+    o.relaxation = (1.1 * 1.1 - 1) * spacing;  // the tool's, from its relaxation 0.1
+    return WC::weighted_witness_surface(metric, landmarks, WC::weighted_witness_complex(metric, landmarks, 2, o).weights, 4 * spacing);
+  }
+};
+
 } // namespace
 
-// The surface extracted from the witness filtration at the landmarks of the
-// defaults' plateau: a combinatorial 2-manifold with the plateau's Betti
+// The surfaces extracted from the witness filtration, and from the weighted
+// one, at the landmarks of the defaults' plateau: each a combinatorial 2-manifold with the plateau's Betti
 // numbers and the right boundary, closed or not, orientable or not, genus 2;
 // and on GUDHI's tore3D_1307.off, where the plateau is wrong (1 1 0), the
 // torus.
@@ -54,23 +79,38 @@ TEST(WitnessSurface, AtThePlateausLandmarks)
       {"cylinder", [&] { return SC::sample_cylinder(5000, 1., 1., s); }, {1, 1, 0}, {2, 2}},
       {"Moebius band", [&] { return SC::sample_moebius_band(5000, 1., 0.4, s); }, {1, 1, 0}, {1, 1}},
       {"tore3D_1307.off", [&] { return read("tore3D_1307.off"); }, {1, 2, 1}, {}}};
-  WC::Multiscale_options o;
-  o.growth = 0.02;
   for(const Case& c : cases) {
     const SC::Point_cloud_d points = c.points();
-    const WC::Euclidean_metric metric(points);
-    const WC::Multiscale_result r = WC::multiscale_reconstruction_of_manifold(metric, 2, 1000, o);
-    const std::vector<std::size_t> landmarks(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
-    const WC::Witness_surface_result w = WC::witness_surface(metric, landmarks, 4 * r.plateau.radius_to * r.plateau.radius_to);
-    const SC::Manifold_report m = SC::manifold_report(w.complex, 2);
-    EXPECT_TRUE(m.is_manifold()) << c.name;
-    EXPECT_EQ(m.betti_numbers, c.betti) << c.name;
-    EXPECT_EQ(m.boundary_betti_numbers, c.boundary) << c.name;
-    EXPECT_EQ(w.unused_landmarks, 0u) << c.name;
-    EXPECT_EQ(w.candidates, w.refused + w.complex.number_of_simplices(2)) << c.name;
-    if(c.boundary.empty())  // closed: V - E + F is the Euler characteristic, 3F = 2E
-      EXPECT_EQ(3 * w.complex.number_of_simplices(2), 2 * w.complex.number_of_simplices(1)) << c.name;
+    const At_plateau p(points);
+    for(bool weighted : {false, true}) {
+      const std::string what = std::string(c.name) + (weighted ? ", weighted" : "");
+      const WC::Witness_surface_result w = p.surface(weighted);
+      const SC::Manifold_report m = SC::manifold_report(w.complex, 2);
+      EXPECT_TRUE(m.is_manifold()) << what;
+      EXPECT_EQ(m.betti_numbers, c.betti) << what;
+      EXPECT_EQ(m.boundary_betti_numbers, c.boundary) << what;
+      EXPECT_EQ(w.unused_landmarks, 0u) << what;
+      EXPECT_EQ(w.candidates, w.refused + w.complex.number_of_simplices(2)) << what;
+      if(c.boundary.empty())  // closed: V - E + F is the Euler characteristic, 3F = 2E
+        EXPECT_EQ(3 * w.complex.number_of_simplices(2), 2 * w.complex.number_of_simplices(1)) << what;
+    }
   }
+}
+
+// With seed 202 each surface has an extra hole on one sample (b_1 = 2) where
+// the other is right: why the tool tries the weighted one when the first
+// does not agree with the plateau.
+TEST(WitnessSurface, WhereOneFailsTheOtherIsRight)
+{
+  MR_SKIP_UNDER_SANITIZERS("seconds of work there");
+  const SC::Point_cloud_d cylinder = SC::sample_cylinder(5000, 1., 1., 202), band = SC::sample_moebius_band(5000, 1., 0.4, 202);
+  const At_plateau c(cylinder), b(band);
+  EXPECT_EQ(c.plateau_betti(), Betti({1, 1, 0}));
+  EXPECT_EQ(b.plateau_betti(), Betti({1, 1, 0}));
+  EXPECT_EQ(SC::manifold_report(c.surface(false).complex, 2).betti_numbers, Betti({1, 2, 0}));
+  EXPECT_EQ(SC::manifold_report(c.surface(true).complex, 2).betti_numbers, Betti({1, 1, 0}));
+  EXPECT_EQ(SC::manifold_report(b.surface(false).complex, 2).betti_numbers, Betti({1, 1, 0}));
+  EXPECT_EQ(SC::manifold_report(b.surface(true).complex, 2).betti_numbers, Betti({1, 2, 0}));
 }
 
 TEST(WitnessSurface, Errors)
@@ -81,5 +121,8 @@ TEST(WitnessSurface, Errors)
   const WC::Witness_surface_result none = WC::witness_surface(metric, {}, 1.);
   EXPECT_EQ(none.complex.number_of_simplices(), 0u);
   EXPECT_EQ(none.candidates, 0u);
+  EXPECT_EQ(message([&] { WC::weighted_witness_surface(metric, {0, 1, 2}, {0., 0.}, 1.); }),
+            "there must be one weight per landmark: 2 weights for 3 landmarks");
+  EXPECT_EQ(message([&] { WC::weighted_witness_surface(metric, {0, 1}, {0., 0.}, -1.); }), "the relaxation must be at least 0, got -1.000000");
 }
 

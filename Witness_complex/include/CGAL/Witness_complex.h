@@ -14,6 +14,7 @@
 #include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
 #include <CGAL/Witness_complex/Weighted_witness_complex.h>
+#include <CGAL/Witness_complex/Weighted_witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
 #include <CGAL/Witness_complex/Witness_surface.h>

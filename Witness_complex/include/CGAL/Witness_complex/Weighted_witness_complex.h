@@ -4,6 +4,7 @@
 #ifndef CGAL_WITNESS_COMPLEX_WEIGHTED_WITNESS_COMPLEX_H
 #define CGAL_WITNESS_COMPLEX_WEIGHTED_WITNESS_COMPLEX_H
 
+#include <CGAL/Witness_complex/Weighted_witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_filtration.h>
 #include <CGAL/Witness_complex/internal/Power_witnesses.h>
 
@@ -325,17 +326,10 @@ weighted_witness_complex_of(const Metric& metric, const std::vector<std::size_t>
 {
   if(intrinsic_dimension < 1)
     throw std::invalid_argument("the intrinsic dimension must be at least 1, got " + std::to_string(intrinsic_dimension));
-  if(weights.size() != landmarks.size())
-    throw std::invalid_argument("there must be one weight per landmark: " + std::to_string(weights.size()) + " weights for " +
-                                std::to_string(landmarks.size()) + " landmarks");
+  const std::vector<double> squared = internal::squared_weights(weights, landmarks.size());
   internal::check_relaxation(relaxation);
   for(std::size_t l : landmarks)
     if(l >= metric.number_of_points()) throw std::invalid_argument("landmark " + std::to_string(l) + " is not a point");
-  std::vector<double> squared;
-  for(double w : weights) {
-    if(!(w >= 0)) throw std::invalid_argument("weights must be at least 0, got " + std::to_string(w));
-    squared.push_back(w * w);
-  }
   internal::Power_witnesses witnesses = internal::power_witnesses(metric, landmarks, intrinsic_dimension + 1, squared, relaxation);
   for(std::size_t l = 0; l < landmarks.size(); ++l) witnesses.set_squared_weight(l, squared[l]);
   for(std::size_t w = 0; w < witnesses.number_of_witnesses(); ++w) witnesses.give(w);

@@ -85,6 +85,33 @@ std::vector<std::vector<Landmark_distance>> landmarks_within(const Metric& metri
   return lists;
 }
 
+// The position, in a witness's sorted list, of the reference of the widest
+// simplices up to `max_dimension` under `condition`: it bounds their vertices.
+inline std::size_t widest_reference(Witness_condition condition, int max_dimension)
+{
+  const std::size_t first = std::size_t(max_dimension) + 2;
+  return condition == Witness_condition::weak ? first - 1 : condition == Witness_condition::guibas_oudot ? first - 2 : 0;
+}
+
+// The filtration the witnesses with sorted landmark lists `lists` give: each
+// simplex at the smallest value any witness gives it.
+inline Simplicial_complex_d::Filtration filtration_of_lists(const std::vector<std::vector<Landmark_distance>>& lists,
+                                                            const std::vector<std::size_t>& landmarks, int max_dimension,
+                                                            Witness_condition condition, Relaxation_measure measure,
+                                                            double max_value)
+{
+  Witnessed_simplices witnessed;
+  const double infinity = std::numeric_limits<double>::infinity();
+  auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
+  for(const std::vector<Landmark_distance>& list : lists)
+    for_each_witnessed(list, vertex_of, max_dimension, condition, measure, max_value,
+                       [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double v) {
+                         double& smallest = witnessed.number(s, size, infinity);
+                         smallest = (std::min)(smallest, v);
+                       });
+  return witnessed.filtration();
+}
+
 } // namespace internal
 
 /*!
@@ -109,9 +136,7 @@ nearest_landmark_lists(const Metric& metric, const std::vector<std::size_t>& lan
   if(max_dimension < 0) throw std::invalid_argument("max_dimension must be at least 0, got " + std::to_string(max_dimension));
   internal::check_relaxation(max_value);
   const std::size_t first = std::size_t(max_dimension) + 2;
-  // The reference distance of the widest simplices bounds their vertices.
-  const std::size_t widest = condition == Witness_condition::weak ? first - 1
-                             : condition == Witness_condition::guibas_oudot ? first - 2 : 0;
+  const std::size_t widest = internal::widest_reference(condition, max_dimension);
   return internal::landmarks_within(metric, landmarks, first, [&](const std::vector<Landmark_distance>& list) {
     return internal::unmeasured(internal::measured(list[widest].distance, measure) + max_value, measure);
   });
@@ -136,18 +161,8 @@ Simplicial_complex_d::Filtration witness_filtration(const Metric& metric, const 
                                                     Witness_condition condition = Witness_condition::weak,
                                                     Relaxation_measure measure = Relaxation_measure::squared_distance)
 {
-  const std::vector<std::vector<Landmark_distance>> lists =
-      nearest_landmark_lists(metric, landmarks, max_dimension, max_value, condition, measure);
-  internal::Witnessed_simplices witnessed;
-  const double infinity = std::numeric_limits<double>::infinity();
-  auto vertex_of = [&](std::uint32_t position) { return Simplicial_complex_d::Vertex_id(landmarks[position]); };
-  for(const std::vector<Landmark_distance>& list : lists)
-    internal::for_each_witnessed(list, vertex_of, max_dimension, condition, measure, max_value,
-                                 [&](std::size_t size, const Simplicial_complex_d::Vertex_id* s, double v) {
-                                   double& smallest = witnessed.number(s, size, infinity);
-                                   smallest = (std::min)(smallest, v);
-                                 });
-  return witnessed.filtration();
+  return internal::filtration_of_lists(nearest_landmark_lists(metric, landmarks, max_dimension, max_value, condition, measure),
+                                       landmarks, max_dimension, condition, measure, max_value);
 }
 
 } // namespace Witness_complex

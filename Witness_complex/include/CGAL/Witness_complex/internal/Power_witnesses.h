@@ -26,6 +26,19 @@ namespace CGAL {
 namespace Witness_complex {
 namespace internal {
 
+// The landmarks of `list` ranked by power distance d^2 - omega^2, in its
+// `distance` field (squared units, negative inside a landmark's weight).
+inline std::vector<Landmark_distance> ranked_by_power(const std::vector<Landmark_distance>& list,
+                                                      const std::vector<double>& squared_weight)
+{
+  std::vector<Landmark_distance> power;
+  power.reserve(list.size());
+  for(const Landmark_distance& e : list)
+    power.push_back({e.landmark, e.distance * e.distance - squared_weight[e.landmark]});
+  std::sort(power.begin(), power.end());
+  return power;
+}
+
 class Power_witnesses
 {
 public:
@@ -56,11 +69,7 @@ public:
   template <class Added>
   void give(std::size_t w, const Added& added)
   {
-    boost::container::small_vector<Landmark_distance, 32> power;
-    for(const Landmark_distance& e : lists_[w])
-      power.push_back({e.landmark, e.distance * e.distance - squared_weight_[e.landmark]});
-    std::sort(power.begin(), power.end());
-    const std::vector<Landmark_distance> ranked(power.begin(), power.end());
+    const std::vector<Landmark_distance> ranked = ranked_by_power(lists_[w], squared_weight_);
     for_each_witnessed(ranked, [&](std::uint32_t l) { return vertex_[l]; }, max_dimension_, Witness_condition::guibas_oudot,
                        Relaxation_measure::distance, relaxation_, [&](std::size_t size, const Vertex* s, double) {
                          const Index i = simplices_.index(s, size, 0.);

@@ -1,0 +1,116 @@
+// The surface the witness tool and the demo hand out for k = 2: the first of
+// the surfaces extracted at the plateau's landmarks, from the witness
+// filtration and then from the weighted one (sliver-removing weights), that
+// is a manifold with the plateau's Betti numbers.
+
+#ifndef MANIFOLD_TOOLS_PLATEAU_SURFACE_H
+#define MANIFOLD_TOOLS_PLATEAU_SURFACE_H
+
+#include <CGAL/Witness_complex/Betti_plateau.h>
+#include <CGAL/Witness_complex/Witness_surface.h>
+
+#include <CGAL/Simplicial_complex_d/Manifold_report.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace manifold_tools {
+
+struct Tried_surface
+{
+  bool weighted = false;
+  CGAL::Witness_complex::Witness_surface_result surface;
+  CGAL::Simplicial_complex_d::Manifold_report checks;
+};
+
+struct Plateau_surface
+{
+  std::vector<Tried_surface> tried;  // in the order tried; the last is the one handed out when `found`
+  bool found = false;
+};
+
+// The relaxation on power distances matching a relaxation `rho` on
+// distances at the scale `r`: d <= d_j + rho r, for d_j about r, is
+// d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
+inline double power_relaxation(double rho, double r) { return ((1 + rho) * (1 + rho) - 1) * r * r; }
+
+// How far Betti numbers are from the plateau's: the sum of the differences.
+inline std::size_t betti_distance(std::vector<std::size_t> a, std::vector<std::size_t> b)
+{
+  a.resize((std::max)(a.size(), b.size()), 0);
+  b.resize(a.size(), 0);
+  std::size_t d = 0;
+  for(std::size_t i = 0; i < a.size(); ++i) d += a[i] > b[i] ? a[i] - b[i] : b[i] - a[i];
+  return d;
+}
+
+// The weights move triangles locally: they may close a few holes, not many,
+// and cost much at a large relaxation; farther than this from the plateau,
+// the weighted surface is not tried.
+constexpr std::size_t weights_may_repair = 4;
+
+// `weights()` gives the landmarks' weights, computed only when needed;
+// `weighted_only`: the user asked for the weighted surface.
+template <class Metric, class Weights>
+Plateau_surface plateau_surface(const Metric& metric, const std::vector<std::size_t>& landmarks, double max_value,
+                                const std::vector<std::size_t>& betti, bool weighted_only, const Weights& weights)
+{
+  namespace WC = CGAL::Witness_complex;
+  Plateau_surface p;
+  for(bool weighted : {false, true}) {
+    if(weighted_only && !weighted) continue;
+    Tried_surface t;
+    t.weighted = weighted;
+    t.surface = weighted ? WC::weighted_witness_surface(metric, landmarks, weights(), max_value)
+                         : WC::witness_surface(metric, landmarks, max_value);
+    t.checks = CGAL::Simplicial_complex_d::manifold_report(t.surface.complex, 2);
+    p.found = t.checks.is_manifold() && t.checks.betti_numbers == betti;
+    const bool hopeless = betti_distance(t.checks.betti_numbers, betti) > weights_may_repair;
+    p.tried.push_back(std::move(t));
+    if(p.found || hopeless) break;
+  }
+  return p;
+}
+
+inline nlohmann::json plateau_surface_json(const Plateau_surface& p)
+{
+  const Tried_surface& s = p.tried.back();
+  nlohmann::json tried = nlohmann::json::array();
+  for(const Tried_surface& t : p.tried)
+    tried.push_back({{"weighted", t.weighted}, {"betti_numbers_z2", t.checks.betti_numbers}, {"is_manifold", t.checks.is_manifold()}});
+  return {{"weighted", s.weighted}, {"f_vector", s.surface.complex.f_vector()}, {"betti_numbers_z2", s.checks.betti_numbers},
+          {"is_manifold", s.checks.is_manifold()}, {"has_boundary", s.checks.has_boundary()},
+          {"boundary_betti_numbers_z2", s.checks.boundary_betti_numbers}, {"candidates", s.surface.candidates},
+          {"refused", s.surface.refused}, {"unused_landmarks", s.surface.unused_landmarks}, {"is_the_output", p.found},
+          {"tried", tried}};
+}
+
+// "1 2 1 (a manifold)".
+inline std::string surface_betti_text(const Tried_surface& t)
+{
+  return CGAL::Witness_complex::internal::betti_text(t.checks.betti_numbers) +
+         (t.checks.is_manifold() ? " (a manifold)" : " (not a manifold)");
+}
+
+// The warning when no surface tried is handed out.
+// `given`: what is done with the complex ("handed out", "shown").
+inline std::string plateau_surface_warning(const Plateau_surface& p, const std::vector<std::size_t>& plateau_betti,
+                                           const std::string& given = "handed out")
+{
+  const std::string tail = ", not the plateau's " + CGAL::Witness_complex::internal::betti_text(plateau_betti) +
+                           ": the complex " + given + " is the plateau's";
+  if(p.tried.size() == 1)
+    return std::string("the surface extracted from the ") + (p.tried[0].weighted ? "weighted " : "") +
+           "witness filtration at the plateau's landmarks has the Betti numbers " + surface_betti_text(p.tried[0]) + tail;
+  return "the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing "
+         "weights, have the Betti numbers " +
+         surface_betti_text(p.tried[0]) + " and " + surface_betti_text(p.tried[1]) + tail;
+}
+
+} // namespace manifold_tools
+
+#endif // MANIFOLD_TOOLS_PLATEAU_SURFACE_H
