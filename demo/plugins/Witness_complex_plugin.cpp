@@ -76,7 +76,7 @@ private:
       return;
     }
     WC::Multiscale_result r;
-    std::optional<manifold_tools::Plateau_surface> surface;
+    std::optional<manifold_tools::Surface_choice> surface;
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
@@ -84,18 +84,17 @@ private:
       o.callback = callback;
       r = WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(WC::Euclidean_metric(*input), std::size_t(s.landmarks), s.k + 1, o);
       if(r.stopped) throw SC::Cancelled("landmarks");
-      if(s.k == 2 && r.plateau.landmarks_to >= 3 && std::isfinite(r.plateau.radius_to)) {
+      if(s.k == 2 && manifold_tools::surface_possible(r.plateau)) {
         const WC::Euclidean_metric metric(*input);
-        const std::vector<std::size_t> at(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
         std::vector<double> weights;
-        surface = manifold_tools::plateau_surface(metric, at, 4 * r.plateau.radius_to * r.plateau.radius_to, r.plateau.betti_numbers,
-                                                  false, [&]() -> const std::vector<double>& {
-                                                    WC::Weighted_witness_options w;
-                                                    w.relaxation = manifold_tools::power_relaxation(s.relaxation, r.plateau.radius_to);
-                                                    w.callback = callback;
-                                                    weights = WC::weighted_witness_complex(metric, at, 2, w).weights;
-                                                    return weights;
-                                                  });
+        surface = manifold_tools::choose_surface(metric, r, false, [&](const std::vector<std::size_t>& at, double radius)
+                                                                       -> const std::vector<double>& {
+          WC::Weighted_witness_options w;
+          w.relaxation = manifold_tools::power_relaxation(s.relaxation, radius);
+          w.callback = callback;
+          weights = WC::weighted_witness_complex(metric, at, 2, w).weights;
+          return weights;
+        });
       }
     });
     if(!error.isEmpty()) {
@@ -103,6 +102,12 @@ private:
       return;
     }
     const double seconds = double(timer.elapsed()) / 1000;
+    std::string runner_up_warning;
+    if(surface && surface->runner_up_taken) {  // as the tool: two surfaces confirm the runner-up
+      runner_up_warning = manifold_tools::runner_up_taken_warning(r.plateau, r.runner_up);
+      std::swap(r.plateau, r.runner_up);
+      r.complex = SC::Abstract_simplicial_complex();  // show_step() finds the new plateau's
+    }
     input_ = input;
     settings_ = s;
     result_ = std::move(r);
@@ -124,7 +129,8 @@ private:
     if(s.k == estimated.k && !estimated.warning.empty())
       messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(estimated.warning));
     for(const std::string& w : result_.warnings) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(w));
-    if(surface) show_surface(*surface);
+    if(!runner_up_warning.empty()) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(runner_up_warning));
+    if(surface) show_surface(surface->surface);
     show_plot();
   }
 

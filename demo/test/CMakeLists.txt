@@ -48,11 +48,11 @@ lab_run_test(lab_tangential_noisy_sphere tangential ${PROJECT_SOURCE_DIR}/test/T
 lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
   "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from.*surface of sphere3D_2646.off at the plateau's 119 landmarks: f-vector 119 351 234, Z/2 Betti numbers 1 0 1, a combinatorial 2-manifold, boundary: none")
 # tore3D_1307 (tube radius 0.3, 1307 points) is too sparse for the fine scales:
-# the longest plateau is the coarse 1 1 0 (the solid torus's), and the demo
-# shows the runner-up 1 2 1, the warning about the two, and the one that
-# the surfaces at the plateau's landmarks (1 2 1) disagree with it.
+# the longest plateau is the coarse 1 1 0 (the solid torus's); the surfaces at
+# its landmarks and at the runner-up's are tori, so the demo takes the
+# runner-up 1 2 1, as the tool does, says so, and shows its surface.
 lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
-  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 1 0 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 2 1 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers.*warning: witness complex of tore3D_1307.off: the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing weights, have the Betti numbers 1 2 1 \\(a manifold\\) and 1 2 1 \\(a manifold\\), not the plateau's 1 1 0: the complex shown is the plateau's")
+  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 1 0 from .*warning: witness complex of tore3D_1307.off: the longest plateau, 1 1 0 \\(landmarks 12 to 47\\), has no surface with its Betti numbers.*surface of tore3D_1307.off at the plateau's [0-9]+ landmarks: f-vector [0-9 ]+, Z/2 Betti numbers 1 2 1, a combinatorial 2-manifold, boundary: none")
 
 # A band 0.02 wide: k = 1 is estimated and the dimension warning shown, as in
 # the tools (no screenshot check: a curve's complex is not shaded).

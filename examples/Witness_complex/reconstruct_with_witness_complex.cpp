@@ -136,7 +136,7 @@ int main(int argc, char** argv)
     settings.callback = limited;
     const manifold_tools::Thread_limit limit(threads);
     report["threads"] = limit.threads();
-    const WC::Multiscale_result r = [&] {
+    WC::Multiscale_result r = [&] {
 #ifdef CGAL_LINKED_WITH_TBB
       if(limit.threads() > 1)
         return WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, max_landmarks, k + 1, settings);
@@ -150,25 +150,33 @@ int main(int argc, char** argv)
     // as much as the plateau's complex is on distances.
     WC::Weighted_witness_result w;
     WC::Weighted_witness_options weighting;
-    bool weights_computed = false;
-    const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
-    const auto weights = [&]() -> const std::vector<double>& {
-      if(!weights_computed) {
-        weighting.relaxation = manifold_tools::power_relaxation(relaxation, r.plateau.radius_to);
+    std::size_t weighted_landmarks = 0;
+    const auto weights_at = [&](const std::vector<std::size_t>& landmarks, double radius) -> const std::vector<double>& {
+      if(weighted_landmarks != landmarks.size() || w.weights.size() != landmarks.size()) {
+        weighting.relaxation = manifold_tools::power_relaxation(relaxation, radius);
         weighting.callback = limited;
-        w = WC::weighted_witness_complex(metric, at_plateau, k, weighting);
-        weights_computed = true;
+        w = WC::weighted_witness_complex(metric, landmarks, k, weighting);
+        weighted_landmarks = landmarks.size();
       }
       return w.weights;
     };
-    if(weighted) weights();
     // For a surface, the one extracted from the witness filtration at the
     // plateau's landmarks, or else from the weighted one: handed out when it
-    // is a manifold with the plateau's Betti numbers.
+    // is a manifold with the plateau's Betti numbers (or, confirmed by two
+    // surfaces, the runner-up's).
     std::optional<manifold_tools::Plateau_surface> surface;
-    if(k == 2 && r.plateau.landmarks_to >= 3 && std::isfinite(r.plateau.radius_to))
-      surface = manifold_tools::plateau_surface(metric, at_plateau, 4 * r.plateau.radius_to * r.plateau.radius_to,
-                                                r.plateau.betti_numbers, weighted, weights);
+    std::string runner_up_warning;
+    if(k == 2 && manifold_tools::surface_possible(r.plateau)) {
+      manifold_tools::Surface_choice c = manifold_tools::choose_surface(metric, r, weighted, weights_at);
+      if(c.runner_up_taken) {
+        runner_up_warning = manifold_tools::runner_up_taken_warning(r.plateau, r.runner_up);
+        std::swap(r.plateau, r.runner_up);
+        r.complex = SC::Abstract_simplicial_complex();  // the longest plateau's; the surface is handed out
+      }
+      surface = std::move(c.surface);
+    }
+    const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
+    if(weighted) weights_at(at_plateau, r.plateau.radius_to);
     const bool use_surface = surface && surface->found;
     const bool weighted_complex_out = weighted && !surface;  // k != 2
     const double reconstruction_seconds = since(t);
@@ -186,13 +194,13 @@ int main(int argc, char** argv)
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
     report["complex"]["weighted"] = weighted;
-    if(weights_computed)
-      report["weighted"] = {{"landmarks", r.plateau.landmarks_to}, {"relaxation_squared", weighting.relaxation},
+    if(weighted_landmarks > 0)
+      report["weighted"] = {{"landmarks", weighted_landmarks}, {"relaxation_squared", weighting.relaxation},
                             {"max_relative_weight", weighting.max_relative_weight}, {"sliver_bound", weighting.sliver_bound},
                             {"passes", weighting.passes}, {"slivers_without_weights", w.slivers_without_weights},
                             {"slivers", w.slivers}, {"landmarks_left_with_slivers", w.landmarks_left_with_slivers},
                             {"largest_weight", w.weights.empty() ? 0. : *std::max_element(w.weights.begin(), w.weights.end())},
-                            {"witnesses_per_landmark", at_plateau.empty() ? 0. : double(points.size()) / double(at_plateau.size())}};
+                            {"witnesses_per_landmark", double(points.size()) / double(weighted_landmarks)}};
     report["seed"] = seed;
     report["landmarks"] = r.landmarks.size();
     nlohmann::json scales = nlohmann::json::array();
@@ -208,10 +216,12 @@ int main(int argc, char** argv)
     };
     report["plateau"] = plateau_json(r.plateau);
     report["plateau"]["coarse_cone_fraction"] = settings.coarse_cone_fraction;
+    report["plateau"]["taken_by_surfaces"] = !runner_up_warning.empty();
     report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
     const std::size_t filling = complex.number_of_simplices(k + 1);
     std::vector<std::string> warnings = r.warnings;
     manifold_tools::add_dimension_warning(report, warnings);
+    if(!runner_up_warning.empty()) warnings.push_back(runner_up_warning);
     if(surface) {
       report["surface"] = manifold_tools::plateau_surface_json(*surface);
       if(!use_surface) warnings.push_back(manifold_tools::plateau_surface_warning(*surface, r.plateau.betti_numbers));
@@ -265,7 +275,7 @@ int main(int argc, char** argv)
         std::cout << ", landmarks " << r.runner_up.landmarks_from << " to " << r.runner_up.landmarks_to << ", length "
                   << r.runner_up.length << "\n";
       }
-      if(weights_computed)
+      if(weighted_landmarks > 0)
         std::cout << "weights: slivers " << w.slivers_without_weights << " without, " << w.slivers << " with\n";
       std::cout << (weighted_surface_out ? "weighted surface at the plateau's landmarks"
                     : use_surface        ? "surface at the plateau's landmarks"

@@ -7,6 +7,7 @@
 #define MANIFOLD_TOOLS_PLATEAU_SURFACE_H
 
 #include <CGAL/Witness_complex/Betti_plateau.h>
+#include <CGAL/Witness_complex/Multiscale_reconstruction.h>
 #include <CGAL/Witness_complex/Witness_surface.h>
 
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -74,6 +76,61 @@ Plateau_surface plateau_surface(const Metric& metric, const std::vector<std::siz
     if(p.found || hopeless) break;
   }
   return p;
+}
+
+// Whether a plateau's landmarks and scale can give a surface.
+inline bool surface_possible(const CGAL::Witness_complex::Betti_plateau& p)
+{
+  return p.landmarks_to >= 3 && std::isfinite(p.radius_to);
+}
+
+struct Surface_choice
+{
+  Plateau_surface surface;         // at the landmarks of the plateau taken
+  bool runner_up_taken = false;    // the plateau taken is the multi-scale run's runner-up
+  std::vector<std::size_t> first;  // then: the Betti numbers of the surface at the longest plateau's landmarks
+};
+
+// The surface at the plateau's landmarks; when none agrees with the
+// plateau but one is a 2-manifold with the runner-up's Betti numbers, and
+// a surface at the runner-up's landmarks agrees with the runner-up, that
+// one: two surfaces at two scales then say the runner-up is right (GUDHI's
+// tore3D_1307.off, whose longest plateau is the solid torus's).
+// `weights_at(landmarks, radius)` gives the weights of those landmarks.
+template <class Metric, class WeightsAt>
+Surface_choice choose_surface(const Metric& metric, const CGAL::Witness_complex::Multiscale_result& r, bool weighted_only,
+                              const WeightsAt& weights_at)
+{
+  const auto at = [&](const CGAL::Witness_complex::Betti_plateau& p) {
+    const std::vector<std::size_t> landmarks(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(p.landmarks_to));
+    return plateau_surface(metric, landmarks, 4 * p.radius_to * p.radius_to, p.betti_numbers, weighted_only,
+                           [&]() -> const std::vector<double>& { return weights_at(landmarks, p.radius_to); });
+  };
+  Surface_choice c;
+  c.surface = at(r.plateau);
+  if(c.surface.found || !r.runner_up.found || !surface_possible(r.runner_up)) return c;
+  for(const Tried_surface& t : c.surface.tried)
+    if(t.checks.is_manifold() && t.checks.betti_numbers == r.runner_up.betti_numbers) {
+      Plateau_surface other = at(r.runner_up);
+      if(!other.found) return c;
+      c.first = t.checks.betti_numbers;
+      c.surface = std::move(other);
+      c.runner_up_taken = true;
+      return c;
+    }
+  return c;
+}
+
+// The warning when the runner-up is taken; `longest` is the plateau left.
+inline std::string runner_up_taken_warning(const CGAL::Witness_complex::Betti_plateau& longest,
+                                           const CGAL::Witness_complex::Betti_plateau& taken)
+{
+  namespace WC = CGAL::Witness_complex;
+  return "the longest plateau, " + WC::internal::betti_text(longest.betti_numbers) + " (landmarks " +
+         std::to_string(longest.landmarks_from) + " to " + std::to_string(longest.landmarks_to) +
+         "), has no surface with its Betti numbers: the surface at its landmarks is a 2-manifold with the runner-up's " +
+         WC::internal::betti_text(taken.betti_numbers) + ", and so is the one at the runner-up's landmarks (" +
+         std::to_string(taken.landmarks_from) + " to " + std::to_string(taken.landmarks_to) + "), taken as the plateau";
 }
 
 inline nlohmann::json plateau_surface_json(const Plateau_surface& p)

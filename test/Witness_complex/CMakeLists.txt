@@ -41,14 +41,25 @@ add_test(NAME witness_tool_sphere_weighted
           "-DLESS=weighted/slivers<weighted/slivers_without_weights"
           "-DFILES=${wc_out}/sphere_weighted.txt"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-# On tore3D_1307.off the plateau is wrong (1 1 0) and the weighted surface
-# is the torus (1 2 1): they disagree, the tool warns and hands out the
-# plateau's complex.
+# The planar grid's 12 landmarks give a closed pillow (1 0 1) for a disk:
+# the weighted surface disagrees with the plateau's 1 0 0, the tool warns
+# and hands out the plateau's complex.
 add_test(NAME witness_tool_weighted_warns
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--quiet;--weighted" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: two plateaus with different Betti numbers, the second 45% as long as the first: 1 1 0 (landmarks 12 to 47, length 0.61) and 1 2 1 (landmarks 72 to 113, length 0.28)\nreconstruct_with_witness_complex: warning: the surface extracted from the weighted witness filtration at the plateau's landmarks has the Betti numbers 1 2 1 (a manifold), not the plateau's 1 1 0: the complex handed out is the plateau's\n"
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet;--weighted" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surface extracted from the weighted witness filtration at the plateau's landmarks has the Betti numbers 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
+# GUDHI's tore3D_1307.off: the longest plateau is the solid torus's (1 1 0,
+# landmarks 12 to 47); the surfaces at its landmarks and at the runner-up's
+# are tori, so the runner-up 1 2 1 is taken and its surface handed out, a
+# closed 2-manifold with V - E + F = 0; the report and a warning say so.
+add_test(NAME witness_tool_torus_runner_up_taken
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--quiet;--report;${wc_out}/tore3D.json"
+          -DREPORT=${wc_out}/tore3D.json
+          "-DCHECKS=plateau/betti_numbers_z2=[1,2,1];plateau/taken_by_surfaces=ON;plateau/landmarks_to=113;runner_up/betti_numbers_z2=[1,1,0];runner_up/landmarks_to=47;reconstruction/f_vector=[113,339,226];reconstruction/is_manifold=ON;surface/is_the_output=ON;warnings/1=thelongestplateau,110(landmarks12to47),hasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisa2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+set_tests_properties(witness_tool_torus_runner_up_taken PROPERTIES LABELS fast)
 set_tests_properties(witness_tool_weighted_warns PROPERTIES LABELS fast)
 # For k = 3 --weighted hands out the weighted witness complex: on the
 # 3-sphere at the plateau's 26 landmarks it has the Betti numbers 1 0 0 1,
@@ -179,7 +190,7 @@ wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be
 add_test(NAME witness_tool_more_landmarks_than_points
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;-m;5000;--growth;0.05;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing weights, have the Betti numbers 1 2 1 (a manifold) and 1 2 1 (a manifold), not the plateau's 1 1 0: the complex handed out is the plateau's\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the longest plateau, 1 1 0 (landmarks 12 to 47), has no surface with its Betti numbers: the surface at its landmarks is a 2-manifold with the runner-up's 1 2 1, and so is the one at the runner-up's landmarks (74 to 108), taken as the plateau\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
 wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
