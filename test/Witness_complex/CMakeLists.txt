@@ -4,43 +4,48 @@ mr_add_gtest(test_witness_landmarks Witness_complex test_landmarks.cpp test_weak
 # The command-line tool: its JSON report, diagram files and errors.
 set(wc_tool $<TARGET_FILE:reconstruct_with_witness_complex>)
 set(wc_out ${CMAKE_CURRENT_BINARY_DIR})
+# wc_tool_report(NAME [FAST] INPUT FILE [ARGS ...] CHECKS ... [LESS ...] [FILES ...]):
+# the tool on FILE with ARGS, --quiet and --report NAME.json; the report must
+# hold each "path=value" of CHECKS and "path<path" of LESS, and each file of
+# FILES must exist (cmake/check_json_report.cmake). FAST: labelled fast.
+function(wc_tool_report name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "FAST" "INPUT" "ARGS;CHECKS;LESS;FILES")
+  set(json ${wc_out}/${name}.json)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool} "-DARGS=--input;${T_INPUT};${T_ARGS};--quiet;--report;${json}"
+            -DREPORT=${json} "-DCHECKS=${T_CHECKS}" "-DLESS=${T_LESS}" "-DFILES=${T_FILES}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+  if(T_FAST)
+    set_tests_properties(${name} PROPERTIES LABELS fast)
+  endif()
+endfunction()
 # The sphere: the complex written is the surface extracted from the witness
 # filtration at the plateau's 119 landmarks, a closed 2-manifold (V - E + F = 2).
-add_test(NAME witness_tool_sphere_report
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere.json;--betti-csv;${wc_out}/sphere.csv;--betti-plot;${wc_out}/sphere.svg;--output;${wc_out}/sphere.txt"
-          -DREPORT=${wc_out}/sphere.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];landmarks=200;input/points=2646;input/ambient_dimension=3;intrinsic_dimension/source=given;complex/kind=weak;complex/relaxed=ON;reconstruction/betti_numbers_z2=[1,0,1];reconstruction/is_manifold=ON;reconstruction/f_vector=[119,351,234];surface/is_the_output=ON;surface/unused_landmarks=0;surface/has_boundary=OFF"
-          "-DFILES=${wc_out}/sphere.csv;${wc_out}/sphere.svg;${wc_out}/sphere.txt"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+wc_tool_report(witness_tool_sphere_report
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
+  ARGS -k 2 --max-landmarks 200 --growth 0.02 --betti-csv ${wc_out}/sphere.csv --betti-plot ${wc_out}/sphere.svg --output ${wc_out}/sphere.txt
+  CHECKS "plateau/betti_numbers_z2=[1,0,1]" "landmarks=200" "input/points=2646" "input/ambient_dimension=3" "intrinsic_dimension/source=given" "complex/kind=weak" "complex/relaxed=ON" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/f_vector=[119,351,234]" "surface/is_the_output=ON" "surface/unused_landmarks=0" "surface/has_boundary=OFF"
+  FILES "${wc_out}/sphere.csv" "${wc_out}/sphere.svg" "${wc_out}/sphere.txt")
 # The intrinsic dimension is estimated when it is not given.
-add_test(NAME witness_tool_dimension_by_default
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;--max-landmarks;200;--growth;0.02;--quiet;--report;${wc_out}/sphere_auto.json"
-          -DREPORT=${wc_out}/sphere_auto.json
-          "-DCHECKS=intrinsic_dimension/source=estimated;intrinsic_dimension/value=2;plateau/betti_numbers_z2=[1,0,1]"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-set_tests_properties(witness_tool_dimension_by_default PROPERTIES LABELS fast)
+wc_tool_report(witness_tool_dimension_by_default FAST
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
+  ARGS --max-landmarks 200 --growth 0.02
+  CHECKS "intrinsic_dimension/source=estimated" "intrinsic_dimension/value=2" "plateau/betti_numbers_z2=[1,0,1]")
 # A band 0.02 wide: the estimate at 20 neighbours (a curve) is used, and the
 # first warning says that 10 neighbours see a surface.
-add_test(NAME witness_tool_dimension_warning
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/thin_annulus_2000.txt;--max-landmarks;200;--quiet;--report;${wc_out}/band.json"
-          -DREPORT=${wc_out}/band.json
-          "-DCHECKS=intrinsic_dimension/value=1;intrinsic_dimension/by_neighbors/20=1;warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbours,1with20,1with40(k=1,theestimateat20neighbours,isused)"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-set_tests_properties(witness_tool_dimension_warning PROPERTIES LABELS fast)
+wc_tool_report(witness_tool_dimension_warning FAST
+  INPUT ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/thin_annulus_2000.txt
+  ARGS --max-landmarks 200
+  CHECKS "intrinsic_dimension/value=1" "intrinsic_dimension/by_neighbors/20=1" "warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbours,1with20,1with40(k=1,theestimateat20neighbours,isused)")
 # --weighted at the sphere's plateau: the weights remove slivers from the
 # weighted witness complex, and the file written is the surface from the
 # weighted witness filtration, a closed 2-manifold on the 119 landmarks.
-add_test(NAME witness_tool_sphere_weighted
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--weighted;--report;${wc_out}/sphere_weighted.json;--output;${wc_out}/sphere_weighted.txt"
-          -DREPORT=${wc_out}/sphere_weighted.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];complex/weighted=ON;weighted/passes=3;plateau/landmarks_to=119;weighted/landmarks=119;reconstruction/f_vector/0=119;reconstruction/betti_numbers_z2=[1,0,1];reconstruction/is_manifold=ON;reconstruction/complex=surfacefromtheweightedwitnessfiltrationattheplateau'slandmarks;surface/weighted=ON;surface/is_the_output=ON;surface/tried/0/weighted=ON"
-          "-DLESS=weighted/slivers<weighted/slivers_without_weights"
-          "-DFILES=${wc_out}/sphere_weighted.txt"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+wc_tool_report(witness_tool_sphere_weighted
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
+  ARGS -k 2 --max-landmarks 200 --growth 0.02 --weighted --output ${wc_out}/sphere_weighted.txt
+  CHECKS "plateau/betti_numbers_z2=[1,0,1]" "complex/weighted=ON" "weighted/passes=3" "plateau/landmarks_to=119" "weighted/landmarks=119" "reconstruction/f_vector/0=119" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/complex=surfacefromtheweightedwitnessfiltrationattheplateau'slandmarks" "surface/weighted=ON" "surface/is_the_output=ON" "surface/tried/0/weighted=ON"
+  LESS "weighted/slivers<weighted/slivers_without_weights"
+  FILES "${wc_out}/sphere_weighted.txt")
 # The planar grid's 12 landmarks give a closed pillow (1 0 1) for a disk:
 # the weighted surface disagrees with the plateau's 1 0 0, the tool warns
 # and hands out the plateau's complex.
@@ -53,71 +58,52 @@ add_test(NAME witness_tool_weighted_warns
 # landmarks 12 to 47); the surfaces at its landmarks and at the runner-up's
 # are tori, so the runner-up 1 2 1 is taken and its surface handed out, a
 # closed 2-manifold with V - E + F = 0; the report and a warning say so.
-add_test(NAME witness_tool_torus_runner_up_taken
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--quiet;--report;${wc_out}/tore3D.json"
-          -DREPORT=${wc_out}/tore3D.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,2,1];plateau/taken_by_surfaces=ON;plateau/landmarks_to=113;runner_up/betti_numbers_z2=[1,1,0];runner_up/landmarks_to=47;reconstruction/f_vector=[113,339,226];reconstruction/is_manifold=ON;surface/is_the_output=ON;warnings/1=thelongestplateau,110(landmarks12to47),hasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisa2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-set_tests_properties(witness_tool_torus_runner_up_taken PROPERTIES LABELS fast)
+wc_tool_report(witness_tool_torus_runner_up_taken FAST
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
+  ARGS -k 2
+  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/taken_by_surfaces=ON" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/1=thelongestplateau,110(landmarks12to47),hasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisa2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau")
 set_tests_properties(witness_tool_weighted_warns PROPERTIES LABELS fast)
 # For k = 3 --weighted hands out the weighted witness complex: on the
 # 3-sphere at the plateau's 26 landmarks it has the Betti numbers 1 0 0 1,
 # with fewer slivers than without weights but some left, and the warning
 # says that the witnesses are too few for the theory's guarantee.
-add_test(NAME witness_tool_three_sphere_weighted
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;3;--max-landmarks;100;--weighted;--quiet;--report;${wc_out}/s3_weighted.json"
-          -DREPORT=${wc_out}/s3_weighted.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];reconstruction/complex=weightedwitnesscomplexattheplateau'slandmarks;reconstruction/betti_numbers_z2=[1,0,0,1];weighted/landmarks=26;warnings/1=theweightedwitnesscomplexkeeps187ofthe292sliverstherearewithoutweights:theguaranteeofBoissonnat,GuibasandOudotneedswitnessesmuchdenserthanthe76perlandmarkhere"
-          "-DLESS=weighted/slivers<weighted/slivers_without_weights"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+wc_tool_report(witness_tool_three_sphere_weighted
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off
+  ARGS -k 3 --max-landmarks 100 --weighted
+  CHECKS "plateau/betti_numbers_z2=[1,0,0,1]" "reconstruction/complex=weightedwitnesscomplexattheplateau'slandmarks" "reconstruction/betti_numbers_z2=[1,0,0,1]" "weighted/landmarks=26" "warnings/1=theweightedwitnesscomplexkeeps187ofthe292sliverstherearewithoutweights:theguaranteeofBoissonnat,GuibasandOudotneedswitnessesmuchdenserthanthe76perlandmarkhere"
+  LESS "weighted/slivers<weighted/slivers_without_weights")
 # The strong and lazy complexes on the same sphere: the same plateau.
 foreach(kind strong lazy)
-  add_test(NAME witness_tool_sphere_${kind}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-            "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--max-landmarks;200;--growth;0.02;--quiet;--complex;${kind};--relaxation;0.1;--report;${wc_out}/sphere_${kind}.json"
-            -DREPORT=${wc_out}/sphere_${kind}.json
-            "-DCHECKS=plateau/betti_numbers_z2=[1,0,1];complex/kind=${kind};reconstruction/betti_numbers_z2/2=1"
-            -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-  set_tests_properties(witness_tool_sphere_${kind} PROPERTIES LABELS fast)
+  wc_tool_report(witness_tool_sphere_${kind} FAST
+    INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
+    ARGS -k 2 --max-landmarks 200 --growth 0.02 --complex ${kind} --relaxation 0.1
+    CHECKS "plateau/betti_numbers_z2=[1,0,1]" "complex/kind=${kind}" "reconstruction/betti_numbers_z2/2=1")
 endforeach()
 # The 3-sphere (2000 points in R^4): the strong complex relaxed by 0.6 of the scale.
-add_test(NAME witness_tool_three_sphere_strong
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;-k;3;--max-landmarks;300;--growth;0.02;--quiet;--complex;strong;--relaxation;0.6;--report;${wc_out}/s3.json"
-          -DREPORT=${wc_out}/s3.json "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];complex/kind=strong"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-set_tests_properties(witness_tool_three_sphere_strong PROPERTIES LABELS fast)
+wc_tool_report(witness_tool_three_sphere_strong FAST
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off
+  ARGS -k 3 --max-landmarks 300 --growth 0.02 --complex strong --relaxation 0.6
+  CHECKS "plateau/betti_numbers_z2=[1,0,0,1]" "complex/kind=strong")
 # SO(3) = RP^3 in R^9: the relaxed weak complex (the default) finds Betti numbers 1 1 1 1.
 # SO(3) in R^9 and the 3-sphere in R^4 with the file alone: the dimension
 # estimated, the defaults' plateau (the coarse steps, nearly cones, left out).
-add_test(NAME witness_tool_so3
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;--quiet;--report;${wc_out}/so3.json"
-          -DREPORT=${wc_out}/so3.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,1,1,1];intrinsic_dimension/value=3;input/ambient_dimension=9;reconstruction/betti_numbers_z2=[1,1,1,1];complex/relaxed=ON;landmarks=1000;warnings=[]"
-          "-DLESS=runner_up/length_log_scale<plateau/length_log_scale"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-add_test(NAME witness_tool_three_sphere
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off;--quiet;--report;${wc_out}/s3_defaults.json"
-          -DREPORT=${wc_out}/s3_defaults.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,0,0,1];intrinsic_dimension/value=3;scales/1/coarse=ON;scales/30/coarse=OFF"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
-set_tests_properties(witness_tool_three_sphere PROPERTIES LABELS fast)
+wc_tool_report(witness_tool_so3
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off
+  CHECKS "plateau/betti_numbers_z2=[1,1,1,1]" "intrinsic_dimension/value=3" "input/ambient_dimension=9" "reconstruction/betti_numbers_z2=[1,1,1,1]" "complex/relaxed=ON" "landmarks=1000" "warnings=[]"
+  LESS "runner_up/length_log_scale<plateau/length_log_scale")
+wc_tool_report(witness_tool_three_sphere FAST
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off
+  CHECKS "plateau/betti_numbers_z2=[1,0,0,1]" "intrinsic_dimension/value=3" "scales/1/coarse=ON" "scales/30/coarse=OFF")
 # The Klein bottle in R^5 (Kl.off, 10^4 points of a 100 x 100 grid): relaxed by
 # a whole scale, 1 2 1 from about 1450 landmarks on, without --closed (the
 # contractible start, 2 to 20 landmarks, is made of coarse steps). With the
 # defaults (relaxation 0.1, 1000 landmarks) this grid gives 1 0 1: the manual
 # says so.
-add_test(NAME witness_tool_klein_bottle
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off;-k;2;--max-landmarks;6000;--growth;0.02;--relaxation;1;--quiet;--report;${wc_out}/klein.json"
-          -DREPORT=${wc_out}/klein.json
-          "-DCHECKS=plateau/betti_numbers_z2=[1,2,1];plateau/closed_manifold_betti=ON;complex/closed=OFF;input/ambient_dimension=5;reconstruction/betti_numbers_z2=[1,2,1]"
-          "-DLESS=plateau/landmarks_from<plateau/landmarks_to"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+wc_tool_report(witness_tool_klein_bottle
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off
+  ARGS -k 2 --max-landmarks 6000 --growth 0.02 --relaxation 1
+  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/closed_manifold_betti=ON" "complex/closed=OFF" "input/ambient_dimension=5" "reconstruction/betti_numbers_z2=[1,2,1]"
+  LESS "plateau/landmarks_from<plateau/landmarks_to")
 # The planar grid (64 points) has no fine plateau: the coarse start is the
 # plateau, and the warnings say so.
 add_test(NAME witness_tool_warnings
@@ -196,12 +182,12 @@ set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS f
 wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --time-limit -1)
 # The time limit stops the insertions; the steps so far give the plateau and the files.
-add_test(NAME witness_tool_time_limit
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--max-landmarks;10000;--time-limit;1;--quiet;--report;${wc_out}/so3_limited.json;--output;${wc_out}/so3_limited.txt"
-          -DREPORT=${wc_out}/so3_limited.json "-DCHECKS=time_limit/reached=ON;time_limit/seconds=1.0"
-          "-DLESS=landmarks<input/points" "-DFILES=${wc_out}/so3_limited.txt"
-          -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
+wc_tool_report(witness_tool_time_limit
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off
+  ARGS -k 3 --max-landmarks 10000 --time-limit 1 --output ${wc_out}/so3_limited.txt
+  CHECKS "time_limit/reached=ON" "time_limit/seconds=1.0"
+  LESS "landmarks<input/points"
+  FILES "${wc_out}/so3_limited.txt")
 # The same input gives byte-identical files, run to run.
 foreach(run a b)
   add_test(NAME witness_tool_determinism_${run}
