@@ -91,11 +91,17 @@ struct Surface_choice
   std::vector<std::size_t> first;  // then: the Betti numbers of the surface at the longest plateau's landmarks
 };
 
-// The surface at the plateau's landmarks; when none agrees with the
-// plateau but one is a 2-manifold with the runner-up's Betti numbers, and
-// a surface at the runner-up's landmarks agrees with the runner-up, that
-// one: two surfaces at two scales then say the runner-up is right (GUDHI's
-// tore3D_1307.off, whose longest plateau is the solid torus's).
+// The surface at the plateau's landmarks. When none agrees with the
+// plateau, the plateau's Betti numbers are no closed surface's (they fail
+// Z/2 Poincare duality), and one is a closed 2-manifold with the runner-up's
+// Betti numbers, which are a closed surface's, and a surface at the
+// runner-up's landmarks agrees with the runner-up and is closed too: that
+// one. Two closed surfaces at two scales then contradict a plateau that no
+// closed surface can have (GUDHI's tore3D_1307.off, whose longest plateau
+// is the solid torus's 1 1 0). Where the plateau could be a closed
+// surface's, surfaces do not overrule it: on Kl.off at relaxation 0.5 the
+// surfaces at both plateaus' landmarks are 1 4 1, and the runner-up 1 4 1
+// is wrong.
 // `weights_at(landmarks, radius)` gives the weights of those landmarks.
 template <class Metric, class WeightsAt>
 Surface_choice choose_surface(const Metric& metric, const CGAL::Witness_complex::Multiscale_result& r, bool weighted_only,
@@ -108,11 +114,13 @@ Surface_choice choose_surface(const Metric& metric, const CGAL::Witness_complex:
   };
   Surface_choice c;
   c.surface = at(r.plateau);
-  if(c.surface.found || !r.runner_up.found || !surface_possible(r.runner_up)) return c;
+  if(c.surface.found || r.plateau.closed_manifold_betti || !r.runner_up.found || !r.runner_up.closed_manifold_betti ||
+     !surface_possible(r.runner_up))
+    return c;
   for(const Tried_surface& t : c.surface.tried)
-    if(t.checks.is_manifold() && t.checks.betti_numbers == r.runner_up.betti_numbers) {
+    if(t.checks.is_manifold() && !t.checks.has_boundary() && t.checks.betti_numbers == r.runner_up.betti_numbers) {
       Plateau_surface other = at(r.runner_up);
-      if(!other.found) return c;
+      if(!other.found || other.tried.back().checks.has_boundary()) return c;
       c.first = t.checks.betti_numbers;
       c.surface = std::move(other);
       c.runner_up_taken = true;
@@ -128,7 +136,7 @@ inline std::string runner_up_taken_warning(const CGAL::Witness_complex::Betti_pl
   namespace WC = CGAL::Witness_complex;
   return "the longest plateau, " + WC::internal::betti_text(longest.betti_numbers) + " (landmarks " +
          std::to_string(longest.landmarks_from) + " to " + std::to_string(longest.landmarks_to) +
-         "), has no surface with its Betti numbers: the surface at its landmarks is a 2-manifold with the runner-up's " +
+         "), is no closed surface's and has no surface with its Betti numbers: the surface at its landmarks is a closed 2-manifold with the runner-up's " +
          WC::internal::betti_text(taken.betti_numbers) + ", and so is the one at the runner-up's landmarks (" +
          std::to_string(taken.landmarks_from) + " to " + std::to_string(taken.landmarks_to) + "), taken as the plateau";
 }

@@ -61,7 +61,7 @@ add_test(NAME witness_tool_weighted_warns
 wc_tool_report(witness_tool_torus_runner_up_taken FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
   ARGS -k 2
-  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/taken_by_surfaces=ON" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/1=thelongestplateau,110(landmarks12to47),hasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisa2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau")
+  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/taken_by_surfaces=ON" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/1=thelongestplateau,110(landmarks12to47),isnoclosedsurface'sandhasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisaclosed2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau")
 set_tests_properties(witness_tool_weighted_warns PROPERTIES LABELS fast)
 # For k = 3 --weighted hands out the weighted witness complex: on the
 # 3-sphere at the plateau's 26 landmarks it has the Betti numbers 1 0 0 1,
@@ -176,7 +176,7 @@ wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be
 add_test(NAME witness_tool_more_landmarks_than_points
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;-m;5000;--growth;0.05;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the longest plateau, 1 1 0 (landmarks 12 to 47), has no surface with its Betti numbers: the surface at its landmarks is a 2-manifold with the runner-up's 1 2 1, and so is the one at the runner-up's landmarks (74 to 108), taken as the plateau\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the longest plateau, 1 1 0 (landmarks 12 to 47), is no closed surface's and has no surface with its Betti numbers: the surface at its landmarks is a closed 2-manifold with the runner-up's 1 2 1, and so is the one at the runner-up's landmarks (74 to 108), taken as the plateau\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
 wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
