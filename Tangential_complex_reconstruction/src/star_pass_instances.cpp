@@ -1,0 +1,26 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The star pass of the tangential complex (its four regular triangulations,
+// k = 1, 2, 3 and dynamic), compiled once for the tools, tests and demo of
+// this project, which then include the headers with
+// CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_STAR_PASS_COMPILED defined.
+
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+template void star_pass<CGAL::Sequential_tag>(const Star_pass_input&, const std::vector<std::uint32_t>*,
+                                              std::vector<double>&, std::vector<Star_pass_output>&,
+                                              Simplicial_complex_d::internal::Progress_reporter&);
+#ifdef CGAL_LINKED_WITH_TBB
+template void star_pass<CGAL::Parallel_tag>(const Star_pass_input&, const std::vector<std::uint32_t>*,
+                                            std::vector<double>&, std::vector<Star_pass_output>&,
+                                            Simplicial_complex_d::internal::Progress_reporter&);
+#endif
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
