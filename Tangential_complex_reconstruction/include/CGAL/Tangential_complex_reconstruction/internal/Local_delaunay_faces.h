@@ -31,10 +31,12 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 // The k-faces of that triangulation of the points `ids`, with all their
-// vertices in `allowed` (sorted); sorted, without repetitions.
-inline std::vector<Simplex_key> local_delaunay_faces(const Simplicial_complex_d::Point_cloud_d& points,
-                                                     const std::vector<std::uint32_t>& ids, int k,
-                                                     const std::vector<std::uint32_t>& allowed)
+// vertices in `allowed` (sorted); sorted, without repetitions. A template
+// over the kernel so that it can be compiled once (see Local_star_dispatch.h).
+template <class Kernel>
+std::vector<Simplex_key> local_delaunay_faces_in(const Simplicial_complex_d::Point_cloud_d& points,
+                                                 const std::vector<std::uint32_t>& ids, int k,
+                                                 const std::vector<std::uint32_t>& allowed)
 {
   const int d = k + 1;
   if(ids.size() < std::size_t(d) + 1) return {};
@@ -52,14 +54,13 @@ inline std::vector<Simplex_key> local_delaunay_faces(const Simplicial_complex_d:
     Y = X * pca.axes.leftCols(d);
   }
 
-  using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
   using Triangulation = CGAL::Delaunay_triangulation<Kernel>;
   Triangulation dt(d);
-  std::map<Triangulation::Vertex_handle, std::uint32_t> id_of;
+  std::map<typename Triangulation::Vertex_handle, std::uint32_t> id_of;
   for(Eigen::Index r = 0; r < n; ++r) {
     std::vector<double> c(static_cast<std::size_t>(d));
     for(int j = 0; j < d; ++j) c[std::size_t(j)] = Y(r, j);
-    id_of.emplace(dt.insert(Kernel::Point_d(c.begin(), c.end())), ids[std::size_t(r)]);  // a repeated point keeps its first id
+    id_of.emplace(dt.insert(typename Kernel::Point_d(c.begin(), c.end())), ids[std::size_t(r)]);  // a repeated point keeps its first id
   }
   if(dt.current_dimension() != d) return {};
 
@@ -74,6 +75,18 @@ inline std::vector<Simplex_key> local_delaunay_faces(const Simplicial_complex_d:
         faces.insert(f);
     }
   return std::vector<Simplex_key>(faces.begin(), faces.end());
+}
+
+#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TRIANGULATIONS_COMPILED
+extern template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
+    const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);
+#endif
+
+inline std::vector<Simplex_key> local_delaunay_faces(const Simplicial_complex_d::Point_cloud_d& points,
+                                                     const std::vector<std::uint32_t>& ids, int k,
+                                                     const std::vector<std::uint32_t>& allowed)
+{
+  return local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(points, ids, k, allowed);
 }
 
 } // namespace internal

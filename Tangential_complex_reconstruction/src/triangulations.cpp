@@ -1,11 +1,13 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The star pass of the tangential complex (its four regular triangulations,
-// k = 1, 2, 3 and dynamic), compiled once for the tools, tests and demo of
-// this project, which then include the headers with
-// CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_STAR_PASS_COMPILED defined.
+// The triangulations of the tangential complex, compiled once for the tools,
+// tests and demo of this project, which then include the headers with
+// CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TRIANGULATIONS_COMPILED defined: the star
+// pass (four regular triangulations, k = 1, 2, 3 and dynamic) and the
+// repair's local Delaunay triangulation.
 
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
 
 namespace CGAL {
@@ -20,6 +22,8 @@ template void star_pass<CGAL::Parallel_tag>(const Star_pass_input&, const std::v
                                             std::vector<double>&, std::vector<Star_pass_output>&,
                                             Simplicial_complex_d::internal::Progress_reporter&);
 #endif
+template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
+    const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction
