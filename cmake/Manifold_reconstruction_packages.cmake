@@ -21,19 +21,20 @@ foreach(package Tangential_complex_reconstruction Witness_complex)
   endif()
 endforeach()
 
-# In this tree the tangential complex's star pass (four regular
-# triangulations, most of a translation unit's compile time) is compiled
-# once and linked; installed, the package stays header-only.
-add_library(tangential_triangulations STATIC Tangential_complex_reconstruction/src/triangulations.cpp)
-target_include_directories(tangential_triangulations PRIVATE ${PROJECT_SOURCE_DIR}/Tangential_complex_reconstruction/include)
-target_link_libraries(tangential_triangulations PUBLIC Simplicial_complex_d)
+# In this tree the tangential complex's heaviest templates (its
+# triangulations and the removal of inconsistencies, most of a translation
+# unit's compile time) are compiled once and linked; installed, the package
+# stays header-only.
+add_library(tangential_instances STATIC Tangential_complex_reconstruction/src/instances.cpp)
+target_include_directories(tangential_instances PRIVATE ${PROJECT_SOURCE_DIR}/Tangential_complex_reconstruction/include)
+target_link_libraries(tangential_instances PUBLIC Simplicial_complex_d)
 if(TARGET CGAL::TBB_support)
-  target_link_libraries(tangential_triangulations PUBLIC CGAL::TBB_support)
+  target_link_libraries(tangential_instances PUBLIC CGAL::TBB_support)
 endif()
-set_target_properties(tangential_triangulations PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(Tangential_complex_reconstruction INTERFACE $<BUILD_INTERFACE:tangential_triangulations>)
+set_target_properties(tangential_instances PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(Tangential_complex_reconstruction INTERFACE $<BUILD_INTERFACE:tangential_instances>)
 target_compile_definitions(Tangential_complex_reconstruction INTERFACE
-  $<BUILD_INTERFACE:CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TRIANGULATIONS_COMPILED>)
+  $<BUILD_INTERFACE:CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED>)
 
 set(MR_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Manifold_reconstruction)
 install(TARGETS ${MR_PACKAGES} EXPORT Manifold_reconstruction_targets)

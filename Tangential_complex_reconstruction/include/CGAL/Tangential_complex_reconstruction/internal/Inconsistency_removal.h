@@ -90,82 +90,9 @@ public:
     max_move_ = std::sqrt(max_weight_);  // moves are capped likewise
   }
 
-  Removal_outcome run()
-  {
-    const auto start = start_ = Clock::now();
-    Removal_outcome outcome;
-    search_ = std::make_unique<Search>(s_.points);
-    const std::size_t width = std::size_t(s_.k) + 1;
-    counts_.push_back(s_.inconsistent.size() / width);
-    double last_round_seconds = 0;
-    while(!s_.inconsistent.empty() && outcome.rounds < settings_.max_rounds) {
-      if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");  // rounds may remove nothing
-      // After the first round, and whenever the rounds have halved the
-      // inconsistencies since the last try, a repair that leaves nothing ends
-      // the removal (it fails on regions too large).
-      const std::size_t now = s_.inconsistent.size() / width;
-      if(settings_.repair && outcome.rounds > 0 && 2 * now <= repair_tried_at_) {
-        repair_tried_at_ = now;
-        if(repair(outcome, false, settings_.time_limit_seconds)) break;
-      }
-      // Stop when another round as long as the last one would pass the limit.
-      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-      if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > settings_.time_limit_seconds) {
-        outcome.time_limit_reached = true;
-        break;
-      }
-      const auto round_start = Clock::now();
-      std::vector<std::uint32_t> q(s_.inconsistent);
-      std::sort(q.begin(), q.end());
-      q.erase(std::unique(q.begin(), q.end()), q.end());
-      std::vector<std::uint32_t> changed;
-      std::vector<std::uint32_t> affected;
-      const Inconsistency_removal_strategy strategy = current_strategy();
-      if(strategy == Inconsistency_removal_strategy::skyline_weights) changed = skyline_round(q);
-      if(strategy != Inconsistency_removal_strategy::perturb_positions) {
-        if(changed.empty()) changed = perturb_weights(q);
-        affected = touched_(*search_, changed, true, true);
-      } else {
-        affected = touched_(*search_, q, true, false);  // stars the points leave
-        perturb_positions(q);
-        search_ = std::make_unique<Search>(s_.points);
-        std::vector<std::uint32_t> more = touched_(*search_, q, false, true);  // and those they break where they land
-        affected.insert(affected.end(), more.begin(), more.end());
-        std::sort(affected.begin(), affected.end());
-        affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-        changed = q;
-      }
-      recompute(affected);
-      s_.inconsistent = inconsistent_simplices<ConcurrencyTag>(s_.stars, width);
-      counts_.push_back(s_.inconsistent.size() / width);
-      if(settings_.strategy == Inconsistency_removal_strategy::automatic) keep_if_best();
-      ++outcome.rounds;
-      outcome.changed_points += changed.size();
-      outcome.recomputed_stars += affected.size();
-      const std::size_t removed = counts_.front() - (std::min)(counts_.front(), *std::min_element(counts_.begin(), counts_.end()));
-      if(removed > reported_) { progress_.advance(removed - reported_); reported_ = removed; }
-      last_round_seconds = std::chrono::duration<double>(Clock::now() - round_start).count();
-    }
-    if(best_ && best_->inconsistent.size() < s_.inconsistent.size()) {  // moves made it worse: back to the best
-      s_.points = best_->points;
-      s_.stars = best_->stars;
-      s_.max_squared_radius = best_->max_squared_radius;
-      s_.truncated = best_->truncated;
-      s_.squared_weights = best_->squared_weights;
-      s_.inconsistent = best_->inconsistent;
-      moving_ = best_->moving;
-    }
-    // The last repair keeps what it could fill; it stops at the time limit,
-    // or a quarter of it after it starts when the rounds took it all.
-    if(settings_.repair && !s_.inconsistent.empty()) {
-      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-      repair(outcome, true, (std::max)(settings_.time_limit_seconds, elapsed + settings_.time_limit_seconds / 4));
-    }
-    if(outcome.repair.untried_regions > 0) outcome.time_limit_reached = true;
-    outcome.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    outcome.moved_points = moving_ || settings_.strategy == Inconsistency_removal_strategy::perturb_positions;
-    return outcome;
-  }
+  // Defined below the class, not inline: a project that compiles it once
+  // can make it extern (see Local_star_dispatch.h).
+  Removal_outcome run();
 
 private:
   // Weight ranges are capped at omega^2 times the 99th percentile of l_p^2:
@@ -354,6 +281,91 @@ private:
   // Recomputations report through the rounds, but ask whether to go on.
   Simplicial_complex_d::Progress_callback poll_ = [this](const Simplicial_complex_d::Progress&) { return progress_.poll(); };
 };
+
+template <class ConcurrencyTag>
+Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
+{
+  const auto start = start_ = Clock::now();
+  Removal_outcome outcome;
+  search_ = std::make_unique<Search>(s_.points);
+  const std::size_t width = std::size_t(s_.k) + 1;
+  counts_.push_back(s_.inconsistent.size() / width);
+  double last_round_seconds = 0;
+  while(!s_.inconsistent.empty() && outcome.rounds < settings_.max_rounds) {
+    if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");  // rounds may remove nothing
+    // After the first round, and whenever the rounds have halved the
+    // inconsistencies since the last try, a repair that leaves nothing ends
+    // the removal (it fails on regions too large).
+    const std::size_t now = s_.inconsistent.size() / width;
+    if(settings_.repair && outcome.rounds > 0 && 2 * now <= repair_tried_at_) {
+      repair_tried_at_ = now;
+      if(repair(outcome, false, settings_.time_limit_seconds)) break;
+    }
+    // Stop when another round as long as the last one would pass the limit.
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > settings_.time_limit_seconds) {
+      outcome.time_limit_reached = true;
+      break;
+    }
+    const auto round_start = Clock::now();
+    std::vector<std::uint32_t> q(s_.inconsistent);
+    std::sort(q.begin(), q.end());
+    q.erase(std::unique(q.begin(), q.end()), q.end());
+    std::vector<std::uint32_t> changed;
+    std::vector<std::uint32_t> affected;
+    const Inconsistency_removal_strategy strategy = current_strategy();
+    if(strategy == Inconsistency_removal_strategy::skyline_weights) changed = skyline_round(q);
+    if(strategy != Inconsistency_removal_strategy::perturb_positions) {
+      if(changed.empty()) changed = perturb_weights(q);
+      affected = touched_(*search_, changed, true, true);
+    } else {
+      affected = touched_(*search_, q, true, false);  // stars the points leave
+      perturb_positions(q);
+      search_ = std::make_unique<Search>(s_.points);
+      std::vector<std::uint32_t> more = touched_(*search_, q, false, true);  // and those they break where they land
+      affected.insert(affected.end(), more.begin(), more.end());
+      std::sort(affected.begin(), affected.end());
+      affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+      changed = q;
+    }
+    recompute(affected);
+    s_.inconsistent = inconsistent_simplices<ConcurrencyTag>(s_.stars, width);
+    counts_.push_back(s_.inconsistent.size() / width);
+    if(settings_.strategy == Inconsistency_removal_strategy::automatic) keep_if_best();
+    ++outcome.rounds;
+    outcome.changed_points += changed.size();
+    outcome.recomputed_stars += affected.size();
+    const std::size_t removed = counts_.front() - (std::min)(counts_.front(), *std::min_element(counts_.begin(), counts_.end()));
+    if(removed > reported_) { progress_.advance(removed - reported_); reported_ = removed; }
+    last_round_seconds = std::chrono::duration<double>(Clock::now() - round_start).count();
+  }
+  if(best_ && best_->inconsistent.size() < s_.inconsistent.size()) {  // moves made it worse: back to the best
+    s_.points = best_->points;
+    s_.stars = best_->stars;
+    s_.max_squared_radius = best_->max_squared_radius;
+    s_.truncated = best_->truncated;
+    s_.squared_weights = best_->squared_weights;
+    s_.inconsistent = best_->inconsistent;
+    moving_ = best_->moving;
+  }
+  // The last repair keeps what it could fill; it stops at the time limit,
+  // or a quarter of it after it starts when the rounds took it all.
+  if(settings_.repair && !s_.inconsistent.empty()) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    repair(outcome, true, (std::max)(settings_.time_limit_seconds, elapsed + settings_.time_limit_seconds / 4));
+  }
+  if(outcome.repair.untried_regions > 0) outcome.time_limit_reached = true;
+  outcome.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  outcome.moved_points = moving_ || settings_.strategy == Inconsistency_removal_strategy::perturb_positions;
+  return outcome;
+}
+
+#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
+extern template class Inconsistency_remover<CGAL::Sequential_tag>;
+#ifdef CGAL_LINKED_WITH_TBB
+extern template class Inconsistency_remover<CGAL::Parallel_tag>;
+#endif
+#endif
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction

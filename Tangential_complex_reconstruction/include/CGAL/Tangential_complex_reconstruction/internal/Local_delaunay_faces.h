@@ -77,7 +77,7 @@ std::vector<Simplex_key> local_delaunay_faces_in(const Simplicial_complex_d::Poi
   return std::vector<Simplex_key>(faces.begin(), faces.end());
 }
 
-#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TRIANGULATIONS_COMPILED
+#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
 extern template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
     const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);
 #endif

@@ -212,11 +212,12 @@ void star_pass(const Star_pass_input& in, const std::vector<std::uint32_t>* subs
 }
 
 // The star pass instantiates four regular triangulations, most of the
-// compile time of a file using the package. A project that compiles them
-// once (src/triangulations.cpp, as this one's build does) defines
-// CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TRIANGULATIONS_COMPILED; others get them
-// from the header, as before.
-#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TRIANGULATIONS_COMPILED
+// compile time of a file using the package. A project that compiles it once
+// (with the removal of inconsistencies and the local Delaunay faces: see
+// src/instances.cpp, as this one's build does) defines
+// CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED; others get them
+// from the headers.
+#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
 extern template void star_pass<CGAL::Sequential_tag>(const Star_pass_input&, const std::vector<std::uint32_t>*,
                                                      std::vector<double>&, std::vector<Star_pass_output>&,
                                                      Simplicial_complex_d::internal::Progress_reporter&);
