@@ -89,10 +89,7 @@ private:
         std::vector<double> weights;
         surface = manifold_tools::choose_surface(metric, r, false, [&](const std::vector<std::size_t>& at, double radius)
                                                                        -> const std::vector<double>& {
-          WC::Weighted_witness_options w;
-          w.relaxation = manifold_tools::power_relaxation(s.relaxation, radius);
-          w.callback = callback;
-          weights = WC::weighted_witness_complex(metric, at, 2, w).weights;
+          weights = WC::weighted_witness_complex(metric, at, 2, manifold_tools::plateau_weighting(s.relaxation, radius, callback)).weights;
           return weights;
         });
       }

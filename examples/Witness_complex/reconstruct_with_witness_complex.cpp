@@ -152,9 +152,8 @@ int main(int argc, char** argv)
     WC::Weighted_witness_options weighting;
     std::size_t weighted_landmarks = 0;
     const auto weights_at = [&](const std::vector<std::size_t>& landmarks, double radius) -> const std::vector<double>& {
-      if(weighted_landmarks != landmarks.size() || w.weights.size() != landmarks.size()) {
-        weighting.relaxation = manifold_tools::power_relaxation(relaxation, radius);
-        weighting.callback = limited;
+      if(weighted_landmarks != landmarks.size()) {  // landmarks are a prefix: their number tells them
+        weighting = manifold_tools::plateau_weighting(relaxation, radius, limited);
         w = WC::weighted_witness_complex(metric, landmarks, k, weighting);
         weighted_landmarks = landmarks.size();
       }
@@ -194,13 +193,14 @@ int main(int argc, char** argv)
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};
     if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
     report["complex"]["weighted"] = weighted;
+    const double witnesses_per_landmark = weighted_landmarks > 0 ? double(points.size()) / double(weighted_landmarks) : 0.;
     if(weighted_landmarks > 0)
       report["weighted"] = {{"landmarks", weighted_landmarks}, {"relaxation_squared", weighting.relaxation},
                             {"max_relative_weight", weighting.max_relative_weight}, {"sliver_bound", weighting.sliver_bound},
                             {"passes", weighting.passes}, {"slivers_without_weights", w.slivers_without_weights},
                             {"slivers", w.slivers}, {"landmarks_left_with_slivers", w.landmarks_left_with_slivers},
                             {"largest_weight", w.weights.empty() ? 0. : *std::max_element(w.weights.begin(), w.weights.end())},
-                            {"witnesses_per_landmark", double(points.size()) / double(weighted_landmarks)}};
+                            {"witnesses_per_landmark", witnesses_per_landmark}};
     report["seed"] = seed;
     report["landmarks"] = r.landmarks.size();
     nlohmann::json scales = nlohmann::json::array();
@@ -246,7 +246,7 @@ int main(int argc, char** argv)
       warnings.push_back("the weighted witness complex keeps " + std::to_string(w.slivers) + " of the " +
                          std::to_string(w.slivers_without_weights) + " slivers there are without weights: the guarantee of " +
                          "Boissonnat, Guibas and Oudot needs witnesses much denser than the " +
-                         std::to_string(at_plateau.empty() ? 0 : points.size() / at_plateau.size()) + " per landmark here");
+                         std::to_string(std::size_t(witnesses_per_landmark)) + " per landmark here");
     if(weighted_complex_out && betti != r.plateau.betti_numbers)
       warnings.push_back("the weighted witness complex has the Betti numbers " + WC::internal::betti_text(betti) +
                          ", not the plateau's " + WC::internal::betti_text(r.plateau.betti_numbers) +

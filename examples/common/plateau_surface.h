@@ -8,6 +8,7 @@
 
 #include <CGAL/Witness_complex/Betti_plateau.h>
 #include <CGAL/Witness_complex/Multiscale_reconstruction.h>
+#include <CGAL/Witness_complex/Weighted_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_surface.h>
 
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
@@ -35,10 +36,18 @@ struct Plateau_surface
   bool found = false;
 };
 
-// The relaxation on power distances matching a relaxation `rho` on
-// distances at the scale `r`: d <= d_j + rho r, for d_j about r, is
-// d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2.
-inline double power_relaxation(double rho, double r) { return ((1 + rho) * (1 + rho) - 1) * r * r; }
+// The settings of the sliver-removing weights at a plateau's landmarks: the
+// relaxation on power distances matching a relaxation `rho` on distances at
+// the scale `r` (d <= d_j + rho r, for d_j about r, is
+// d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2).
+inline CGAL::Witness_complex::Weighted_witness_options
+plateau_weighting(double rho, double r, const CGAL::Simplicial_complex_d::Progress_callback& callback)
+{
+  CGAL::Witness_complex::Weighted_witness_options o;
+  o.relaxation = ((1 + rho) * (1 + rho) - 1) * r * r;
+  o.callback = callback;
+  return o;
+}
 
 // How far Betti numbers are from the plateau's: the sum of the differences.
 inline std::size_t betti_distance(std::vector<std::size_t> a, std::vector<std::size_t> b)
@@ -86,9 +95,8 @@ inline bool surface_possible(const CGAL::Witness_complex::Betti_plateau& p)
 
 struct Surface_choice
 {
-  Plateau_surface surface;         // at the landmarks of the plateau taken
-  bool runner_up_taken = false;    // the plateau taken is the multi-scale run's runner-up
-  std::vector<std::size_t> first;  // then: the Betti numbers of the surface at the longest plateau's landmarks
+  Plateau_surface surface;       // at the landmarks of the plateau taken
+  bool runner_up_taken = false;  // the plateau taken is the multi-scale run's runner-up
 };
 
 // The surface at the plateau's landmarks. When none agrees with the
@@ -121,7 +129,6 @@ Surface_choice choose_surface(const Metric& metric, const CGAL::Witness_complex:
     if(t.checks.is_manifold() && !t.checks.has_boundary() && t.checks.betti_numbers == r.runner_up.betti_numbers) {
       Plateau_surface other = at(r.runner_up);
       if(!other.found || other.tried.back().checks.has_boundary()) return c;
-      c.first = t.checks.betti_numbers;
       c.surface = std::move(other);
       c.runner_up_taken = true;
       return c;

@@ -69,13 +69,12 @@ weighted_witness_filtration(const Metric& metric, const std::vector<std::size_t>
   if(max_dimension < 0) throw std::invalid_argument("max_dimension must be at least 0, got " + std::to_string(max_dimension));
   internal::check_relaxation(max_value);
   const std::vector<double> squared = internal::squared_weights(weights, landmarks.size());
-  for(std::size_t l : landmarks)
-    if(l >= metric.number_of_points()) throw std::invalid_argument("landmark " + std::to_string(l) + " is not a point");
   const double heaviest = squared.empty() ? 0. : *std::max_element(squared.begin(), squared.end());
   const std::size_t first = std::size_t(max_dimension) + 2;
   const std::size_t widest = internal::widest_reference(condition, max_dimension);
   // The i-th smallest power distance is at most the i-th smallest squared
-  // distance, so no landmark beyond this bound takes part.
+  // distance, so no landmark beyond this bound takes part. (The table of
+  // nearest landmarks refuses a landmark that is not a point.)
   auto lists = internal::landmarks_within(metric, landmarks, first, [&](const std::vector<Landmark_distance>& list) {
     const double d = list[widest].distance;
     return std::sqrt(d * d + max_value + heaviest) * (1 + 1e-12);
