@@ -2,13 +2,14 @@
 # corpus: the seeds, every input that ever made a harness fail, and the
 # malformed-input files of that format (scripts/run_fuzzers.sh fuzzes them
 # with clang's libFuzzer).
+# One runner for the four readers' corpora: the format comes from the environment.
+add_executable(fuzz_corpus_readers run_corpus.cpp fuzz_readers.cpp)
+target_link_libraries(fuzz_corpus_readers PRIVATE CGAL::Simplicial_complex_d)
 foreach(format off ply txt sc)
-  add_executable(fuzz_corpus_${format} run_corpus.cpp fuzz_readers.cpp)
-  target_link_libraries(fuzz_corpus_${format} PRIVATE CGAL::Simplicial_complex_d)
-  target_compile_definitions(fuzz_corpus_${format} PRIVATE FUZZ_EXTENSION=".${format}")
   file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${format}/*
        ${CMAKE_CURRENT_SOURCE_DIR}/../Simplicial_complex_d/bad_input/${format}_*)
-  add_test(NAME fuzz_corpus_${format} COMMAND fuzz_corpus_${format} ${inputs})
+  add_test(NAME fuzz_corpus_${format} COMMAND fuzz_corpus_readers ${inputs})
+  set_tests_properties(fuzz_corpus_${format} PROPERTIES ENVIRONMENT FUZZ_EXTENSION=.${format})
 endforeach()
 add_executable(fuzz_corpus_reconstructions run_corpus.cpp fuzz_reconstructions.cpp)
 target_link_libraries(fuzz_corpus_reconstructions PRIVATE CGAL::Tangential_complex_reconstruction CGAL::Witness_complex)

@@ -1,5 +1,7 @@
 // libFuzzer harness for the point and complex readers: the bytes are a file
-// of the format named by FUZZ_EXTENSION (".off", ".ply", ".txt", ".sc").
+// of the format named by FUZZ_EXTENSION (".off", ".ply", ".txt", ".sc"): a
+// macro for libFuzzer (one binary a format), else an environment variable
+// (one corpus runner for every format, set by CTest).
 // A reader may only succeed or throw Read_error; anything else (a crash, a
 // sanitizer report, another exception, a hang) is a finding.
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
@@ -7,18 +9,29 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <unistd.h>
 
-#ifndef FUZZ_EXTENSION
-#error "define FUZZ_EXTENSION, e.g. -DFUZZ_EXTENSION=\".off\""
+static std::string fuzz_extension()
+{
+#ifdef FUZZ_EXTENSION
+  return FUZZ_EXTENSION;
+#else
+  const char* e = std::getenv("FUZZ_EXTENSION");
+  if(e == nullptr || *e != '.') {
+    std::fprintf(stderr, "fuzz_readers: set FUZZ_EXTENSION to .off, .ply, .txt or .sc\n");
+    std::exit(2);
+  }
+  return e;
 #endif
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   // The PLY reader reads files only: every format goes through a file, as the tools do.
-  static const std::string path = "/tmp/manifold_fuzz_" + std::to_string(getpid()) + FUZZ_EXTENSION;
+  static const std::string path = "/tmp/manifold_fuzz_" + std::to_string(getpid()) + fuzz_extension();
   {
     std::ofstream out(path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
