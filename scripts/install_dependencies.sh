@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev
+  build-essential cmake ninja-build libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev
   libtbb-dev libgmp-dev libmpfr-dev nlohmann-json3-dev libgtest-dev doxygen graphviz
   qt6-base-dev libqt6opengl6-dev xvfb xauth libgl1-mesa-dri fonts-dejavu-core  # the Qt6 demo and its tests (OpenGL under Xvfb)
   "$@"

@@ -6,7 +6,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_dependencies.sh"
 flags="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S "$root" -B "$root/build-sanitizers" -DCMAKE_BUILD_TYPE=None -DBUILD_TESTING=ON -DMANIFOLD_RECONSTRUCTION_BUILD_DEMO=OFF \
+source "$root/scripts/generator.sh"
+cmake -S "$root" -B "$root/build-sanitizers" $(generator_for "$root/build-sanitizers") -DCMAKE_BUILD_TYPE=None -DBUILD_TESTING=ON -DMANIFOLD_RECONSTRUCTION_BUILD_DEMO=OFF \
       "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
       "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
 cmake --build "$root/build-sanitizers" -j "$(nproc)"
