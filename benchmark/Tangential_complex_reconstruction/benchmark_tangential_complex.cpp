@@ -302,7 +302,9 @@ int main(int argc, char** argv)
     }
     print("GUDHI", g);
     std::fflush(stdout);
-    std::printf("  ratio ours / GUDHI: stars %.2f  total %.2f  peak memory %.2f\n", a.stars / g.stars, a.total / g.total,
+    // Totals only: GUDHI's star phase holds its neighbour queries and
+    // tangent spaces, which ours times apart, so the phases do not compare.
+    std::printf("  ratio ours / GUDHI: total %.2f  peak memory %.2f\n", a.total / g.total,
                 double(a.peak_kb) / double(g.peak_kb));
 #endif
   }
