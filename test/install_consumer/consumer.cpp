@@ -1,4 +1,5 @@
-// Built against the installed headers only: the Betti numbers of a torus
+// Built against the installed headers only (the heavy templates extern,
+// instantiated in instances.cpp): the Betti numbers of a torus
 // complex, and of the tangential complex of a circle, in parallel.
 #include <CGAL/Simplicial_complex_d/Homology.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>

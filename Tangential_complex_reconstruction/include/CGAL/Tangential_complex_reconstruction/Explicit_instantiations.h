@@ -1,0 +1,44 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_EXPLICIT_INSTANTIATIONS_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_EXPLICIT_INSTANTIATIONS_H
+
+// The heaviest templates of the tangential complex, instantiated: include
+// this header in exactly one translation unit of a program, and define
+// `CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED` in the others (in
+// this one too if that is simpler: it only adds `extern` declarations first),
+// which then declare these instantiations `extern` and compile about half as
+// long (see the manual's build-time section). They are the star pass (four
+// regular triangulations, `k` = 1, 2, 3 and dynamic), the removal of
+// inconsistencies with its repair, and the repair's local Delaunay
+// triangulation, sequential and, with TBB, parallel.
+
+#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+template void star_pass<CGAL::Sequential_tag>(const Star_pass_input&, const std::vector<std::uint32_t>*,
+                                              std::vector<double>&, std::vector<Star_pass_output>&,
+                                              Simplicial_complex_d::internal::Progress_reporter&);
+#ifdef CGAL_LINKED_WITH_TBB
+template void star_pass<CGAL::Parallel_tag>(const Star_pass_input&, const std::vector<std::uint32_t>*,
+                                            std::vector<double>&, std::vector<Star_pass_output>&,
+                                            Simplicial_complex_d::internal::Progress_reporter&);
+#endif
+template class Inconsistency_remover<CGAL::Sequential_tag>;
+#ifdef CGAL_LINKED_WITH_TBB
+template class Inconsistency_remover<CGAL::Parallel_tag>;
+#endif
+template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
+    const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_EXPLICIT_INSTANTIATIONS_H
