@@ -221,7 +221,13 @@ int run_pipelines(bool quick, bool boundary, std::size_t gudhi_max, const std::s
     Measure g = run_in_child<Measure>([&] { return in.k == 2 ? gudhi_pipeline<2>(points, gudhi_limit) : gudhi_pipeline<3>(points, gudhi_limit); });
     if(!g.ran) { std::printf("  GUDHI  failed\n"); continue; }
     print_pipeline("GUDHI", g, in.k);
-    if(a.ran) std::printf("  ratio ours / GUDHI: total %.2f  peak memory %.2f\n", a.total / g.total, double(a.peak_kb) / double(g.peak_kb));
+    // A side that stops with inconsistencies left ran until its time limit
+    // or gave up: its time says nothing about speed, so no ratio then.
+    if(a.ran && a.left == 0 && g.left == 0)
+      std::printf("  ratio ours / GUDHI: total %.2f  peak memory %.2f\n", a.total / g.total, double(a.peak_kb) / double(g.peak_kb));
+    else if(a.ran)
+      std::printf("  ratio ours / GUDHI: not compared (inconsistencies left: ours %zu, GUDHI %zu; a time set by the limit)\n",
+                  a.left, g.left);
 #endif
     std::fflush(stdout);
   }
