@@ -73,7 +73,8 @@ Measure ours(const Simplices& triangles, SC::Vertex_id m)
 #ifdef MR_WITH_GUDHI
 Measure gudhi(const Simplices& triangles, SC::Vertex_id m)
 {
-  using ST = Gudhi::Simplex_tree<>;
+  // The options GUDHI recommends for persistence (no key, no extra links).
+  using ST = Gudhi::Simplex_tree<Gudhi::Simplex_tree_options_fast_persistence>;
   using Field = Gudhi::persistent_cohomology::Field_Zp;
   Measure r;
   auto t = std::chrono::steady_clock::now();
