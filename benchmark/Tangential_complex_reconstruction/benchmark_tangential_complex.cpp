@@ -28,11 +28,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../common/run_in_child.h"
@@ -234,6 +236,38 @@ int run_pipelines(bool quick, bool boundary, std::size_t gudhi_max, const std::s
   return 0;
 }
 
+// The flat torus's angles (u, v) curved into R^D: the pairs of coordinates
+// c (cos(a u + b v), sin(a u + b v)) for the D / 2 smallest integer
+// frequencies (a, b) (by |a| + |b|, one of each +-pair), c = 1 / (a^2 + b^2)^1.5
+// so that no mode bends the surface much; then rotated at random. Unlike a
+// rotated flat torus (in a 4-dimensional subspace), the points span all D
+// axes, which is the honest test of a cost linear in D.
+SC::Point_cloud_d curved_torus(std::size_t n, std::size_t D, std::uint64_t seed)
+{
+  std::vector<std::pair<int, int>> modes;
+  for(int l1 = 1; modes.size() < D / 2; ++l1)
+    for(int a = 0; a <= l1 && modes.size() < D / 2; ++a) {
+      const int b = l1 - a;
+      modes.push_back({a, b});
+      if(a != 0 && b != 0 && modes.size() < D / 2) modes.push_back({a, -b});
+    }
+  const SC::Point_cloud_d flat = SC::sample_flat_torus(n, 2, 1., seed);
+  SC::Point_cloud_d curved(D);
+  curved.reserve(n);
+  std::vector<double> p(D);
+  for(std::size_t i = 0; i < n; ++i) {
+    const double* q = flat.point(i);
+    const double u = std::atan2(q[1], q[0]), v = std::atan2(q[3], q[2]);
+    for(std::size_t j = 0; j < modes.size(); ++j) {
+      const double a = modes[j].first, b = modes[j].second, c = 1. / std::pow(a * a + b * b, 1.5);
+      p[2 * j] = c * std::cos(a * u + b * v);
+      p[2 * j + 1] = c * std::sin(a * u + b * v);
+    }
+    curved.push_back(p);
+  }
+  return SC::random_isometric_embedding(curved, D, seed + 1);
+}
+
 // Inputs are made one at a time, so that the children inherit only the current one.
 struct Case
 {
@@ -276,6 +310,10 @@ int main(int argc, char** argv)
     if(!(quick && D == 256u))
       cases.push_back({"flat torus rotated into R^" + std::to_string(D) + ", 10000 points",
                        [D] { return SC::random_isometric_embedding(SC::sample_flat_torus(10000, 2, 1., 1), D, 2); }, 2});
+  for(std::size_t D : {4u, 16u, 64u, 256u})
+    if(!(quick && D == 256u))
+      cases.push_back({"torus curved into R^" + std::to_string(D) + " (spans all axes), 10000 points",
+                       [D] { return curved_torus(10000, D, 3); }, 2});
   for(auto [file, k] : {std::pair<const char*, int>{"SO3_10000.off", 3}, {"bunny_5000.off", 2}, {"KleinBottle5D.off", 2}}) {
     std::string path = data + "/" + file;
     if(!std::filesystem::exists(path)) {
