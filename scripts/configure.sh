@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Configures build/ (Release, tests on); extra arguments go to cmake. A new
-# build directory uses Ninja (installed by install_dependencies.sh), which
-# keeps both cores busy across targets where make's per-target order leaves
-# one idle; an existing one keeps its generator.
+# build directory uses Ninja when installed (install_dependencies.sh does),
+# an existing one keeps its generator. Measured 2026-12-18 on 2 cores: the
+# release build 8.3 min with Ninja against about 9.4 with make, the
+# sanitizer build 12.9 against 11 min: no clear gain either way.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/generator.sh"
