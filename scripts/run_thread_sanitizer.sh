@@ -12,8 +12,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 flags="-O1 -g -fsanitize=thread -fno-omit-frame-pointer -DCGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS"
 cmake -S "$root" -B "$root/build-tsan" -DCMAKE_BUILD_TYPE=None -DBUILD_TESTING=ON -DMANIFOLD_RECONSTRUCTION_BUILD_DEMO=OFF \
       "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread" >/dev/null
-cmake --build "$root/build-tsan" -j "$(nproc)" --target test_tangential_complex test_inconsistency_removal \
-      reconstruct_with_tangential_complex test_witness_landmarks reconstruct_with_witness_complex
+cmake --build "$root/build-tsan" -j "$(nproc)" --target test_tangential_complex_reconstruction \
+      reconstruct_with_tangential_complex test_witness_complex reconstruct_with_witness_complex
 cd "$root/build-tsan"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
 ctest --output-on-failure -j 1 \

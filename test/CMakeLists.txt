@@ -1,9 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per area keeps the number of translation units small.
+# One test executable per area, its sources compiled as one translation unit
+# (CMake's unity build): the package's headers are parsed and its templates
+# instantiated once, not once per source. Measured 2026-12-18 (-O3, 2 cores):
+# the three tangential sources 93 s together against 226 s apart. Helpers the
+# sources share live in common/ so that their names do not collide.
 function(mr_add_gtest name package)
   add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${name} PRIVATE CGAL::${package} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

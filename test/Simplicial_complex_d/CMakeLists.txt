@@ -1,5 +1,4 @@
-mr_add_gtest(test_simplicial_complex_d_topology Simplicial_complex_d test_topology.cpp)
-mr_add_gtest(test_simplicial_complex_d_io Simplicial_complex_d test_io.cpp)
+mr_add_gtest(test_simplicial_complex_d Simplicial_complex_d test_topology.cpp test_io.cpp)
 
 # The command-line example on bundled data and on bad input.
 add_test(NAME analyze_complex_on_bundled_torus

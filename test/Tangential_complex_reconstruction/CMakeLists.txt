@@ -1,6 +1,5 @@
-mr_add_gtest(test_tangential_complex Tangential_complex_reconstruction test_tangential_complex.cpp)
-mr_add_gtest(test_inconsistency_removal Tangential_complex_reconstruction test_inconsistency_removal.cpp)
-mr_add_gtest(test_manifolds_with_boundary Tangential_complex_reconstruction test_manifolds_with_boundary.cpp)
+mr_add_gtest(test_tangential_complex_reconstruction Tangential_complex_reconstruction
+             test_tangential_complex.cpp test_inconsistency_removal.cpp test_manifolds_with_boundary.cpp)
 
 # The command-line tool: results in its JSON report, outputs, errors.
 set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)

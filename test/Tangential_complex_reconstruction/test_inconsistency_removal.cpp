@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/sanitizers.h"
+#include "../common/test_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,8 +30,6 @@ using Strategy = TC::Inconsistency_removal_strategy;
 
 namespace {
 
-SC::Point_cloud_d read(const std::string& path) { return SC::IO::read_point_file(path).points; }
-const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
 
 template <class Concurrency = CGAL::Parallel_tag, class NP = CGAL::parameters::Default_named_parameters>
 TC::Tangential_complex<Kernel, Concurrency> removed(const SC::Point_cloud_d& points, int k,
@@ -272,40 +271,40 @@ TEST(InconsistencyRemoval, ManifoldsWithTheRightBettiNumbers)
   auto torus = removed(flat_torus, 2);
   EXPECT_GT(torus.statistics().initial_inconsistent_simplices, 0u);
   expect_manifold(torus, 2, Betti{1, 2, 1}, "flat torus, 10^4 random points");
-  expect_manifold(removed(read(data_dir + "sphere3D_2646.off"), 2), 2, Betti{1, 0, 1}, "sphere3D_2646");
+  expect_manifold(removed(mr_test::read_gudhi("sphere3D_2646.off"), 2), 2, Betti{1, 0, 1}, "sphere3D_2646");
   // A grid-like Klein bottle in R^5: weights alone stall on its exact
   // degeneracies, the repair (or, without it, moves) finishes.
-  auto klein = removed(read(data_dir + "Kl.off"), 2);
+  auto klein = removed(mr_test::read_gudhi("Kl.off"), 2);
   EXPECT_GT(klein.statistics().initial_inconsistent_simplices, 1000u);
-  auto moved_klein = removed(read(data_dir + "Kl.off"), 2, TC::parameters::repair_inconsistencies(false));
+  auto moved_klein = removed(mr_test::read_gudhi("Kl.off"), 2, TC::parameters::repair_inconsistencies(false));
   expect_manifold(moved_klein, 2, Betti{1, 2, 1}, "Kl.off, without repair");
   EXPECT_EQ(moved_klein.statistics().repair_regions, 0u);
   expect_manifold(klein, 2, Betti{1, 2, 1}, "Kl.off");
-  expect_manifold(removed(read(data_dir + "tore3D_1307.off"), 2), 2, Betti{1, 2, 1}, "tore3D_1307");
+  expect_manifold(removed(mr_test::read_gudhi("tore3D_1307.off"), 2), 2, Betti{1, 2, 1}, "tore3D_1307");
   // The scanned bunny: the stars disagree over its ears, and the region
   // there is filled only when retriangulated (the last try of the repair,
   // only for a manifold said to be closed).
-  auto bunny = removed(read(data_dir + "bunny_5000.off"), 2, TC::parameters::closed_manifold(true));
+  auto bunny = removed(mr_test::read_gudhi("bunny_5000.off"), 2, TC::parameters::closed_manifold(true));
   expect_manifold(bunny, 2, Betti{1, 0, 1}, "bunny_5000");
   // Every point is a vertex, some put back by subdividing a simplex they project into.
   EXPECT_EQ(bunny.complex().number_of_vertices(), 5000u);
   EXPECT_EQ(bunny.statistics().repair_left_out_vertices, 0u);
   EXPECT_GT(bunny.statistics().repair_reinserted_vertices, 0u);
   EXPECT_EQ(bunny.statistics().repaired_regions, bunny.statistics().repair_regions);
-  expect_manifold(removed(read(data_dir + "S3_in_R4_2k_uniform.off"), 3), 3, Betti{1, 0, 0, 1}, "S3_in_R4_2k_uniform");
+  expect_manifold(removed(mr_test::read_gudhi("S3_in_R4_2k_uniform.off"), 3), 3, Betti{1, 0, 0, 1}, "S3_in_R4_2k_uniform");
 }
 
 TEST(InconsistencyRemoval, KleinBottleInR5FromSharedData)
 {
   const std::string klein5 = std::string(MR_SHARED_DATA_DIR) + "/gudhi/KleinBottle5D.off";
   if(!std::ifstream(klein5)) GTEST_SKIP() << klein5 << " is missing (the shared data beside the project)";
-  expect_manifold(removed(read(klein5), 2), 2, Betti{1, 2, 1}, "KleinBottle5D");
+  expect_manifold(removed(mr_test::read_points(klein5), 2), 2, Betti{1, 2, 1}, "KleinBottle5D");
 }
 
 TEST(InconsistencyRemoval, ConfigurationsBeforeRemoval)
 {
   // The inconsistent configurations are counted independently of the simplices.
-  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> klein(read(data_dir + "Kl.off"), 2);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> klein(mr_test::read_gudhi("Kl.off"), 2);
   klein.compute_tangential_complex();
   EXPECT_GT(klein.number_of_inconsistent_configurations(), 0u);
 }
@@ -316,7 +315,7 @@ TEST(InconsistencyRemoval, RepairWhereWeightsAndMovesFail)
   // SO(3) as 3 x 3 matrices in R^9 and 2 x 10^4 random points of the flat
   // 3-torus in R^6: coarse samples, whose stars weights and moves leave
   // inconsistent (GUDHI's perturbation too). The repair fills the regions.
-  auto so3 = removed(read(data_dir + "SO3_10000.off"), 3);
+  auto so3 = removed(mr_test::read_gudhi("SO3_10000.off"), 3);
   expect_manifold(so3, 3, Betti{1, 1, 1, 1}, "SO3_10000");
   const TC::Statistics& s = so3.statistics();
   EXPECT_GT(s.inconsistent_simplices_before_repair, 100u);
@@ -324,11 +323,11 @@ TEST(InconsistencyRemoval, RepairWhereWeightsAndMovesFail)
   EXPECT_EQ(s.repaired_regions, s.repair_regions);
   EXPECT_GT(s.repair_removed_simplices, 0u);
   // The repair changes only the stars around the inconsistent regions.
-  auto one_round = removed(read(data_dir + "SO3_10000.off"), 3, TC::parameters::number_of_iterations(std::size_t(1))
+  auto one_round = removed(mr_test::read_gudhi("SO3_10000.off"), 3, TC::parameters::number_of_iterations(std::size_t(1))
                                                                   .repair_inconsistencies(false));
   EXPECT_GT(one_round.number_of_inconsistent_simplices(), 100u);
   EXPECT_FALSE(SC::manifold_report(one_round.complex(), 3).is_manifold());
-  auto repaired = removed(read(data_dir + "SO3_10000.off"), 3, TC::parameters::number_of_iterations(std::size_t(1)));
+  auto repaired = removed(mr_test::read_gudhi("SO3_10000.off"), 3, TC::parameters::number_of_iterations(std::size_t(1)));
   expect_manifold(repaired, 3, Betti{1, 1, 1, 1}, "SO3_10000, one round");
   std::size_t changed = 0;
   for(std::size_t i = 0; i < one_round.number_of_points(); ++i) changed += repaired.star(i) != one_round.star(i);
@@ -424,7 +423,7 @@ TEST(InconsistencyRemoval, AutomaticSmoothing)
 
 TEST(InconsistencyRemoval, EveryStrategyOnTheSphere)
 {
-  const SC::Point_cloud_d sphere = read(data_dir + "sphere3D_2646.off");
+  const SC::Point_cloud_d sphere = mr_test::read_gudhi("sphere3D_2646.off");
   for(Strategy s : {Strategy::automatic, Strategy::skyline_weights, Strategy::perturb_weights, Strategy::perturb_positions}) {
     auto tc = removed(sphere, 2, TC::parameters::inconsistency_removal_strategy(s));
     expect_manifold(tc, 2, Betti{1, 0, 1}, TC::strategy_name(s));
@@ -434,7 +433,7 @@ TEST(InconsistencyRemoval, EveryStrategyOnTheSphere)
 
 TEST(InconsistencyRemoval, MovesStayWithinTheirBound)
 {
-  const SC::Point_cloud_d sphere = read(data_dir + "sphere3D_2646.off");
+  const SC::Point_cloud_d sphere = mr_test::read_gudhi("sphere3D_2646.off");
   const double omega = 0.2;
   auto tc = removed(sphere, 2, TC::parameters::inconsistency_removal_strategy(Strategy::perturb_positions)
                                  .max_relative_weight(omega));
@@ -452,7 +451,7 @@ TEST(InconsistencyRemoval, MovesStayWithinTheirBound)
 
 TEST(InconsistencyRemoval, DeterministicAndParallelEqualsSequential)
 {
-  const SC::Point_cloud_d klein = read(data_dir + "Kl.off");
+  const SC::Point_cloud_d klein = mr_test::read_gudhi("Kl.off");
   for(bool repair : {false, true}) {
     auto np = TC::parameters::random_seed(7u).number_of_iterations(std::size_t(12)).repair_inconsistencies(repair);
     auto a = removed<CGAL::Parallel_tag>(klein, 2, np);
@@ -471,7 +470,7 @@ TEST(InconsistencyRemoval, DeterministicAndParallelEqualsSequential)
 
 TEST(InconsistencyRemoval, CancellationLeavesTheObjectAsItWas)
 {
-  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(read(data_dir + "Kl.off"), 2);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(mr_test::read_gudhi("Kl.off"), 2);
   tc.compute_tangential_complex();
   const std::size_t before = tc.number_of_inconsistent_simplices();
   const auto star = tc.star(17);
@@ -489,7 +488,7 @@ TEST(InconsistencyRemoval, CancellationLeavesTheObjectAsItWas)
 
 TEST(InconsistencyRemoval, BadArguments)
 {
-  TC::Tangential_complex<> tc(read(data_dir + "tore3D_1307.off"), 2);
+  TC::Tangential_complex<> tc(mr_test::read_gudhi("tore3D_1307.off"), 2);
   tc.compute_tangential_complex();
   try {
     tc.remove_inconsistencies(TC::parameters::max_relative_weight(0.5));
@@ -507,7 +506,7 @@ TEST(InconsistencyRemoval, BadArguments)
   for(Strategy s : {Strategy::automatic, Strategy::skyline_weights, Strategy::perturb_weights, Strategy::perturb_positions})
     EXPECT_EQ(TC::strategy_from_name(TC::strategy_name(s)), s);
   try {
-    TC::Tangential_complex<> bad(read(data_dir + "tore3D_1307.off"), 2, TC::parameters::star_reach(0.));
+    TC::Tangential_complex<> bad(mr_test::read_gudhi("tore3D_1307.off"), 2, TC::parameters::star_reach(0.));
     FAIL();
   } catch(const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "star_reach must be positive, got 0.000000");
@@ -516,7 +515,7 @@ TEST(InconsistencyRemoval, BadArguments)
 
 TEST(Sparsification, KeepsANetAndMeasuresTheDistanceToTheInput)
 {
-  const SC::Point_cloud_d sphere = read(data_dir + "sphere3D_2646.off");
+  const SC::Point_cloud_d sphere = mr_test::read_gudhi("sphere3D_2646.off");
   const double radius = 1.5 * SC::median_nearest_neighbor_distance(sphere);
   TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(sphere, 2, TC::parameters::sparsification_radius(radius));
   EXPECT_EQ(tc.number_of_input_points(), sphere.size());

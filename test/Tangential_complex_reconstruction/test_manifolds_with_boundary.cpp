@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/sanitizers.h"
+#include "../common/test_data.h"
 
 #include <cmath>
 #include <string>
@@ -23,7 +24,6 @@ using Complex = TC::Tangential_complex<Kernel, CGAL::Parallel_tag>;
 
 namespace {
 
-const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
 
 // The defaults a user gets: a 60 s limit, as the tool's.
 template <class NP = CGAL::parameters::Default_named_parameters>
@@ -105,7 +105,7 @@ TEST(ManifoldsWithBoundary, ClosedSamplesHaveNoBoundary)
 {
   // Dense closed samples: no star is truncated, so nothing changes there; none looks noisy.
   for(const char* name : {"tore3D_1307.off", "sphere3D_2646.off", "Kl.off"}) {
-    auto tc = reconstructed(SC::IO::read_point_file(data_dir + name).points, 2);
+    auto tc = reconstructed(mr_test::read_gudhi(name), 2);
     EXPECT_EQ(tc->statistics().truncated_stars, 0u) << name;
     EXPECT_LT(tc->statistics().normal_spread, TC::Statistics::noisy_spread) << name;
     const SC::Manifold_report r = SC::manifold_report(tc->complex(), 2);
@@ -156,7 +156,7 @@ TEST(ManifoldsWithBoundary, AnArcIsOneCurveWithTwoEnds)
 
 TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
 {
-  const SC::Point_cloud_d bunny = SC::IO::read_point_file(data_dir + "bunny_5000.off").points;
+  const SC::Point_cloud_d bunny = mr_test::read_gudhi("bunny_5000.off");
   // By default the region over the ears is left inconsistent, and the report says so.
   auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(10.));
   EXPECT_GT(open->number_of_inconsistent_simplices(), 0u);

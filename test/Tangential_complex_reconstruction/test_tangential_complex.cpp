@@ -11,6 +11,7 @@
 
 #include "../common/invalid_argument_message.h"
 #include "../common/sanitizers.h"
+#include "../common/test_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,9 +23,6 @@ using Betti = std::vector<std::size_t>;
 
 namespace {
 
-const std::string data_dir = std::string(MR_SOURCE_DIR) + "/data/gudhi/";
-
-SC::Point_cloud_d read(const std::string& name) { return SC::IO::read_point_file(data_dir + name).points; }
 
 // Angles on a jittered hexagonal lattice, n columns and an even number of
 // rows: a well-spaced sample of the flat torus of R^4 without the
@@ -97,7 +95,7 @@ TEST(TangentialComplex, CircleInR2AndRotatedIntoR100)
 TEST(TangentialComplex, SphereAndTorusInR3)
 {
   expect_manifold(reconstruct(SC::sample_sphere(2000, 2, 1., 3), 2), Betti{1, 0, 1});
-  expect_manifold(reconstruct(read("tore3D_1307.off"), 2), Betti{1, 2, 1});
+  expect_manifold(reconstruct(mr_test::read_gudhi("tore3D_1307.off"), 2), Betti{1, 2, 1});
 }
 
 TEST(TangentialComplex, FlatTorusInR4AndInR64)
@@ -111,12 +109,12 @@ TEST(TangentialComplex, FlatTorusInR4AndInR64)
 
 TEST(TangentialComplex, ThreeSphereInR4)
 {
-  expect_manifold(reconstruct(read("S3_in_R4_2k_uniform.off"), 3), Betti{1, 0, 0, 1});
+  expect_manifold(reconstruct(mr_test::read_gudhi("S3_in_R4_2k_uniform.off"), 3), Betti{1, 0, 0, 1});
 }
 
 TEST(TangentialComplex, ParallelEqualsSequential)
 {
-  SC::Point_cloud_d so3 = read("SO3_10000.off");
+  SC::Point_cloud_d so3 = mr_test::read_gudhi("SO3_10000.off");
   TC::Tangential_complex<Kernel, CGAL::Sequential_tag> sequential(so3, 3);
   TC::Tangential_complex<Kernel, CGAL::Parallel_tag> parallel(so3, 3);
   sequential.compute_tangential_complex();
@@ -160,7 +158,7 @@ TEST(TangentialComplex, FilteredStarsEqualTriangulatedStars)
   // near-ties that must go to the triangulation.
   std::size_t filtered = 0, triangulated = 0;
   for(const SC::Point_cloud_d& points :
-      {SC::sample_flat_torus(3000, 2, 1., 5), read("Kl.off"), read("sphere3D_2646.off")}) {
+      {SC::sample_flat_torus(3000, 2, 1., 5), mr_test::read_gudhi("Kl.off"), mr_test::read_gudhi("sphere3D_2646.off")}) {
     TC::Tangential_complex<> tc(points, 2);
     tc.compute_tangential_complex();
     SC::Neighbor_search_d search(points);
@@ -204,7 +202,7 @@ TEST(TangentialComplex, StarsWithPointsSetAsideEqualFullTriangulations)
   // In the triangulation, a point that conflicts with no cell of p's star
   // waits until it does: the stars (k = 3) must be those of the
   // triangulation of all the points, with and without weights.
-  const SC::Point_cloud_d points = read("S3_in_R4_2k_uniform.off");
+  const SC::Point_cloud_d points = mr_test::read_gudhi("S3_in_R4_2k_uniform.off");
   TC::Tangential_complex<> tc(points, 3);
   tc.compute_tangential_complex();
   SC::Neighbor_search_d search(points);
@@ -290,7 +288,7 @@ TEST(TangentialComplex, StaticDimensionKernelModel)
 {
   using K3 = CGAL::Epick_d<CGAL::Dimension_tag<3>>;
   std::vector<K3::Point_d> points;
-  SC::Point_cloud_d torus = read("tore3D_1307.off");
+  SC::Point_cloud_d torus = mr_test::read_gudhi("tore3D_1307.off");
   for(std::size_t i = 0; i < torus.size(); ++i) points.emplace_back(torus.point(i), torus.point(i) + 3);
   TC::Tangential_complex<K3> tc(points, 2);
   tc.compute_tangential_complex();
@@ -410,11 +408,11 @@ TEST(IntrinsicDimension, EstimatedOnTheSampleManifolds)
   struct Case { const char* name; SC::Point_cloud_d points; int k; };
   std::vector<Case> cases = {{"circle in R^10", SC::random_isometric_embedding(SC::sample_circle(2000, 1., 1), 10, 2), 1},
                              {"sphere", SC::sample_sphere(4000, 2, 1., 3), 2},
-                             {"torus", read("tore3D_1307.off"), 2},
+                             {"torus", mr_test::read_gudhi("tore3D_1307.off"), 2},
                              {"flat torus in R^4", SC::sample_flat_torus(5000, 2, 1., 4), 2},
-                             {"Klein bottle in R^5", read("Kl.off"), 2},
-                             {"3-sphere", read("S3_in_R4_2k_uniform.off"), 3},
-                             {"SO(3) in R^9", read("SO3_10000.off"), 3},
+                             {"Klein bottle in R^5", mr_test::read_gudhi("Kl.off"), 2},
+                             {"3-sphere", mr_test::read_gudhi("S3_in_R4_2k_uniform.off"), 3},
+                             {"SO(3) in R^9", mr_test::read_gudhi("SO3_10000.off"), 3},
                              {"noisy sphere", SC::add_gaussian_noise(SC::sample_sphere(4000, 2, 1., 5), 0.01, 6), 2}};
   for(const Case& c : cases) {
     SC::Neighbor_search_d search(c.points);

@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
 #include <gtest/gtest.h>
+#include "../common/test_data.h"
 
 #include <algorithm>
 #include <set>
@@ -16,18 +17,6 @@ namespace SC = CGAL::Simplicial_complex_d;
 namespace WC = CGAL::Witness_complex;
 
 namespace {
-
-// The simplices of a complex, as sorted vertex lists.
-std::set<std::vector<SC::Vertex_id>> simplices_of(const SC::Abstract_simplicial_complex& c)
-{
-  std::set<std::vector<SC::Vertex_id>> out;
-  for(int d = 0; d <= c.dimension(); ++d)
-    for(SC::Simplex_handle s : c.simplices(d)) {
-      auto r = c.vertices(s);
-      out.insert(std::vector<SC::Vertex_id>(r.begin(), r.end()));
-    }
-  return out;
-}
 
 // The complex of the definition, up to dimension 2: the subsets of the
 // landmarks L (as bit masks) all of whose faces are witnessed.
@@ -109,7 +98,7 @@ TEST(WeakWitnessComplex, EqualsTheDefinitionByBruteForce)
     }
     return false;
   };
-  EXPECT_EQ(simplices_of(complex), complex_by_definition(L, witnessed));
+  EXPECT_EQ(mr_test::simplex_set(complex), complex_by_definition(L, witnessed));
   EXPECT_GT(complex.number_of_simplices(2), 0u);
 }
 
@@ -143,7 +132,7 @@ TEST(RelaxedWitnessComplex, EqualsTheDefinitionByBruteForce)
   WC::Nearest_landmark_table<WC::Euclidean_metric> full(metric, m), short_lists(metric, 3);
   for(std::size_t l : L) { full.insert(l); short_lists.insert(l); }
   // nu = 0 is the weak witness complex.
-  EXPECT_EQ(simplices_of(WC::relaxed_witness_complex(short_lists, 2, 0.)), simplices_of(WC::weak_witness_complex(short_lists, 2)));
+  EXPECT_EQ(mr_test::simplex_set(WC::relaxed_witness_complex(short_lists, 2, 0.)), mr_test::simplex_set(WC::weak_witness_complex(short_lists, 2)));
   const double nu = 0.15;
   // A witness witnesses a set of j landmarks all within d_j + nu, d_j its j-th nearest landmark distance.
   auto witnessed = [&](unsigned mask) {
@@ -160,7 +149,7 @@ TEST(RelaxedWitnessComplex, EqualsTheDefinitionByBruteForce)
     }
     return false;
   };
-  const auto got = simplices_of(WC::relaxed_witness_complex(full, 2, nu));
+  const auto got = mr_test::simplex_set(WC::relaxed_witness_complex(full, 2, nu));
   EXPECT_EQ(got, complex_by_definition(L, witnessed));
-  EXPECT_GT(got.size(), simplices_of(WC::weak_witness_complex(full, 2)).size());
+  EXPECT_GT(got.size(), mr_test::simplex_set(WC::weak_witness_complex(full, 2)).size());
 }

@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
 #include <gtest/gtest.h>
+#include "../common/test_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,17 +20,6 @@ namespace WC = CGAL::Witness_complex;
 namespace {
 
 using Simplices = std::set<std::vector<SC::Vertex_id>>;
-
-Simplices simplices_of(const SC::Abstract_simplicial_complex& c)
-{
-  Simplices out;
-  for(int d = 0; d <= c.dimension(); ++d)
-    for(SC::Simplex_handle s : c.simplices(d)) {
-      auto r = c.vertices(s);
-      out.insert(std::vector<SC::Vertex_id>(r.begin(), r.end()));
-    }
-  return out;
-}
 
 // Distance from each landmark to the nearest other one, by brute force.
 std::vector<double> spacing(const WC::Euclidean_metric& metric, const std::vector<std::size_t>& L)
@@ -86,7 +76,7 @@ TEST(WeightedWitnessComplex, DefinitionByBruteForce)
       std::sort(s.begin(), s.end());
       expected.insert(s);
     }
-    const Simplices got = simplices_of(WC::weighted_witness_complex_of(metric, L, 1, weights, nu));
+    const Simplices got = mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 1, weights, nu));
     EXPECT_EQ(got, expected) << "nu = " << nu;
     EXPECT_GT(expected.size(), 30u);
   }
@@ -104,7 +94,7 @@ TEST(WeightedWitnessComplex, ZeroWeightsGiveTheRelaxedWitnessComplex)
         WC::weighted_witness_complex_of(metric, L, 2, std::vector<double>(L.size(), 0.), nu);
     const SC::Filtration f = WC::witness_filtration(metric, L, 3, nu, WC::Witness_condition::guibas_oudot,
                                                     WC::Relaxation_measure::squared_distance);
-    EXPECT_EQ(simplices_of(weighted), simplices_of(f.sublevel_complex(nu))) << "nu = " << nu;
+    EXPECT_EQ(mr_test::simplex_set(weighted), mr_test::simplex_set(f.sublevel_complex(nu))) << "nu = " << nu;
   }
 }
 
@@ -133,7 +123,7 @@ TEST(WeightedWitnessComplex, WeightsRemoveSlivers)
     weighted += r.weights[l] > 0;
   }
   EXPECT_GT(weighted, L.size() / 2);
-  EXPECT_EQ(simplices_of(r.complex), simplices_of(WC::weighted_witness_complex_of(metric, L, 2, r.weights, o.relaxation)));
+  EXPECT_EQ(mr_test::simplex_set(r.complex), mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 2, r.weights, o.relaxation)));
 
   o.passes = 1;
   const WC::Weighted_witness_result one = WC::weighted_witness_complex(metric, L, 2, o);
@@ -157,7 +147,7 @@ TEST(WeightedWitnessComplex, DistanceMatrixGivesTheSameResult)
   const WC::Weighted_witness_result e = WC::weighted_witness_complex(metric, L, 2, o);
   const WC::Weighted_witness_result d = WC::weighted_witness_complex(WC::Distance_matrix_metric(matrix), L, 2, o);
   EXPECT_EQ(e.weights, d.weights);
-  EXPECT_EQ(simplices_of(e.complex), simplices_of(d.complex));
+  EXPECT_EQ(mr_test::simplex_set(e.complex), mr_test::simplex_set(d.complex));
   EXPECT_GT(e.slivers_without_weights, 0u);
 }
 

@@ -7,6 +7,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
 
 #include <gtest/gtest.h>
+#include "../common/test_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,17 +108,6 @@ Values values_of(const SC::Filtration& f)
   return v;
 }
 
-std::set<Simplex> simplex_set(const SC::Abstract_simplicial_complex& c)
-{
-  std::set<Simplex> out;
-  for(int d = 0; d <= c.dimension(); ++d)
-    for(SC::Simplex_handle s : c.simplices(d)) {
-      auto r = c.vertices(s);
-      out.insert(Simplex(r.begin(), r.end()));
-    }
-  return out;
-}
-
 void expect_same(const Values& got, const Values& expected, const std::string& what)
 {
   for(const auto& e : expected) {
@@ -195,7 +185,7 @@ TEST(WeightedWitnessFiltration, EqualsTheDefinition)
   // Its Guibas-Oudot sublevel complexes are the weighted witness complexes.
   for(double nu : {0., 0.3}) {
     const SC::Filtration f = WC::weighted_witness_filtration(metric, L, omega, 3, nu, WC::Witness_condition::guibas_oudot);
-    EXPECT_EQ(simplex_set(f.sublevel_complex(nu)), simplex_set(WC::weighted_witness_complex_of(metric, L, 2, omega, nu)))
+    EXPECT_EQ(mr_test::simplex_set(f.sublevel_complex(nu)), mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 2, omega, nu)))
         << "sublevel at " << nu;
   }
 }

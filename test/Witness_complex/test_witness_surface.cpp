@@ -12,6 +12,7 @@
 
 #include "../common/invalid_argument_message.h"
 #include "../common/sanitizers.h"
+#include "../common/test_data.h"
 
 #include <functional>
 #include <string>
@@ -22,11 +23,6 @@ namespace WC = CGAL::Witness_complex;
 using Betti = std::vector<std::size_t>;
 
 namespace {
-
-SC::Point_cloud_d read(const std::string& name)
-{
-  return SC::IO::read_point_file(std::string(MR_SOURCE_DIR) + "/data/gudhi/" + name).points;
-}
 
 // The defaults' plateau of a sample and the surfaces at its landmarks,
 // unweighted or with the sliver-removing weights the tool uses.
@@ -78,7 +74,7 @@ TEST(WitnessSurface, AtThePlateausLandmarks)
       {"hemisphere", [&] { return SC::sample_hemisphere(5000, 2, 1., s); }, {1, 0, 0}, {1, 1}},
       {"cylinder", [&] { return SC::sample_cylinder(5000, 1., 1., s); }, {1, 1, 0}, {2, 2}},
       {"Moebius band", [&] { return SC::sample_moebius_band(5000, 1., 0.4, s); }, {1, 1, 0}, {1, 1}},
-      {"tore3D_1307.off", [&] { return read("tore3D_1307.off"); }, {1, 2, 1}, {}}};
+      {"tore3D_1307.off", [&] { return mr_test::read_gudhi("tore3D_1307.off"); }, {1, 2, 1}, {}}};
   for(const Case& c : cases) {
     const SC::Point_cloud_d points = c.points();
     const At_plateau p(points);
