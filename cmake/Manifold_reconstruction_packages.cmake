@@ -14,6 +14,18 @@ foreach(package IN LISTS MR_PACKAGES)
 endforeach()
 
 target_link_libraries(Simplicial_complex_d INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+
+# In this tree the core's heaviest functions (its principal component
+# analysis and neighbour search: Eigen's solvers and CGAL's kd-tree) are
+# compiled once and linked (see internal/Compiled_functions.h); installed,
+# the package stays header-only.
+add_library(simplicial_complex_d_functions STATIC Simplicial_complex_d/src/functions.cpp)
+target_include_directories(simplicial_complex_d_functions PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/Simplicial_complex_d/include>)
+target_link_libraries(simplicial_complex_d_functions PUBLIC CGAL::CGAL CGAL::Eigen3_support)
+target_compile_definitions(simplicial_complex_d_functions PUBLIC CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED)
+target_compile_features(simplicial_complex_d_functions PUBLIC cxx_std_17)
+set_target_properties(simplicial_complex_d_functions PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(Simplicial_complex_d INTERFACE $<BUILD_INTERFACE:simplicial_complex_d_functions>)
 foreach(package Tangential_complex_reconstruction Witness_complex)
   target_link_libraries(${package} INTERFACE Simplicial_complex_d)
   if(TARGET CGAL::TBB_support)

@@ -5,17 +5,10 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_NEIGHBOR_SEARCH_D_H
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
-#include <CGAL/Simplicial_complex_d/internal/Hilbert_order.h>
-#include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
+#include <CGAL/Simplicial_complex_d/internal/Compiled_functions.h>
 
-#include <CGAL/Euclidean_distance.h>
-#include <CGAL/Kd_tree.h>
-#include <CGAL/Orthogonal_incremental_neighbor_search.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits.h>
-
-#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -55,63 +48,11 @@ Queries are thread safe.
 */
 class Neighbor_search_d
 {
-  struct Tree_point
-  {
-    const double* begin;
-    const double* end;
-    std::uint32_t index;
-    bool operator==(const Tree_point& o) const { return index == o.index; }
-    bool operator!=(const Tree_point& o) const { return index != o.index; }
-  };
-  struct Construct_iterator
-  {
-    using result_type = const double*;
-    const double* operator()(const Tree_point& p) const { return p.begin; }
-    const double* operator()(const Tree_point& p, int) const { return p.end; }
-  };
-  using Traits = CGAL::Search_traits<double, Tree_point, const double*, Construct_iterator, CGAL::Dynamic_dimension_tag>;
-  using Distance = CGAL::Euclidean_distance<Traits>;
-  using Search = CGAL::Orthogonal_incremental_neighbor_search<Traits, Distance>;
-  using Tree = typename Search::Tree;
-  using K_search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance, CGAL::Sliding_midpoint<Traits>, Tree>;
-
 public:
   /// Prepares the search over `points`, which must outlive this object.
-  explicit Neighbor_search_d(const Point_cloud_d& points, std::size_t max_projection_dimension = 10)
-    : points_(points)
-  {
-    const std::size_t n = points.size(), D = points.dimension();
-    m_ = (std::min)(D, max_projection_dimension);
-    if(m_ < D && n > 1) {
-      internal::Principal_axes pca = internal::principal_axes(points);
-      // Keep the axes that carry variance, up to m_.
-      double total = pca.variances.sum(), rest = total;
-      std::size_t keep = 0;
-      while(keep < m_ && keep < std::size_t(pca.variances.size()) && rest > 1e-12 * total)
-        rest -= pca.variances(Eigen::Index(keep++));
-      m_ = (std::max<std::size_t>)(keep, 1);
-      // Orthonormal to the last bit (Householder), so that the projection
-      // never lengthens a distance by more than rounding; points centred, so
-      // that rounding is relative to the cloud's extent, not to its offset.
-      Eigen::HouseholderQR<Eigen::MatrixXd> qr(pca.axes.leftCols(Eigen::Index(m_)));
-      projection_ = (qr.householderQ() * Eigen::MatrixXd::Identity(Eigen::Index(D), Eigen::Index(m_))).transpose();
-      projected_.resize(n * m_);
-      Eigen::Map<const Eigen::MatrixXd> X(points.coordinates().data(), Eigen::Index(D), Eigen::Index(n));
-      Eigen::Map<Eigen::MatrixXd> Y(projected_.data(), Eigen::Index(m_), Eigen::Index(n));
-      Y.noalias() = projection_ * (X.colwise() - pca.mean);
-      absolute_slack_ = 1e-12 * Y.colwise().squaredNorm().maxCoeff();
-      base_ = projected_.data();
-    } else {
-      m_ = D;
-      base_ = points.coordinates().data();
-    }
-    std::vector<Tree_point> tree_points;
-    tree_points.reserve(n);
-    for(std::size_t i = 0; i < n; ++i)
-      tree_points.push_back({base_ + i * m_, base_ + (i + 1) * m_, std::uint32_t(i)});
-    tree_.insert(tree_points.begin(), tree_points.end());
-    tree_.build();  // so that concurrent queries never trigger the lazy build
-  }
+  CGAL_SIMPLICIAL_COMPLEX_D_INLINE explicit Neighbor_search_d(const Point_cloud_d& points,
+                                                              std::size_t max_projection_dimension = 10);
+  CGAL_SIMPLICIAL_COMPLEX_D_INLINE ~Neighbor_search_d();
 
   /// Not from a temporary: the search keeps a reference to the points.
   explicit Neighbor_search_d(Point_cloud_d&&, std::size_t = 10) = delete;
@@ -120,56 +61,15 @@ public:
   std::size_t projection_dimension() const { return m_; }
 
   /// The `k` points nearest to point `i` (`i` excluded), by increasing distance then index.
-  std::vector<Neighbor> nearest_neighbors(std::size_t i, std::size_t k) const
-  {
-    std::vector<Neighbor> result;
-    k = (std::min)(k, points_.size() - 1);
-    if(k == 0) return result;
-    // The k' nearest in the projection (i among them), ranked by exact
-    // distance, hold the k nearest, ties at the k-th distance included, when
-    // the k'-th projected distance exceeds the k-th exact one (no point left
-    // out can be as close); otherwise try again with twice as many. With ties
-    // all included, the answer (by distance, then index) does not depend on
-    // the tree: a longer query's answer starts with a shorter one's.
-    Tree_point q = tree_point(i);
-    for(std::size_t wanted = (std::min)(k + 2, points_.size());; wanted = (std::min)(2 * wanted, points_.size())) {
-      K_search search(tree_, q, unsigned(wanted));
-      result.clear();
-      double farthest_projected = 0;
-      for(auto it = search.begin(); it != search.end(); ++it) {
-        farthest_projected = (std::max)(farthest_projected, it->second);
-        if(it->first.index != i) result.push_back({it->first.index, squared_distance(i, it->first.index)});
-      }
-      std::sort(result.begin(), result.end());
-      if(wanted == points_.size() || farthest_projected > slack * result[k - 1].squared_distance + absolute_slack_) {
-        result.resize(k);
-        return result;
-      }
-    }
-  }
+  CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> nearest_neighbors(std::size_t i, std::size_t k) const;
 
   /// The points at squared distance at most `r2` from point `i` (`i` excluded), by increasing distance then index.
-  std::vector<Neighbor> neighbors_within_squared_radius(std::size_t i, double r2) const
-  {
-    std::vector<Neighbor> result;
-    Tree_point q = tree_point(i);
-    Search search(tree_, q);
-    for(auto it = search.begin(); it != search.end() && it->second <= slack * r2 + absolute_slack_; ++it) {
-      if(it->first.index == i) continue;
-      double d2 = squared_distance(i, it->first.index);
-      if(d2 <= r2) result.push_back({it->first.index, d2});
-    }
-    std::sort(result.begin(), result.end());
-    return result;
-  }
+  CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> neighbors_within_squared_radius(std::size_t i, double r2) const;
 
   /// The point indices along a Hilbert curve through the searched
   /// coordinates: queries made in this order reuse the tree nodes and points
   /// the previous ones brought into the cache. Deterministic.
-  std::vector<std::uint32_t> spatial_order() const
-  {
-    return internal::hilbert_order(base_, points_.size(), int(m_));
-  }
+  CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<std::uint32_t> spatial_order() const;
 
   /// Squared distance in R^D between points `i` and `j`.
   double squared_distance(std::size_t i, std::size_t j) const
@@ -181,22 +81,23 @@ public:
   }
 
 private:
-  // Projected squared distances are computed in another basis: allow for
-  // their rounding, so that a point exactly at the limit is never missed.
-  static constexpr double slack = 1. + 1e-10;
-
-  Tree_point tree_point(std::size_t i) const { return {base_ + i * m_, base_ + (i + 1) * m_, std::uint32_t(i)}; }
+  // CGAL's kd-tree and its searches, in Neighbor_search_d_impl.h: the units
+  // that only query do not instantiate them.
+  struct Tree;
 
   const Point_cloud_d& points_;
   std::size_t m_ = 0;
-  Eigen::MatrixXd projection_;
   std::vector<double> projected_;
   const double* base_ = nullptr;
   double absolute_slack_ = 0;  // rounding of projected squared distances, relative to the extent
-  Tree tree_;
+  std::unique_ptr<Tree> tree_;
 };
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED
+#include <CGAL/Simplicial_complex_d/internal/Neighbor_search_d_impl.h>
+#endif
 
 #endif // CGAL_SIMPLICIAL_COMPLEX_D_NEIGHBOR_SEARCH_D_H

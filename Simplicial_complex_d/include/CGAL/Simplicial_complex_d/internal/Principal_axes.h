@@ -9,6 +9,7 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_H
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Compiled_functions.h>
 
 #include <Eigen/Dense>
 
@@ -30,59 +31,18 @@ struct Principal_axes
 // Orthonormal axes of the centred rows of `X` (s x D), largest variance first,
 // each signed so that its largest entry is positive (deterministic output);
 // all the variances, but only the first `max_axes` axes.
-inline void principal_axes_of_rows(const Eigen::MatrixXd& X, Principal_axes& result,
-                                   Eigen::Index max_axes = std::numeric_limits<Eigen::Index>::max())
-{
-  const Eigen::Index s = X.rows(), D = X.cols();
-  Eigen::MatrixXd axes;
-  Eigen::VectorXd variances;
-  if(s < D) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(X * X.transpose());
-    Eigen::Index r = (std::min)(s, max_axes);
-    axes.resize(D, r);
-    variances.resize(s);
-    for(Eigen::Index a = 0; a < s; ++a)
-      variances(a) = (std::max)(0., solver.eigenvalues()(s - 1 - a)) / double((std::max<Eigen::Index>)(s, 1));
-    for(Eigen::Index a = 0; a < r; ++a) {
-      Eigen::VectorXd axis = X.transpose() * solver.eigenvectors().col(s - 1 - a);
-      double norm = axis.norm();
-      axes.col(a) = norm > 0 ? Eigen::VectorXd(axis / norm) : Eigen::VectorXd(Eigen::VectorXd::Zero(D));
-    }
-  } else {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(X.transpose() * X);
-    Eigen::Index r = (std::min)(D, max_axes);
-    axes.resize(D, r);
-    variances.resize(D);
-    for(Eigen::Index a = 0; a < D; ++a) variances(a) = (std::max)(0., solver.eigenvalues()(D - 1 - a)) / double(s);
-    for(Eigen::Index a = 0; a < r; ++a) axes.col(a) = solver.eigenvectors().col(D - 1 - a);
-  }
-  for(Eigen::Index a = 0; a < axes.cols(); ++a) {
-    Eigen::Index largest;
-    axes.col(a).cwiseAbs().maxCoeff(&largest);
-    if(axes(largest, a) < 0) axes.col(a) = -axes.col(a);
-  }
-  result.axes = std::move(axes);
-  result.variances = std::move(variances);
-}
+CGAL_SIMPLICIAL_COMPLEX_D_INLINE void principal_axes_of_rows(const Eigen::MatrixXd& X, Principal_axes& result,
+                                                             Eigen::Index max_axes = std::numeric_limits<Eigen::Index>::max());
 
-inline Principal_axes principal_axes(const Point_cloud_d& points, std::size_t sample_size = 2000)
-{
-  const std::size_t n = points.size(), D = points.dimension();
-  const std::size_t s = (std::min)(n, sample_size);
-  Eigen::MatrixXd X(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(D));
-  for(std::size_t i = 0; i < s; ++i) {
-    std::size_t p = s == n ? i : i * n / s;
-    for(std::size_t j = 0; j < D; ++j) X(Eigen::Index(i), Eigen::Index(j)) = points.coordinate(p, j);
-  }
-  Principal_axes result;
-  result.mean = X.colwise().mean().transpose();
-  X.rowwise() -= result.mean.transpose();
-  principal_axes_of_rows(X, result);
-  return result;
-}
+// The principal axes of (a regular subsample of at most `sample_size` of) the points.
+CGAL_SIMPLICIAL_COMPLEX_D_INLINE Principal_axes principal_axes(const Point_cloud_d& points, std::size_t sample_size = 2000);
 
 } // namespace internal
 } // namespace Simplicial_complex_d
 } // namespace CGAL
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes_impl.h>
+#endif
 
 #endif // CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_H
