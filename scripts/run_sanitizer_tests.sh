@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # A second build, with AddressSanitizer and UndefinedBehaviorSanitizer, in
-# build-sanitizers/, that runs the fast tests (CTest label `fast`); any
-# report fails the run. Extra arguments go to ctest.
+# build-sanitizers/, that runs the fast tests (CTest label `fast`) but the
+# repeats of a run on other thread counts (label `thread_count`: they check
+# determinism, which the release run does); any report fails the run. Extra
+# arguments go to ctest.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_dependencies.sh"
@@ -14,4 +16,4 @@ cmake --build "$root/build-sanitizers" -j "$(nproc)"
 cd "$root/build-sanitizers"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --output-on-failure -j "$(nproc)" -L fast "$@"
+ctest --output-on-failure -j "$(nproc)" -L fast -LE thread_count "$@"

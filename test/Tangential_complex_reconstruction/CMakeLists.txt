@@ -160,8 +160,12 @@ set_tests_properties(tangential_tool_threads_give_identical_files PROPERTIES
   DEPENDS "tangential_tool_one_thread;tangential_tool_two_threads")
 set_tests_properties(tangential_tool_four_threads_give_identical_files PROPERTIES
   DEPENDS "tangential_tool_one_thread;tangential_tool_four_threads")
-set_tests_properties(tangential_tool_one_thread tangential_tool_two_threads tangential_tool_four_threads
-  tangential_tool_threads_give_identical_files tangential_tool_four_threads_give_identical_files PROPERTIES LABELS fast)
+set_tests_properties(tangential_tool_two_threads PROPERTIES LABELS fast)
+# The runs on 1 and 4 threads and the comparisons check determinism, not
+# memory: the sanitizer run (scripts/run_sanitizer_tests.sh) leaves them out
+# (label thread_count; 140 s under ASan) and keeps the 2-thread run.
+set_tests_properties(tangential_tool_one_thread tangential_tool_four_threads
+  tangential_tool_threads_give_identical_files tangential_tool_four_threads_give_identical_files PROPERTIES LABELS "fast;thread_count")
 
 # Ctrl-C stops a run cleanly and writes nothing (the run takes several seconds).
 add_test(NAME tangential_tool_interrupted
