@@ -9,8 +9,9 @@
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_configurations.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_pass.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Tangent_space_estimation.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Reconstruction_warnings.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 
@@ -314,7 +315,7 @@ public:
                                inconsistent, k_, initial_neighbors(), reach_factor_};
     // Progress: the inconsistent simplices removed (the fewest left so far).
     Simplicial_complex_d::internal::Progress_reporter progress(callback, "inconsistencies", inconsistent.size() / (std::size_t(k_) + 1));
-    internal::Removal_outcome outcome = internal::Inconsistency_remover<ConcurrencyTag>(state, settings, progress).run();
+    internal::Removal_outcome outcome = internal::remove_inconsistencies_of<ConcurrencyTag>(state, settings, progress);
     progress.finish();
     if(outcome.moved_points) original_points_.swap(original);
     points_.swap(points);
@@ -568,5 +569,12 @@ private:
 
 } // namespace Tangential_complex_reconstruction
 } // namespace CGAL
+
+// The star pass and the removal of inconsistencies, unless compiled once
+// (Explicit_instantiations.h): then only their declarations are seen.
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
+#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#endif
 
 #endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TANGENTIAL_COMPLEX_H

@@ -12,6 +12,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Rim_inconsistencies.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Skyline_weights.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
@@ -34,44 +35,6 @@
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
-
-// The stars and what they depend on, owned by the tangential complex.
-struct Star_state
-{
-  Simplicial_complex_d::Point_cloud_d& points;     // current positions
-  const Simplicial_complex_d::Point_cloud_d& original;
-  std::vector<double>& bases;                       // D x k per point (not written: given to the star pass)
-  std::vector<std::vector<std::uint32_t>>& stars;
-  std::vector<double>& max_squared_radius;          // of each star's cells, or its reach (internal::reach_of_star())
-  std::vector<char>& truncated;                     // stars with cells left out beyond their reach
-  std::vector<double>& squared_weights;
-  const std::vector<double>& nearest_squared_distance;  // l_p^2
-  std::vector<std::uint32_t>& inconsistent;
-  int k;
-  std::size_t initial_neighbors;
-  double reach_factor;  // of the stars, in units of the local spacing
-};
-
-struct Removal_settings
-{
-  Inconsistency_removal_strategy strategy = Inconsistency_removal_strategy::automatic;
-  double omega = 0.45;  // relative amplitude omega_0 of weights and moves, < 1/2
-  std::uint64_t seed = 0;
-  double time_limit_seconds = 0;  // 0: none
-  std::size_t max_rounds = 1000;
-  bool repair = true;  // fill the regions left inconsistent (internal/Star_repair.h)
-  bool closed_manifold = false;  // the repair may close the sample's boundary and retriangulate
-};
-
-struct Removal_outcome
-{
-  std::size_t rounds = 0, changed_points = 0, recomputed_stars = 0;
-  bool time_limit_reached = false, moved_points = false;
-  double seconds = 0;
-  std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
-  Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_inconsistencies.h)
-  Repair_outcome repair;
-};
 
 template <class ConcurrencyTag>
 class Inconsistency_remover
@@ -360,12 +323,13 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
   return outcome;
 }
 
-#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
-extern template class Inconsistency_remover<CGAL::Sequential_tag>;
-#ifdef CGAL_LINKED_WITH_TBB
-extern template class Inconsistency_remover<CGAL::Parallel_tag>;
-#endif
-#endif
+// Declared in internal/Removal_types.h.
+template <class ConcurrencyTag>
+Removal_outcome remove_inconsistencies_of(Star_state& state, const Removal_settings& settings,
+                                          Simplicial_complex_d::internal::Progress_reporter& progress)
+{
+  return Inconsistency_remover<ConcurrencyTag>(state, settings, progress).run();
+}
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction

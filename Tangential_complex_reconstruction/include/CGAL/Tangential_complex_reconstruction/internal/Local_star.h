@@ -13,6 +13,7 @@
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_result.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_cell_2.h>
 
 #include <CGAL/Regular_triangulation.h>
@@ -33,25 +34,6 @@
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
-
-// What one star computation found.
-struct Local_star_result
-{
-  // The k-simplices of the star, (k+1) sorted vertex ids each, sorted.
-  std::vector<std::uint32_t> simplices;
-  // The neighbours used span T_p and the star is bounded.
-  bool complete = false;
-  // Cells were left out: unbounded, or with their power centre farther from
-  // p than the reach (a point at the boundary of the sample).
-  bool truncated = false;
-  // Distance from p within which every point must have been used for the
-  // star to be the one of all points (valid when complete).
-  double certified_radius = 0;
-  // Largest squared power radius of a cell (infinite for a cell too flat to
-  // solve, or an incomplete star): the certified radius for a weight bound W
-  // is sqrt(r2 + w_p) + sqrt(r2 + W).
-  double max_squared_radius = std::numeric_limits<double>::infinity();
-};
 
 template <class LocalKernel>
 class Local_star

@@ -19,6 +19,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
@@ -38,20 +39,6 @@
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
-
-struct Repair_outcome
-{
-  std::size_t regions = 0, repaired_regions = 0, added_simplices = 0, removed_simplices = 0;
-  // Regions at the boundary of the sample, left as they are (not closed over).
-  std::size_t boundary_regions = 0;
-  // Regions retriangulated (closed manifolds only), and the vertices that
-  // went back in by subdividing a simplex they project into, or stayed out.
-  std::size_t retriangulated_regions = 0, reinserted_vertices = 0, left_out_vertices = 0;
-  // Fillings refused because they were not planar (k = 2: a handle or a cross-cap).
-  std::size_t refused_fillings = 0;
-  // Regions not tried: the repair stopped (its time limit) before them.
-  std::size_t untried_regions = 0;
-};
 
 struct Repair_settings
 {

@@ -1,0 +1,98 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The removal of inconsistencies as the tangential complex calls it: its
+// state, settings and outcome, and its declaration (the definition, with
+// the local triangulations and the repair, is in Inconsistency_removal.h).
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_REMOVAL_TYPES_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_REMOVAL_TYPES_H
+
+#include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Rim_inconsistencies.h>
+
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/Progress.h>
+
+#include <CGAL/tags.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+// What the repair of the regions left inconsistent did (internal/Star_repair.h).
+struct Repair_outcome
+{
+  std::size_t regions = 0, repaired_regions = 0, added_simplices = 0, removed_simplices = 0;
+  // Regions at the boundary of the sample, left as they are (not closed over).
+  std::size_t boundary_regions = 0;
+  // Regions retriangulated (closed manifolds only), and the vertices that
+  // went back in by subdividing a simplex they project into, or stayed out.
+  std::size_t retriangulated_regions = 0, reinserted_vertices = 0, left_out_vertices = 0;
+  // Fillings refused because they were not planar (k = 2: a handle or a cross-cap).
+  std::size_t refused_fillings = 0;
+  // Regions not tried: the repair stopped (its time limit) before them.
+  std::size_t untried_regions = 0;
+};
+
+// The stars and what they depend on, owned by the tangential complex.
+struct Star_state
+{
+  Simplicial_complex_d::Point_cloud_d& points;     // current positions
+  const Simplicial_complex_d::Point_cloud_d& original;
+  std::vector<double>& bases;                       // D x k per point (not written: given to the star pass)
+  std::vector<std::vector<std::uint32_t>>& stars;
+  std::vector<double>& max_squared_radius;          // of each star's cells, or its reach (internal::reach_of_star())
+  std::vector<char>& truncated;                     // stars with cells left out beyond their reach
+  std::vector<double>& squared_weights;
+  const std::vector<double>& nearest_squared_distance;  // l_p^2
+  std::vector<std::uint32_t>& inconsistent;
+  int k;
+  std::size_t initial_neighbors;
+  double reach_factor;  // of the stars, in units of the local spacing
+};
+
+struct Removal_settings
+{
+  Inconsistency_removal_strategy strategy = Inconsistency_removal_strategy::automatic;
+  double omega = 0.45;  // relative amplitude omega_0 of weights and moves, < 1/2
+  std::uint64_t seed = 0;
+  double time_limit_seconds = 0;  // 0: none
+  std::size_t max_rounds = 1000;
+  bool repair = true;  // fill the regions left inconsistent (internal/Star_repair.h)
+  bool closed_manifold = false;  // the repair may close the sample's boundary and retriangulate
+};
+
+struct Removal_outcome
+{
+  std::size_t rounds = 0, changed_points = 0, recomputed_stars = 0;
+  bool time_limit_reached = false, moved_points = false;
+  double seconds = 0;
+  std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
+  Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_inconsistencies.h)
+  Repair_outcome repair;
+};
+
+// Removes the inconsistencies of `state`, round after round (Inconsistency_remover).
+template <class ConcurrencyTag>
+Removal_outcome remove_inconsistencies_of(Star_state& state, const Removal_settings& settings,
+                                          Simplicial_complex_d::internal::Progress_reporter& progress);
+
+// Compiled once by Explicit_instantiations.h (see internal/Star_pass.h).
+#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
+extern template Removal_outcome remove_inconsistencies_of<CGAL::Sequential_tag>(
+  Star_state&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
+#ifdef CGAL_LINKED_WITH_TBB
+extern template Removal_outcome remove_inconsistencies_of<CGAL::Parallel_tag>(
+  Star_state&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
+#endif
+#endif
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_REMOVAL_TYPES_H
