@@ -43,6 +43,7 @@ target_link_libraries(tangential_instances PUBLIC Simplicial_complex_d)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(tangential_instances PUBLIC CGAL::TBB_support)
 endif()
+target_compile_definitions(tangential_instances PUBLIC CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED)
 set_target_properties(tangential_instances PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(Tangential_complex_reconstruction INTERFACE $<BUILD_INTERFACE:tangential_instances>)
 target_compile_definitions(Tangential_complex_reconstruction INTERFACE

@@ -5,7 +5,8 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_FUNCTION_DEFINITIONS_H
 
 // The definitions of the package's heaviest functions (principal component
-// analysis, the neighbour search), to compile once: include this header in
+// analysis, the neighbour search, the noise and dimension estimates, the
+// smoothing, the affine dimension), to compile once: include this header in
 // exactly one translation unit of a program and define
 // `CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED` for all of its units. The
 // others then neither instantiate Eigen's solvers and CGAL's kd-tree nor
@@ -13,7 +14,16 @@
 // manual's build-time section). Without the macro the package is
 // header-only and this header is not needed.
 
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED
+#error "define CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED for this unit too (for the whole target)"
+#endif
+
+#include <CGAL/Simplicial_complex_d/internal/Affine_dimension_impl.h>
+#include <CGAL/Simplicial_complex_d/internal/Intrinsic_dimension_impl.h>
+#include <CGAL/Simplicial_complex_d/internal/Local_pca_smoothing_impl.h>
 #include <CGAL/Simplicial_complex_d/internal/Neighbor_search_d_impl.h>
+#include <CGAL/Simplicial_complex_d/internal/Noise_estimate_impl.h>
 #include <CGAL/Simplicial_complex_d/internal/Principal_axes_impl.h>
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes_projection_impl.h>
 
 #endif // CGAL_SIMPLICIAL_COMPLEX_D_FUNCTION_DEFINITIONS_H

@@ -4,6 +4,7 @@
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_LOCAL_PCA_SMOOTHING_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_LOCAL_PCA_SMOOTHING_H
 
+#include <CGAL/Simplicial_complex_d/internal/Compiled_functions.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
@@ -27,39 +28,14 @@ towards the inside of curved parts, of the order of the squared radius of a
 neighbourhood over the radius of curvature.
 \throws std::invalid_argument when `k` is not in [1, D) or `neighbors < k`.
 */
-inline Point_cloud_d smooth_by_local_pca(const Point_cloud_d& points, int k, std::size_t neighbors = 30,
-                                         int iterations = 2)
-{
-  const std::size_t D = points.dimension();
-  if(k < 1 || std::size_t(k) >= D)
-    throw std::invalid_argument("smoothing needs 1 <= k < D, got k = " + std::to_string(k) + " in R^" + std::to_string(D));
-  if(neighbors < std::size_t(k))
-    throw std::invalid_argument("smoothing needs at least k neighbours, got " + std::to_string(neighbors));
-  Point_cloud_d current = points;
-  for(int it = 0; it < iterations && current.size() > std::size_t(k) + 1; ++it) {
-    Neighbor_search_d search(current);
-    Point_cloud_d next = current;
-    Eigen::MatrixXd X;
-    for(std::size_t i = 0; i < current.size(); ++i) {
-      const std::vector<Neighbor> nn = search.nearest_neighbors(i, neighbors);
-      X.resize(Eigen::Index(nn.size() + 1), Eigen::Index(D));
-      X.row(0) = Eigen::Map<const Eigen::RowVectorXd>(current.point(i), Eigen::Index(D));
-      for(std::size_t r = 0; r < nn.size(); ++r)
-        X.row(Eigen::Index(r + 1)) = Eigen::Map<const Eigen::RowVectorXd>(current.point(nn[r].index), Eigen::Index(D));
-      const Eigen::RowVectorXd centroid = X.colwise().mean();
-      X.rowwise() -= centroid;
-      internal::Principal_axes pca;
-      internal::principal_axes_of_rows(X, pca, k);
-      const Eigen::VectorXd offset = X.row(0).transpose();
-      const Eigen::VectorXd projected = centroid.transpose() + pca.axes * (pca.axes.transpose() * offset);
-      std::copy(projected.data(), projected.data() + D, next.point_data(i));
-    }
-    current.swap(next);
-  }
-  return current;
-}
+CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d smooth_by_local_pca(const Point_cloud_d& points, int k, std::size_t neighbors = 30,
+                                         int iterations = 2);
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED
+#include <CGAL/Simplicial_complex_d/internal/Local_pca_smoothing_impl.h>
+#endif
 
 #endif // CGAL_SIMPLICIAL_COMPLEX_D_LOCAL_PCA_SMOOTHING_H

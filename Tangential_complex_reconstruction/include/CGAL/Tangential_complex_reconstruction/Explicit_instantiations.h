@@ -6,17 +6,26 @@
 
 // The heaviest templates of the tangential complex, instantiated: include
 // this header in exactly one translation unit of a program, and define
-// `CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED` in the others (in
-// this one too if that is simpler: it only adds `extern` declarations first),
-// which then declare these instantiations `extern` and compile about half as
+// `CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED` for all its
+// units, this one included (for the whole target is simplest): the others
+// then declare these instantiations `extern` and compile less than half as
 // long (see the manual's build-time section). They are the star pass (four
 // regular triangulations, `k` = 1, 2, 3 and dynamic), the removal of
 // inconsistencies with its repair, and the repair's local Delaunay
-// triangulation, sequential and, with TBB, parallel.
+// triangulation, sequential and, with TBB, parallel; and the definitions of
+// the non-template functions with Eigen decompositions in their bodies
+// (internal/Compiled_functions.h).
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
+#error "define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED for this unit too (for the whole target)"
+#endif
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre_impl.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex_impl.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Tangent_space_estimation_impl.h>
 
 namespace CGAL {
 namespace Tangential_complex_reconstruction {

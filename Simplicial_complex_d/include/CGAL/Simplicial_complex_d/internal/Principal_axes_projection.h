@@ -4,6 +4,7 @@
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_PROJECTION_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_PROJECTION_H
 
+#include <CGAL/Simplicial_complex_d/internal/Compiled_functions.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
 
@@ -18,34 +19,14 @@ namespace internal {
 // The points expressed in R^m: for D <= m their coordinates padded with
 // zeros, otherwise the coordinates of their centred projection onto the m
 // principal axes (of largest variance first, computed on all points).
-inline Point_cloud_d principal_axes_projection(const Point_cloud_d& points, std::size_t m)
-{
-  const std::size_t D = points.dimension(), n = points.size();
-  Point_cloud_d result(m);
-  result.reserve(n);
-  std::vector<double> row(m, 0.);
-  if(D <= m) {
-    for(std::size_t i = 0; i < n; ++i) {
-      for(std::size_t j = 0; j < D; ++j) row[j] = points.coordinate(i, j);
-      result.push_back(row);
-    }
-    return result;
-  }
-  Principal_axes pca = principal_axes(points, n);
-  Eigen::Map<const Eigen::MatrixXd> X(points.coordinates().data(), static_cast<Eigen::Index>(D),
-                                      static_cast<Eigen::Index>(n));
-  // Fewer points than axes: the missing axes get zero coordinates.
-  const Eigen::Index used = (std::min)(static_cast<Eigen::Index>(m), pca.axes.cols());
-  Eigen::MatrixXd projected = pca.axes.leftCols(used).transpose() * (X.colwise() - pca.mean);
-  for(std::size_t i = 0; i < n; ++i) {
-    for(std::size_t a = 0; a < std::size_t(used); ++a) row[a] = projected(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i));
-    result.push_back(row);
-  }
-  return result;
-}
+CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d principal_axes_projection(const Point_cloud_d& points, std::size_t m);
 
 } // namespace internal
 } // namespace Simplicial_complex_d
 } // namespace CGAL
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes_projection_impl.h>
+#endif
 
 #endif // CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PRINCIPAL_AXES_PROJECTION_H

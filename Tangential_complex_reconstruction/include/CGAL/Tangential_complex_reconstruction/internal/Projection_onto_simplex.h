@@ -7,6 +7,7 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_PROJECTION_ONTO_SIMPLEX_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_PROJECTION_ONTO_SIMPLEX_H
 
+#include <CGAL/Tangential_complex_reconstruction/internal/Compiled_functions.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
 #include <Eigen/Dense>
@@ -31,26 +32,16 @@ struct Projection_onto_simplex
 };
 
 // Projects x onto the affine hull of the points ids[0], ..., ids[m - 1].
-inline Projection_onto_simplex project_onto_simplex(const Simplicial_complex_d::Point_cloud_d& points,
+CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Projection_onto_simplex project_onto_simplex(const Simplicial_complex_d::Point_cloud_d& points,
                                                     const std::uint32_t* ids, std::size_t m,
-                                                    const Eigen::Ref<const Eigen::VectorXd>& x)
-{
-  const Eigen::Index D = Eigen::Index(points.dimension()), j = Eigen::Index(m) - 1;
-  Eigen::Map<const Eigen::VectorXd> v0(points.point(ids[0]), D);
-  Projection_onto_simplex p;
-  if(j == 0) {
-    p.distance = (x - v0).norm();
-    return p;
-  }
-  Eigen::MatrixXd E(D, j);
-  for(Eigen::Index c = 0; c < j; ++c) E.col(c) = Eigen::Map<const Eigen::VectorXd>(points.point(ids[c + 1]), D) - v0;
-  p.coordinates = E.colPivHouseholderQr().solve(x - v0);
-  p.distance = (x - v0 - E * p.coordinates).norm();
-  return p;
-}
+                                                    const Eigen::Ref<const Eigen::VectorXd>& x);
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction
 } // namespace CGAL
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
+#include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex_impl.h>
+#endif
 
 #endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_PROJECTION_ONTO_SIMPLEX_H
