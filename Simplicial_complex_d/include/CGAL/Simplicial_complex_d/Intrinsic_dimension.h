@@ -53,10 +53,10 @@ looks two-dimensional.
 \throws std::invalid_argument when there are fewer than `neighbors + 1` points.
 */
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_estimate estimate_intrinsic_dimension(const Point_cloud_d& points,
-                                                                 const Neighbor_search_d& search,
-                                                                 std::size_t neighbors = 20,
-                                                                 double explained_variance = 0.9,
-                                                                 std::size_t max_points = 1000);
+                                                                                           const Neighbor_search_d& search,
+                                                                                           std::size_t neighbors = 20,
+                                                                                           double explained_variance = 0.9,
+                                                                                           std::size_t max_points = 1000);
 
 /*!
 \ingroup PkgSimplicialComplexDRef
@@ -88,7 +88,7 @@ noise of the size of the sampling step) gets a warning, since no single
 \throws std::invalid_argument when there are fewer than 11 points.
 */
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_across_scales estimate_intrinsic_dimension_across_scales(const Point_cloud_d& points,
-                                                                                   const Neighbor_search_d& search);
+                                                                                                              const Neighbor_search_d& search);
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL

@@ -29,7 +29,7 @@ neighbourhood over the radius of curvature.
 \throws std::invalid_argument when `k` is not in [1, D) or `neighbors < k`.
 */
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d smooth_by_local_pca(const Point_cloud_d& points, int k, std::size_t neighbors = 30,
-                                         int iterations = 2);
+                                                                   int iterations = 2);
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL

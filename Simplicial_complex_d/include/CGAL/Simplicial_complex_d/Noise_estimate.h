@@ -41,7 +41,7 @@ Returns 0 when there are too few points for the fit (`3 (k+1)(k+2)/2 + 1`).
 \throws std::invalid_argument when `k` is not in [1, D).
 */
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE double estimate_normal_spread(const Point_cloud_d& points, const Neighbor_search_d& search, int k,
-                                     std::size_t max_points = 300);
+                                                               std::size_t max_points = 300);
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL

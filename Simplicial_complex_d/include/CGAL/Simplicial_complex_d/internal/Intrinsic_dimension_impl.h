@@ -11,10 +11,10 @@ namespace CGAL {
 namespace Simplicial_complex_d {
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_estimate estimate_intrinsic_dimension(const Point_cloud_d& points,
-                                                                 const Neighbor_search_d& search,
-                                                                 std::size_t neighbors,
-                                                                 double explained_variance,
-                                                                 std::size_t max_points)
+                                                                                           const Neighbor_search_d& search,
+                                                                                           std::size_t neighbors,
+                                                                                           double explained_variance,
+                                                                                           std::size_t max_points)
 {
   const std::size_t n = points.size(), D = points.dimension();
   if(neighbors < 1 || max_points < 1) throw std::invalid_argument("the dimension estimate needs neighbours and points");
@@ -46,7 +46,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_estimate estimate_intrinsic
 }
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_across_scales estimate_intrinsic_dimension_across_scales(const Point_cloud_d& points,
-                                                                                   const Neighbor_search_d& search)
+                                                                                                              const Neighbor_search_d& search)
 {
   std::vector<std::size_t> sizes;
   for(std::size_t n : {10, 20, 40})

@@ -11,7 +11,7 @@ namespace CGAL {
 namespace Simplicial_complex_d {
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d smooth_by_local_pca(const Point_cloud_d& points, int k, std::size_t neighbors,
-                                         int iterations)
+                                                                   int iterations)
 {
   const std::size_t D = points.dimension();
   if(k < 1 || std::size_t(k) >= D)

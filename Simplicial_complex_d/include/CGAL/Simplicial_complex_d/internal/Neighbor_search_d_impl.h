@@ -36,6 +36,12 @@ struct Neighbor_search_tree_point
   bool operator!=(const Neighbor_search_tree_point& o) const { return index != o.index; }
 };
 
+// Point i of the searched coordinates (its projection, or itself), as the tree holds it.
+inline Neighbor_search_tree_point neighbor_search_tree_point(const double* base, std::size_t m, std::size_t i)
+{
+  return {base + i * m, base + (i + 1) * m, std::uint32_t(i)};
+}
+
 struct Neighbor_search_construct_iterator
 {
   using result_type = const double*;
@@ -59,7 +65,7 @@ struct Neighbor_search_d::Tree
 };
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Neighbor_search_d::Neighbor_search_d(const Point_cloud_d& points,
-                                                                     std::size_t max_projection_dimension)
+                                                                      std::size_t max_projection_dimension)
   : points_(points), tree_(new Tree)
 {
   const std::size_t n = points.size(), D = points.dimension();
@@ -91,7 +97,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Neighbor_search_d::Neighbor_search_d(const Poin
   std::vector<internal::Neighbor_search_tree_point> tree_points;
   tree_points.reserve(n);
   for(std::size_t i = 0; i < n; ++i)
-    tree_points.push_back({base_ + i * m_, base_ + (i + 1) * m_, std::uint32_t(i)});
+    tree_points.push_back(internal::neighbor_search_tree_point(base_, m_, i));
   tree_->tree.insert(tree_points.begin(), tree_points.end());
   tree_->tree.build();  // so that concurrent queries never trigger the lazy build
 }
@@ -109,7 +115,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> Neighbor_search_d::neares
   // out can be as close); otherwise try again with twice as many. With ties
   // all included, the answer (by distance, then index) does not depend on
   // the tree: a longer query's answer starts with a shorter one's.
-  const internal::Neighbor_search_tree_point q{base_ + i * m_, base_ + (i + 1) * m_, std::uint32_t(i)};
+  const internal::Neighbor_search_tree_point q = internal::neighbor_search_tree_point(base_, m_, i);
   for(std::size_t wanted = (std::min)(k + 2, points_.size());; wanted = (std::min)(2 * wanted, points_.size())) {
     internal::Neighbor_k_search search(tree_->tree, q, unsigned(wanted));
     result.clear();
@@ -128,10 +134,10 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> Neighbor_search_d::neares
 }
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> Neighbor_search_d::neighbors_within_squared_radius(std::size_t i,
-                                                                                                        double r2) const
+                                                                                                          double r2) const
 {
   std::vector<Neighbor> result;
-  const internal::Neighbor_search_tree_point q{base_ + i * m_, base_ + (i + 1) * m_, std::uint32_t(i)};
+  const internal::Neighbor_search_tree_point q = internal::neighbor_search_tree_point(base_, m_, i);
   internal::Neighbor_incremental_search search(tree_->tree, q);
   for(auto it = search.begin(); it != search.end() && it->second <= internal::neighbor_search_slack * r2 + absolute_slack_;
       ++it) {

@@ -11,7 +11,7 @@ namespace CGAL {
 namespace Simplicial_complex_d {
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE double estimate_normal_spread(const Point_cloud_d& points, const Neighbor_search_d& search, int k,
-                                     std::size_t max_points)
+                                                               std::size_t max_points)
 {
   const std::size_t n = points.size(), D = points.dimension();
   if(k < 1 || std::size_t(k) >= D)

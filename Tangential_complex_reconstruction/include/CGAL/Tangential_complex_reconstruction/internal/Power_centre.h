@@ -32,8 +32,8 @@ struct Power_centre
 // `simplex`: k + 1 point ids; the plane passes through `origin` (D
 // coordinates) and `basis` (D x k orthonormal) spans it.
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane(const Simplicial_complex_d::Point_cloud_d& points,
-                                          const std::vector<double>& squared_weights, const std::uint32_t* simplex,
-                                          int k, const double* origin, const Eigen::Ref<const Eigen::MatrixXd>& basis);
+                                                                                 const std::vector<double>& squared_weights, const std::uint32_t* simplex,
+                                                                                 int k, const double* origin, const Eigen::Ref<const Eigen::MatrixXd>& basis);
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction

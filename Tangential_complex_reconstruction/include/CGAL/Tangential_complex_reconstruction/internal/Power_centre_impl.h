@@ -12,8 +12,8 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane(const Simplicial_complex_d::Point_cloud_d& points,
-                                          const std::vector<double>& squared_weights, const std::uint32_t* simplex,
-                                          int k, const double* origin, const Eigen::Ref<const Eigen::MatrixXd>& basis)
+                                                                                 const std::vector<double>& squared_weights, const std::uint32_t* simplex,
+                                                                                 int k, const double* origin, const Eigen::Ref<const Eigen::MatrixXd>& basis)
 {
   const Eigen::Index D = Eigen::Index(points.dimension());
   Eigen::Map<const Eigen::VectorXd> o(origin, D);

@@ -33,8 +33,8 @@ struct Projection_onto_simplex
 
 // Projects x onto the affine hull of the points ids[0], ..., ids[m - 1].
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Projection_onto_simplex project_onto_simplex(const Simplicial_complex_d::Point_cloud_d& points,
-                                                    const std::uint32_t* ids, std::size_t m,
-                                                    const Eigen::Ref<const Eigen::VectorXd>& x);
+                                                                                           const std::uint32_t* ids, std::size_t m,
+                                                                                           const Eigen::Ref<const Eigen::VectorXd>& x);
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction

@@ -12,8 +12,8 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Projection_onto_simplex project_onto_simplex(const Simplicial_complex_d::Point_cloud_d& points,
-                                                    const std::uint32_t* ids, std::size_t m,
-                                                    const Eigen::Ref<const Eigen::VectorXd>& x)
+                                                                                           const std::uint32_t* ids, std::size_t m,
+                                                                                           const Eigen::Ref<const Eigen::VectorXd>& x)
 {
   const Eigen::Index D = Eigen::Index(points.dimension()), j = Eigen::Index(m) - 1;
   Eigen::Map<const Eigen::VectorXd> v0(points.point(ids[0]), D);

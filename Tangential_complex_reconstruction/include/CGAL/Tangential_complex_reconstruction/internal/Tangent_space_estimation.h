@@ -25,8 +25,8 @@ namespace internal {
 // Writes to `basis` (D x k, orthonormal columns) the k principal directions
 // of point p and its neighbours.
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE void estimate_tangent_space(const Simplicial_complex_d::Point_cloud_d& points, std::size_t p,
-                                   const std::vector<Simplicial_complex_d::Neighbor>& neighbors, int k,
-                                   Eigen::Ref<Eigen::MatrixXd> basis);
+                                                                          const std::vector<Simplicial_complex_d::Neighbor>& neighbors, int k,
+                                                                          Eigen::Ref<Eigen::MatrixXd> basis);
 
 // Orthonormal basis (D x k) of the span of the k given vectors (columns of
 // `spanning`), or false when they do not span k dimensions.

@@ -12,8 +12,8 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE void estimate_tangent_space(const Simplicial_complex_d::Point_cloud_d& points, std::size_t p,
-                                   const std::vector<Simplicial_complex_d::Neighbor>& neighbors, int k,
-                                   Eigen::Ref<Eigen::MatrixXd> basis)
+                                                                          const std::vector<Simplicial_complex_d::Neighbor>& neighbors, int k,
+                                                                          Eigen::Ref<Eigen::MatrixXd> basis)
 {
   const Eigen::Index D = Eigen::Index(points.dimension()), s = Eigen::Index(neighbors.size() + 1);
   Eigen::MatrixXd X(s, D);
