@@ -107,7 +107,9 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   report["removal"] = {{"rounds", s.removal_rounds},
                        {"changed_points", s.removal_changed_points},
                        {"recomputed_stars", s.removal_recomputed_stars},
-                       {"time_limit_reached", s.removal_time_limit_reached}};
+                       {"time_limit_reached", s.removal_time_limit_reached},
+                       {"round_undone", s.removal_round_undone},
+                       {"seconds", s.removal_seconds}};
   report["repair"] = {{"enabled", !o.no_repair},
                       {"inconsistent_simplices_before", s.inconsistent_simplices_before_repair},
                       {"regions", s.repair_regions},
@@ -179,7 +181,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
               << ")\n"
               << "inconsistent simplices: " << before << " before removal, " << tc->number_of_inconsistent_simplices()
               << " after (" << o.strategy << ", " << s.removal_rounds << " rounds"
-              << (s.removal_time_limit_reached ? ", time limit reached" : "") << ")\n";
+              << (s.removal_time_limit_reached ? ", time limit reached" : "")
+              << (s.removal_round_undone ? ", the round it cut short undone" : "") << ")\n";
     if(s.repair_regions > 0)
       std::cout << "repair: " << s.repaired_regions << " of " << s.repair_regions << " inconsistent regions filled ("
                 << s.inconsistent_simplices_before_repair << " inconsistent simplices before, "

@@ -19,6 +19,7 @@
 #include "../common/test_data.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 
@@ -337,6 +338,43 @@ TEST(InconsistencyRemoval, RepairWhereWeightsAndMovesFail)
   auto torus = removed(SC::sample_flat_torus(20000, 3, 1., 2), 3);
   expect_manifold(torus, 3, Betti{1, 3, 3, 1}, "flat 3-torus in R^6, 2 x 10^4 random points");
   EXPECT_GT(torus.statistics().inconsistent_simplices_before_repair, 1000u);
+}
+
+// The time limit holds whatever the size of a round: on 5000 points of the
+// flat 3-torus a round of weights recomputes about 5000 stars (over a
+// second here), and a limit of half a second cuts the first one short. It
+// is undone: every star and weight is as before the removal. With the
+// repair, the rounds stop at four fifths of the limit and the repair at it.
+TEST(InconsistencyRemoval, TimeLimitCutsALongRound)
+{
+  const SC::Point_cloud_d points = SC::sample_flat_torus(5000, 3, 1., 1);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, 3);
+  tc.compute_tangential_complex();
+  ASSERT_GT(tc.number_of_inconsistent_simplices(), 5000u);
+  std::vector<std::vector<TC::Tangential_complex<Kernel, CGAL::Parallel_tag>::Simplex>> stars;
+  for(std::size_t i = 0; i < tc.number_of_points(); ++i) stars.push_back(tc.star(i));
+  const std::size_t before = tc.number_of_inconsistent_simplices();
+  const double limit = 0.5;
+  tc.remove_inconsistencies(TC::parameters::maximum_running_time(limit).repair_inconsistencies(false));
+  const TC::Statistics& s = tc.statistics();
+  EXPECT_TRUE(s.removal_time_limit_reached);
+  EXPECT_TRUE(s.removal_round_undone);
+  EXPECT_EQ(s.removal_rounds, 0u);
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), before);
+  std::size_t changed_stars = 0, weighted = 0;
+  for(std::size_t i = 0; i < tc.number_of_points(); ++i) {
+    changed_stars += tc.star(i) != stars[i];
+    weighted += tc.squared_weight(i) != 0;
+  }
+  EXPECT_EQ(changed_stars, 0u);
+  EXPECT_EQ(weighted, 0u);
+#ifndef MR_UNDER_SANITIZERS  // a deadline there is the instrumented code's, not the algorithm's
+  EXPECT_LE(s.removal_seconds, 1.1 * limit);
+  const auto start = std::chrono::steady_clock::now();
+  tc.remove_inconsistencies(TC::parameters::maximum_running_time(limit));
+  EXPECT_TRUE(tc.statistics().removal_time_limit_reached);
+  EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.1 * limit);
+#endif
 }
 
 TEST(InconsistencyRemoval, NoisySamplesAfterSmoothing)

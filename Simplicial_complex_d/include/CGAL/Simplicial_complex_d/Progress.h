@@ -57,8 +57,9 @@ namespace internal {
 class Progress_reporter
 {
 public:
-  Progress_reporter(const Progress_callback& callback, const char* phase, std::size_t total)
-    : callback_(callback), phase_(phase), total_(total), step_(total / 100 + 1)
+  // Reports every `step` items (0: about a hundred times in all).
+  Progress_reporter(const Progress_callback& callback, const char* phase, std::size_t total, std::size_t step = 0)
+    : callback_(callback), phase_(phase), total_(total), step_(step > 0 ? step : total / 100 + 1)
   {
     report(0);
   }

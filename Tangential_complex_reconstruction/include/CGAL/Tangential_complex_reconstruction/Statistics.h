@@ -55,6 +55,9 @@ struct Statistics
   std::size_t removal_recomputed_stars = 0;
   /// The removal stopped at its time limit.
   bool removal_time_limit_reached = false;
+  /// The time limit cut a round of the removal short: that round's weights
+  /// and moves were undone (its work is lost, the state is the previous round's).
+  bool removal_round_undone = false;
   /// Wall time of the removal.
   double removal_seconds = 0;
   /// Inconsistent simplices the weights and moves left to the repair (0 when it did not run).

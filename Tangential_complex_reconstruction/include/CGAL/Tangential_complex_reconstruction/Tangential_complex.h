@@ -255,9 +255,12 @@ public:
       \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_running_time}
-      \cgalParamDescription{time limit in seconds, 0 for none: no round starts when one as long as the
-        last would end after it; the result then depends on the speed of the machine: use
-        `number_of_iterations` for reproducible runs}
+      \cgalParamDescription{time limit in seconds of the removal and its repair, 0 for none. The rounds
+        of weights and moves stop at four fifths of it (no round starts when one as long as the last would
+        end after that, and a round the deadline catches is undone: `Statistics::removal_round_undone`),
+        the last repair at the limit itself; each phase polls the clock at every star or region, so the
+        removal ends soon after the limit whatever the size of a round. The result then depends on the
+        speed of the machine: use `number_of_iterations` for reproducible runs}
       \cgalParamType{`double`}
       \cgalParamDefault{0}
     \cgalParamNEnd
@@ -328,6 +331,7 @@ public:
     statistics_.removal_changed_points += outcome.changed_points;
     statistics_.removal_recomputed_stars += outcome.recomputed_stars;
     statistics_.removal_time_limit_reached = outcome.time_limit_reached;
+    statistics_.removal_round_undone = outcome.round_undone;
     statistics_.removal_seconds += outcome.seconds;
     statistics_.inconsistent_simplices_before_repair = outcome.inconsistent_before_repair;
     statistics_.repair_regions = outcome.repair.regions;

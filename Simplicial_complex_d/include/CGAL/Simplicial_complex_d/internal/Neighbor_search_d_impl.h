@@ -10,6 +10,7 @@
 #include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
 
 #include <CGAL/Euclidean_distance.h>
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_incremental_neighbor_search.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -18,6 +19,8 @@
 #include <Eigen/QR>
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
 
 namespace CGAL {
 namespace Simplicial_complex_d {
@@ -54,6 +57,7 @@ using Neighbor_search_traits = CGAL::Search_traits<double, Neighbor_search_tree_
 using Neighbor_search_distance = CGAL::Euclidean_distance<Neighbor_search_traits>;
 using Neighbor_incremental_search = CGAL::Orthogonal_incremental_neighbor_search<Neighbor_search_traits, Neighbor_search_distance>;
 using Neighbor_search_kd_tree = typename Neighbor_incremental_search::Tree;
+using Neighbor_search_sphere = CGAL::Fuzzy_sphere<Neighbor_search_traits>;
 using Neighbor_k_search = CGAL::Orthogonal_k_neighbor_search<Neighbor_search_traits, Neighbor_search_distance,
                                                              CGAL::Sliding_midpoint<Neighbor_search_traits>, Neighbor_search_kd_tree>;
 
@@ -136,14 +140,17 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> Neighbor_search_d::neares
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<Neighbor> Neighbor_search_d::neighbors_within_squared_radius(std::size_t i,
                                                                                                           double r2) const
 {
-  std::vector<Neighbor> result;
+  // A range query (no priority queue, unlike an incremental search) in the
+  // searched coordinates, widened by their rounding; exact distances decide.
+  std::vector<internal::Neighbor_search_tree_point> inside;
   const internal::Neighbor_search_tree_point q = internal::neighbor_search_tree_point(base_, m_, i);
-  internal::Neighbor_incremental_search search(tree_->tree, q);
-  for(auto it = search.begin(); it != search.end() && it->second <= internal::neighbor_search_slack * r2 + absolute_slack_;
-      ++it) {
-    if(it->first.index == i) continue;
-    double d2 = squared_distance(i, it->first.index);
-    if(d2 <= r2) result.push_back({it->first.index, d2});
+  tree_->tree.search(std::back_inserter(inside),
+                     internal::Neighbor_search_sphere(q, std::sqrt(internal::neighbor_search_slack * r2 + absolute_slack_)));
+  std::vector<Neighbor> result;
+  for(const internal::Neighbor_search_tree_point& p : inside) {
+    if(p.index == i) continue;
+    const double d2 = squared_distance(i, p.index);
+    if(d2 <= r2) result.push_back({p.index, d2});
   }
   std::sort(result.begin(), result.end());
   return result;

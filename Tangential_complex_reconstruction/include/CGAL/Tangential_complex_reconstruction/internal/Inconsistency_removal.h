@@ -5,7 +5,8 @@
 // inconsistent simplices get new weights (the skyline of
 // internal/Skyline_weights.h, or random) or positions, the stars they touch
 // are recomputed (internal/Touched_stars.h), the inconsistencies are counted
-// again.
+// again. With a time limit, the rounds stop at four fifths of it (a round
+// the deadline catches is undone), and the last repair stops at the limit.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
@@ -25,6 +26,7 @@
 #include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -102,10 +104,7 @@ private:
   // nothing, or if `keep_partial`. Returns whether nothing is left.
   bool repair(Removal_outcome& outcome, bool keep_partial, double deadline)
   {
-    auto in_time = [this, deadline] {
-      return settings_.time_limit_seconds <= 0 ||
-             std::chrono::duration<double>(Clock::now() - start_).count() < deadline;
-    };
+    auto in_time = [this, deadline] { return before(deadline); };
     std::vector<std::vector<std::uint32_t>> stars = s_.stars;
     // Without the closed hint, the rim inconsistencies of partial stars go first.
     std::vector<std::uint32_t> inconsistent = s_.inconsistent;
@@ -140,6 +139,12 @@ private:
   void keep_if_best()
   {
     if(moving_ && s_.inconsistent.size() < best_->inconsistent.size()) best_ = snapshot(true);
+  }
+
+  // Whether `deadline` seconds since the start have not passed yet (always true without a time limit).
+  bool before(double deadline) const
+  {
+    return settings_.time_limit_seconds <= 0 || std::chrono::duration<double>(Clock::now() - start_).count() < deadline;
   }
 
   double weight_range(std::uint32_t p) const
@@ -181,42 +186,52 @@ private:
     }
   }
 
-  // Recomputes the stars of `subset` with the current weights and positions.
-  void recompute(const std::vector<std::uint32_t>& subset)
+  // Recomputes the stars of `subset` with the current weights and positions;
+  // false, no star changed, when the rounds' deadline comes first.
+  bool recompute(const std::vector<std::uint32_t>& subset)
   {
     Star_pass_input in{s_.points, *search_, s_.k, 0, s_.initial_neighbors};
     in.reach_factor = s_.reach_factor;
     in.squared_weights = &s_.squared_weights;
     in.max_squared_weight = max_weight_;
     std::vector<Star_pass_output> out(subset.size());
-    Simplicial_complex_d::internal::Progress_reporter quiet(poll_, "stars", subset.size());
+    // Asked at every star, so that a long round stops soon after the deadline.
+    Simplicial_complex_d::internal::Progress_reporter quiet(poll_, "stars", subset.size(), 1);
     star_pass<ConcurrencyTag>(in, &subset, s_.bases, out, quiet);  // tangent spaces given: bases not written
-    if(quiet.cancelled()) throw Simplicial_complex_d::Cancelled("inconsistencies");
+    if(quiet.cancelled()) {
+      if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
+      return false;
+    }
     for(std::size_t j = 0; j < subset.size(); ++j) {
       s_.stars[subset[j]] = std::move(out[j].star.simplices);
       s_.max_squared_radius[subset[j]] = reach_of_star(out[j]);
       s_.truncated[subset[j]] = out[j].star.truncated;
       touched_.forget(subset[j]);
     }
+    return true;
   }
 
   // One round of the weight assignment on the points of q, but none in the
   // star of one chosen before (their weights are then chosen independently);
-  // returns the points given a new weight.
-  std::vector<std::uint32_t> skyline_round(const std::vector<std::uint32_t>& q)
+  // the points given a new weight go to `chosen`. False, no weight changed,
+  // when the rounds' deadline comes first.
+  bool skyline_round(const std::vector<std::uint32_t>& q, std::vector<std::uint32_t>& chosen)
   {
     const Weighted_stars stars{s_.points, s_.bases, s_.squared_weights, s_.stars, s_.k};
     std::vector<char> blocked(s_.points.size(), 0);
-    std::vector<std::uint32_t> chosen;
     for(std::uint32_t p : q) {
       if(blocked[p]) continue;
       chosen.push_back(p);
       for(std::uint32_t v : stars.link_of(p)) blocked[v] = 1;
     }
     std::vector<double> new_weight(chosen.size());
+    std::atomic<bool> late{false};
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(chosen.size(), [&](std::size_t c) {
+      if(late.load(std::memory_order_relaxed)) return;
+      if(!before(rounds_deadline_)) { late = true; return; }
       new_weight[c] = skyline_weight(stars, chosen[c], weight_range(chosen[c]));
     }, 4);
+    if(late) return false;
     // Where the skyline keeps the weight the point already has, its
     // candidates miss what is wrong there: a random weight instead.
     std::vector<std::uint32_t> stuck;
@@ -225,12 +240,60 @@ private:
       else s_.squared_weights[chosen[c]] = new_weight[c];
     }
     perturb_weights(stuck);
-    return chosen;
+    return true;
+  }
+
+  // One round on the vertices of the inconsistent simplices; false when the
+  // rounds' deadline cut it short, their weights and positions then put
+  // back as they were (the round's stars are dropped; no round follows).
+  bool round(Removal_outcome& outcome)
+  {
+    const std::size_t width = std::size_t(s_.k) + 1, D = s_.points.dimension();
+    std::vector<std::uint32_t> q(s_.inconsistent);
+    std::sort(q.begin(), q.end());
+    q.erase(std::unique(q.begin(), q.end()), q.end());
+    std::vector<double> weights_before(q.size()), positions_before;
+    for(std::size_t j = 0; j < q.size(); ++j) weights_before[j] = s_.squared_weights[q[j]];
+    auto undo = [&] {
+      for(std::size_t j = 0; j < q.size(); ++j) s_.squared_weights[q[j]] = weights_before[j];
+      for(std::size_t j = 0; j < positions_before.size() / (std::max<std::size_t>)(D, 1); ++j)
+        std::copy_n(positions_before.data() + j * D, D, s_.points.point_data(q[j]));
+      if(!positions_before.empty()) search_ = std::make_unique<Search>(s_.points);
+      return false;
+    };
+    std::vector<std::uint32_t> changed;
+    std::vector<std::uint32_t> affected;
+    const Inconsistency_removal_strategy strategy = current_strategy();
+    if(strategy == Inconsistency_removal_strategy::skyline_weights && !skyline_round(q, changed)) return undo();
+    if(strategy != Inconsistency_removal_strategy::perturb_positions) {
+      if(changed.empty()) changed = perturb_weights(q);
+      affected = touched_(*search_, changed, true, true);
+    } else {
+      affected = touched_(*search_, q, true, false);  // stars the points leave
+      for(std::uint32_t p : q) positions_before.insert(positions_before.end(), s_.points.point(p), s_.points.point(p) + D);
+      perturb_positions(q);
+      search_ = std::make_unique<Search>(s_.points);
+      std::vector<std::uint32_t> more = touched_(*search_, q, false, true);  // and those they break where they land
+      affected.insert(affected.end(), more.begin(), more.end());
+      std::sort(affected.begin(), affected.end());
+      affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+      changed = q;
+    }
+    if(!recompute(affected)) return undo();
+    s_.inconsistent = inconsistent_simplices<ConcurrencyTag>(s_.stars, width);
+    counts_.push_back(s_.inconsistent.size() / width);
+    if(settings_.strategy == Inconsistency_removal_strategy::automatic) keep_if_best();
+    ++outcome.rounds;
+    outcome.changed_points += changed.size();
+    outcome.recomputed_stars += affected.size();
+    return true;
   }
 
   Star_state& s_;
   Clock::time_point start_ = Clock::now();
   Removal_settings settings_;
+  // The rounds stop at four fifths of the time limit: the last repair has the rest.
+  double rounds_deadline_ = settings_.time_limit_seconds * (settings_.repair ? 0.8 : 1.);
   Simplicial_complex_d::internal::Progress_reporter& progress_;
   std::vector<std::uint32_t> attempts_;
   std::unique_ptr<Search> search_;
@@ -241,8 +304,10 @@ private:
   std::size_t repair_tried_at_ = std::size_t(-1);  // inconsistent simplices at the last repair that failed
   std::size_t reported_ = 0;                       // progress: inconsistent simplices removed
   std::unique_ptr<Snapshot> best_;  // the best state since the automatic strategy began to move points
-  // Recomputations report through the rounds, but ask whether to go on.
-  Simplicial_complex_d::Progress_callback poll_ = [this](const Simplicial_complex_d::Progress&) { return progress_.poll(); };
+  // Recomputations report through the rounds, but ask whether to go on (and whether there is still time).
+  Simplicial_complex_d::Progress_callback poll_ = [this](const Simplicial_complex_d::Progress&) {
+    return progress_.poll() && before(rounds_deadline_);
+  };
 };
 
 template <class ConcurrencyTag>
@@ -264,40 +329,17 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
       repair_tried_at_ = now;
       if(repair(outcome, false, settings_.time_limit_seconds)) break;
     }
-    // Stop when another round as long as the last one would pass the limit.
+    // Stop when another round as long as the last one would pass the rounds' deadline.
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > settings_.time_limit_seconds) {
+    if(settings_.time_limit_seconds > 0 && elapsed + last_round_seconds > rounds_deadline_) {
       outcome.time_limit_reached = true;
       break;
     }
     const auto round_start = Clock::now();
-    std::vector<std::uint32_t> q(s_.inconsistent);
-    std::sort(q.begin(), q.end());
-    q.erase(std::unique(q.begin(), q.end()), q.end());
-    std::vector<std::uint32_t> changed;
-    std::vector<std::uint32_t> affected;
-    const Inconsistency_removal_strategy strategy = current_strategy();
-    if(strategy == Inconsistency_removal_strategy::skyline_weights) changed = skyline_round(q);
-    if(strategy != Inconsistency_removal_strategy::perturb_positions) {
-      if(changed.empty()) changed = perturb_weights(q);
-      affected = touched_(*search_, changed, true, true);
-    } else {
-      affected = touched_(*search_, q, true, false);  // stars the points leave
-      perturb_positions(q);
-      search_ = std::make_unique<Search>(s_.points);
-      std::vector<std::uint32_t> more = touched_(*search_, q, false, true);  // and those they break where they land
-      affected.insert(affected.end(), more.begin(), more.end());
-      std::sort(affected.begin(), affected.end());
-      affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-      changed = q;
+    if(!round(outcome)) {
+      outcome.time_limit_reached = outcome.round_undone = true;
+      break;
     }
-    recompute(affected);
-    s_.inconsistent = inconsistent_simplices<ConcurrencyTag>(s_.stars, width);
-    counts_.push_back(s_.inconsistent.size() / width);
-    if(settings_.strategy == Inconsistency_removal_strategy::automatic) keep_if_best();
-    ++outcome.rounds;
-    outcome.changed_points += changed.size();
-    outcome.recomputed_stars += affected.size();
     const std::size_t removed = counts_.front() - (std::min)(counts_.front(), *std::min_element(counts_.begin(), counts_.end()));
     if(removed > reported_) { progress_.advance(removed - reported_); reported_ = removed; }
     last_round_seconds = std::chrono::duration<double>(Clock::now() - round_start).count();
@@ -311,12 +353,8 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
     s_.inconsistent = best_->inconsistent;
     moving_ = best_->moving;
   }
-  // The last repair keeps what it could fill; it stops at the time limit,
-  // or a quarter of it after it starts when the rounds took it all.
-  if(settings_.repair && !s_.inconsistent.empty()) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    repair(outcome, true, (std::max)(settings_.time_limit_seconds, elapsed + settings_.time_limit_seconds / 4));
-  }
+  // The last repair keeps what it could fill; it stops at the time limit.
+  if(settings_.repair && !s_.inconsistent.empty()) repair(outcome, true, settings_.time_limit_seconds);
   if(outcome.repair.untried_regions > 0) outcome.time_limit_reached = true;
   outcome.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   outcome.moved_points = moving_ || settings_.strategy == Inconsistency_removal_strategy::perturb_positions;

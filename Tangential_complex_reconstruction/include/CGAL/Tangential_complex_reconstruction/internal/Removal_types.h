@@ -70,6 +70,7 @@ struct Removal_outcome
 {
   std::size_t rounds = 0, changed_points = 0, recomputed_stars = 0;
   bool time_limit_reached = false, moved_points = false;
+  bool round_undone = false;  // the time limit cut a round short, and it was undone
   double seconds = 0;
   std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
   Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_inconsistencies.h)
