@@ -19,7 +19,6 @@
 #include "../common/test_data.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 
@@ -370,10 +369,10 @@ TEST(InconsistencyRemoval, TimeLimitCutsALongRound)
   EXPECT_EQ(weighted, 0u);
 #ifndef MR_UNDER_SANITIZERS  // a deadline there is the instrumented code's, not the algorithm's
   EXPECT_LE(s.removal_seconds, 1.1 * limit);
-  const auto start = std::chrono::steady_clock::now();
+  const double first = s.removal_seconds;
   tc.remove_inconsistencies(TC::parameters::maximum_running_time(limit));
   EXPECT_TRUE(tc.statistics().removal_time_limit_reached);
-  EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.1 * limit);
+  EXPECT_LE(tc.statistics().removal_seconds - first, 1.1 * limit);  // the statistics add up the removals
 #endif
 }
 

@@ -111,13 +111,16 @@ public:
     for(const Simplex_key& s : hole.kept)
       for(const Simplex_key& f : facets_of(s))
         if(in_hole(f)) ++faces_[f].degree;
-    for(std::size_t c = 0; c < hole.candidates.size(); ++c)
+    for(std::size_t c = 0; c < hole.candidates.size(); ++c) {
+      // A large hole's faces take seconds to gather (k = 4): go_on is asked on the way.
+      if(c % 1024 == 1023 && stopped()) return;
       for(const Simplex_key& f : facets_of(hole.candidates[c])) {
         CGAL_assertion(in_hole(f));
         auto it = faces_.emplace(f, Face()).first;
         it->second.candidates.push_back(c);
         facets_[c].push_back(&*it);
       }
+    }
     for(const auto& f : faces_)
       if(f.second.degree == 1) open_.insert(f.first);
     for(std::size_t i = 0; i < hole.kept.size(); ++i)
@@ -129,7 +132,7 @@ public:
   // Whether a filling was found within the node limit; then `chosen()` has it.
   bool solve()
   {
-    nodes_ = 0;
+    if(nodes_ > node_limit_) return false;  // stopped while gathering the faces
     return search();
   }
 
@@ -210,19 +213,24 @@ private:
     }
   }
 
+  // Whether go_on says stop; the search then unwinds as at the node limit.
+  bool stopped()
+  {
+    if(!options_.go_on || options_.go_on()) return false;
+    nodes_ = node_limit_ + 1;
+    return true;
+  }
+
   bool search()
   {
-    if(++nodes_ > node_limit_) return false;
-    if(options_.go_on && !options_.go_on()) {
-      nodes_ = node_limit_ + 1;  // unwinds the search as the node limit does
-      return false;
-    }
+    if(++nodes_ > node_limit_ || stopped()) return false;
     if(open_.empty()) return links_are_spheres();
     // The open face with the fewest usable candidates (the first in key order on ties).
     std::vector<std::size_t> best;
     bool found = false;
     const std::vector<Simplex_key> open_now(open_.begin(), open_.end());  // usable() may touch open_
     for(const Simplex_key& f : open_now) {
+      if(stopped()) return false;  // one node of a large hole can take long: asked at each face
       std::vector<std::size_t> usable_here;
       for(std::size_t c : faces_.at(f).candidates)
         if(usable(c)) usable_here.push_back(c);

@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -265,15 +266,19 @@ private:
     std::vector<std::uint32_t> affected;
     const Inconsistency_removal_strategy strategy = current_strategy();
     if(strategy == Inconsistency_removal_strategy::skyline_weights && !skyline_round(q, changed)) return undo();
+    const std::function<bool()> in_time = [this] { return before(rounds_deadline_); };
     if(strategy != Inconsistency_removal_strategy::perturb_positions) {
       if(changed.empty()) changed = perturb_weights(q);
-      affected = touched_(*search_, changed, true, true);
+      affected = touched_(*search_, changed, true, true, in_time);
+      if(touched_.stopped()) return undo();
     } else {
-      affected = touched_(*search_, q, true, false);  // stars the points leave
+      affected = touched_(*search_, q, true, false, in_time);  // stars the points leave
+      if(touched_.stopped()) return undo();
       for(std::uint32_t p : q) positions_before.insert(positions_before.end(), s_.points.point(p), s_.points.point(p) + D);
       perturb_positions(q);
       search_ = std::make_unique<Search>(s_.points);
-      std::vector<std::uint32_t> more = touched_(*search_, q, false, true);  // and those they break where they land
+      std::vector<std::uint32_t> more = touched_(*search_, q, false, true, in_time);  // and those they break where they land
+      if(touched_.stopped()) return undo();
       affected.insert(affected.end(), more.begin(), more.end());
       std::sort(affected.begin(), affected.end());
       affected.erase(std::unique(affected.begin(), affected.end()), affected.end());

@@ -131,6 +131,7 @@ private:
     const int retriangulation = widenings + 2;
     for(int level = 0; level <= retriangulation; ++level) {
       const bool last = level == retriangulation;
+      if(go_on_ && !go_on_()) break;
       if(last && may_retriangulate_ && !may_retriangulate_()) break;
       std::set<std::uint32_t> vertices(seed.begin(), seed.end());
       std::set<Simplex_key> removed;
@@ -162,8 +163,9 @@ private:
       }
       Hole_filling_options options;
       options.check_links_on_choice = options.allow_uncovered_vertices = last;
-      if(last)  // its nodes cost more: the limit is checked at each
-        options.go_on = [this] { return (!go_on_ || go_on_()) && (!may_retriangulate_ || may_retriangulate_()); };
+      // Asked at every node and open face: one filling of a large hole (k = 4) can take minutes.
+      options.go_on = go_on_;
+      if(last) options.go_on = [this] { return (!go_on_ || go_on_()) && (!may_retriangulate_ || may_retriangulate_()); };
       Hole_filler filler(hole, node_limit, options);
       if(!filler.solve()) continue;
       std::vector<Simplex_key> chosen;

@@ -17,7 +17,9 @@
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <cstdint>
 #include <vector>
 
@@ -39,26 +41,40 @@ public:
       max_weight_(max_weight), centres_(points.size()), valid_(points.size(), 0)
   {}
 
+  // Whether go_on stopped the last call.
+  bool stopped() const { return stopped_; }
+
   // The star of p was recomputed: its cached centres are stale.
   void forget(std::uint32_t p) { valid_[p] = 0; }
 
   // The stars, sorted, that the points of `changed` touch as vertices
   // (`vertices`) or break with their present weight and position
   // (`conflicts`), found through `search` (over the present positions).
+  // `go_on`, if set, is asked at every point and star: once it says no, the
+  // answer is incomplete and `stopped()` says so.
   std::vector<std::uint32_t> operator()(const Simplicial_complex_d::Neighbor_search_d& search,
-                                        const std::vector<std::uint32_t>& changed, bool vertices, bool conflicts)
+                                        const std::vector<std::uint32_t>& changed, bool vertices, bool conflicts,
+                                        const std::function<bool()>& go_on = {})
   {
-    std::vector<std::vector<std::uint32_t>> candidates = within_reach(search, changed);
+    std::atomic<bool> stop{false};
+    auto late = [&] {
+      if(stop.load(std::memory_order_relaxed)) return true;
+      if(go_on && !go_on()) stop = true;
+      return stop.load(std::memory_order_relaxed);
+    };
+    std::vector<std::vector<std::uint32_t>> candidates = within_reach(search, changed, late);
     if(conflicts) {
       std::vector<std::uint32_t> need;
       for(const auto& list : candidates)
         for(std::uint32_t p : list)
           if(!valid_[p]) { valid_[p] = 1; need.push_back(p); }
       Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(need.size(), [&](std::size_t j) {
-        compute_centres(need[j]);
+        if(late()) valid_[need[j]] = 0;  // left to compute another time
+        else compute_centres(need[j]);
       }, 16);
     }
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
+      if(late()) return;
       const std::uint32_t q = changed[c];
       std::vector<std::uint32_t> kept{q};
       for(std::uint32_t p : candidates[c]) {
@@ -68,6 +84,7 @@ public:
       }
       candidates[c].swap(kept);
     }, 16);
+    stopped_ = stop;
     std::vector<std::uint32_t> out;
     for(const auto& list : candidates) out.insert(out.end(), list.begin(), list.end());
     std::sort(out.begin(), out.end());
@@ -79,8 +96,9 @@ private:
   // For each point of `changed`, the stars whose certified radius (for the
   // weight bound) reaches it. Stars wider than a cap (twice the 90th
   // percentile) are checked one by one, the others found by range queries.
+  template <class Late>
   std::vector<std::vector<std::uint32_t>> within_reach(const Simplicial_complex_d::Neighbor_search_d& search,
-                                                       const std::vector<std::uint32_t>& changed) const
+                                                       const std::vector<std::uint32_t>& changed, Late& late) const
   {
     const std::size_t n = points_.size();
     std::vector<double> radius(n), finite;
@@ -99,6 +117,7 @@ private:
       if(!(radius[p] <= cap)) wide.push_back(p);
     std::vector<std::vector<std::uint32_t>> candidates(changed.size());
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
+      if(late()) return;
       const std::uint32_t q = changed[c];
       for(const auto& nb : search.neighbors_within_squared_radius(q, cap * cap))
         if(nb.squared_distance < radius[nb.index] * radius[nb.index]) candidates[c].push_back(nb.index);
@@ -151,6 +170,7 @@ private:
   double max_weight_;
   std::vector<std::vector<double>> centres_;  // of the stars, computed when needed
   std::vector<char> valid_;
+  bool stopped_ = false;
 };
 
 } // namespace internal
