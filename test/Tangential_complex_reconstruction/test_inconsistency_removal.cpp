@@ -339,21 +339,21 @@ TEST(InconsistencyRemoval, RepairWhereWeightsAndMovesFail)
   EXPECT_GT(torus.statistics().inconsistent_simplices_before_repair, 1000u);
 }
 
-// The time limit holds whatever the size of a round: on 5000 points of the
-// flat 3-torus a round of weights recomputes about 5000 stars (over a
-// second here), and a limit of half a second cuts the first one short. It
+// The time limit holds whatever the size of a round: on 8000 points of the
+// flat 3-torus a round of weights recomputes about 8000 stars (two seconds
+// here), and a limit of one second cuts the first one short. It
 // is undone: every star and weight is as before the removal. With the
 // repair, the rounds stop at four fifths of the limit and the repair at it.
 TEST(InconsistencyRemoval, TimeLimitCutsALongRound)
 {
-  const SC::Point_cloud_d points = SC::sample_flat_torus(5000, 3, 1., 1);
+  const SC::Point_cloud_d points = SC::sample_flat_torus(8000, 3, 1., 1);
   TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, 3);
   tc.compute_tangential_complex();
   ASSERT_GT(tc.number_of_inconsistent_simplices(), 5000u);
   std::vector<std::vector<TC::Tangential_complex<Kernel, CGAL::Parallel_tag>::Simplex>> stars;
   for(std::size_t i = 0; i < tc.number_of_points(); ++i) stars.push_back(tc.star(i));
   const std::size_t before = tc.number_of_inconsistent_simplices();
-  const double limit = 0.5;
+  const double limit = 1;
   tc.remove_inconsistencies(TC::parameters::maximum_running_time(limit).repair_inconsistencies(false));
   const TC::Statistics& s = tc.statistics();
   EXPECT_TRUE(s.removal_time_limit_reached);
