@@ -4,12 +4,14 @@
 // with all cores (TBB's default).
 //
 // Usage: benchmark_tangential_complex [--quick] [--removal|--boundary [--time-limit S] [--gudhi-time-limit S]]
-//                                     [--gudhi-max-points N] [DATA_DIR]
+//                                     [--high-k] [--gudhi-max-points N] [DATA_DIR]
 //   --removal             the whole pipeline, stars and inconsistency removal (ours: at most 30 s,
 //                         GUDHI's perturbation: at most 60 s), with Betti numbers and manifoldness
 //   --boundary            the whole pipeline on samples of manifolds with boundary, with the
 //                         Betti numbers of the boundary
 //   --quick               skips the 10^6-point torus and D = 256
+//   --high-k              the stars only of the flat 4-torus in R^8 and the flat 3-torus in R^12
+//                         (5000 points each)
 //   --gudhi-max-points N  runs GUDHI only on inputs of at most N points (default 10^6)
 //   DATA_DIR              folder of GUDHI's point files (default: ../shared/data/gudhi beside the sources)
 #include <CGAL/Tangential_complex_reconstruction.h>
@@ -286,7 +288,7 @@ void print(const char* side, const Measure& m)
 
 int main(int argc, char** argv)
 {
-  bool quick = false, removal = false, boundary = false;
+  bool quick = false, removal = false, boundary = false, high_k = false;
   double limit = 30, gudhi_limit = 60;
   std::size_t gudhi_max = 1000000;
   std::string data = MR_SHARED_DATA_DIR "/gudhi";
@@ -295,6 +297,7 @@ int main(int argc, char** argv)
     if(arg == "--quick") quick = true;
     else if(arg == "--removal") removal = true;
     else if(arg == "--boundary") boundary = true;
+    else if(arg == "--high-k") high_k = true;
     else if(arg == "--time-limit" && a + 1 < argc) limit = std::strtod(argv[++a], nullptr);
     else if(arg == "--gudhi-time-limit" && a + 1 < argc) gudhi_limit = std::strtod(argv[++a], nullptr);
     else if(arg == "--gudhi-max-points" && a + 1 < argc) gudhi_max = std::strtoul(argv[++a], nullptr, 10);
@@ -302,19 +305,25 @@ int main(int argc, char** argv)
   }
   if(removal || boundary) return run_pipelines(quick, boundary, gudhi_max, data, limit, gudhi_limit);
   std::vector<Case> cases;
+  if(high_k) {  // intrinsic dimension 3 and 4 (the stars only: several minutes a side)
+    cases.push_back({"flat 4-torus in R^8, 5000 points", [] { return SC::sample_flat_torus(5000, 4, 1., 1); }, 4});
+    cases.push_back({"flat 3-torus rotated into R^12, 5000 points",
+                     [] { return SC::random_isometric_embedding(SC::sample_flat_torus(5000, 3, 1., 1), 12, 2); }, 3});
+  }
   for(std::size_t n : {10000u, 100000u, 1000000u})
-    if(!(quick && n == 1000000u))
+    if(!high_k && !(quick && n == 1000000u))
       cases.push_back({"flat torus, R^4, " + std::to_string(n) + " points",
                        [n] { return SC::sample_flat_torus(n, 2, 1., 1); }, 2});
   for(std::size_t D : {16u, 64u, 256u})
-    if(!(quick && D == 256u))
+    if(!high_k && !(quick && D == 256u))
       cases.push_back({"flat torus rotated into R^" + std::to_string(D) + ", 10000 points",
                        [D] { return SC::random_isometric_embedding(SC::sample_flat_torus(10000, 2, 1., 1), D, 2); }, 2});
   for(std::size_t D : {4u, 16u, 64u, 256u})
-    if(!(quick && D == 256u))
+    if(!high_k && !(quick && D == 256u))
       cases.push_back({"torus curved into R^" + std::to_string(D) + " (spans all axes), 10000 points",
                        [D] { return curved_torus(10000, D, 3); }, 2});
   for(auto [file, k] : {std::pair<const char*, int>{"SO3_10000.off", 3}, {"bunny_5000.off", 2}, {"KleinBottle5D.off", 2}}) {
+    if(high_k) break;
     std::string path = data + "/" + file;
     if(!std::filesystem::exists(path)) {
       std::printf("(skipping %s: not found)\n", path.c_str());

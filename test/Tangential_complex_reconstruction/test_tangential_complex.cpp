@@ -269,19 +269,59 @@ TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
   EXPECT_EQ(c.number_of_vertices(), 1000u);
 }
 
-TEST(TangentialComplex, DynamicLocalKernelForK4)
+TEST(TangentialComplex, LocalKernelsForK4AndK5)
 {
-  MR_SKIP_UNDER_SANITIZERS("7 minutes there for the dynamic-dimension kernel");
-  // k = 4 takes the Epick_d<Dynamic_dimension_tag> local triangulations.
-  SC::Point_cloud_d s4 = SC::sample_sphere(400, 4, 1., 14);
-  TC::Tangential_complex<> tc(s4, 4);
+  MR_SKIP_UNDER_SANITIZERS("minutes there for the k = 5 dynamic-dimension kernel");
+  // k = 4 takes the Epick_d<Dimension_tag<4>> local triangulations, k = 5
+  // the Epick_d<Dynamic_dimension_tag> ones.
+  for(const int k : {4, 5}) {
+    SC::Point_cloud_d sphere = SC::sample_sphere(k == 4 ? 400 : 300, std::size_t(k), 1., 14);
+    TC::Tangential_complex<> tc(sphere, k);
+    tc.compute_tangential_complex();
+    EXPECT_EQ(tc.statistics().empty_stars, 0u);
+    EXPECT_EQ(tc.statistics().incomplete_stars, 0u);
+    for(const auto& simplex : tc.star(0)) EXPECT_EQ(simplex.size(), std::size_t(k) + 1);
+    SC::Abstract_simplicial_complex c = tc.complex();
+    EXPECT_EQ(c.dimension(), k);
+    EXPECT_EQ(c.number_of_vertices(), sphere.size());
+  }
+}
+
+TEST(TangentialComplex, StarsWithConflictsInDoublesEqualExactOnes)
+{
+  // For k >= 4, whether a point conflicts with a cell of p's star is decided
+  // in doubles when its power is far from 0: the stars of the flat 4-torus
+  // (a coarse sample, with slivers) must be those of the exact predicates
+  // over all the points, with and without weights.
+  const SC::Point_cloud_d points = SC::sample_flat_torus(1500, 4, 1., 3);
+  TC::Tangential_complex<> tc(points, 4);
   tc.compute_tangential_complex();
-  EXPECT_EQ(tc.statistics().empty_stars, 0u);
-  EXPECT_EQ(tc.statistics().incomplete_stars, 0u);
-  for(const auto& simplex : tc.star(0)) EXPECT_EQ(simplex.size(), 5u);
-  SC::Abstract_simplicial_complex c = tc.complex();
-  EXPECT_EQ(c.dimension(), 4);
-  EXPECT_EQ(c.number_of_vertices(), 400u);
+  SC::Neighbor_search_d search(points);
+  TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<4>>> filtered(4), exact(4, false);
+  const std::vector<double> weight = random_weights(points, search, 5);
+  const double max_weight = *std::max_element(weight.begin(), weight.end());
+  for(bool weighted : {false, true}) {
+    auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
+    for(std::uint32_t i = 0; i < points.size(); i += 40) {
+      std::vector<SC::Neighbor> nn = search.nearest_neighbors(i, 120);
+      filtered.reset(points, i, tc.tangent_space(i), w);
+      exact.reset(points, i, tc.tangent_space(i), w);
+      std::size_t used = 0;
+      for(std::size_t upto : {10, 40, 120}) {
+        filtered.add(nn, used, upto, w);
+        exact.add(nn, used, upto, w);
+        used = upto;
+        TC::internal::Local_star_result a = filtered.star(max_weight), b = exact.star(max_weight);
+        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.certified_radius, b.certified_radius);
+      }
+    }
+  }
+  EXPECT_GT(filtered.points_set_aside(), 10 * points.size() / 40);
+  // Doubles decide nearly every test; the exact predicate the close ones.
+  EXPECT_GT(filtered.conflicts_decided_in_doubles(), 100 * filtered.conflicts_decided_exactly());
+  EXPECT_EQ(exact.conflicts_decided_in_doubles(), 0u);
 }
 
 TEST(TangentialComplex, StaticDimensionKernelModel)

@@ -4,7 +4,7 @@
 // One pass over the points: for each, its nearest neighbours, its tangent
 // space (unless given) and its certified star, with the local
 // triangulation's kernel chosen by the intrinsic dimension k (Epick_d with a
-// static dimension for k <= 3, much faster, a dynamic one above).
+// static dimension for k <= 4, much faster, a dynamic one above).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
@@ -161,6 +161,7 @@ void star_pass(const Star_pass_input& in, const std::vector<std::uint32_t>* subs
   case 1: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<1>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
   case 2: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<2>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
   case 3: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<3>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  case 4: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<4>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
   default: star_pass_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, ConcurrencyTag>(in, subset, bases, outputs, progress);
   }
 }
