@@ -83,6 +83,38 @@ std::vector<double> random_weights(const SC::Point_cloud_d& points, const SC::Ne
   return weight;
 }
 
+// Every `stride`-th point's star, grown through the neighbour counts of
+// `growth`, is the same from `filtered` as from `exact` (which inserts every
+// point), with and without random weights.
+template <class LocalStar>
+void expect_same_stars(LocalStar& filtered, LocalStar& exact, const SC::Point_cloud_d& points, int k,
+                       std::uint32_t stride, const std::vector<std::size_t>& growth, std::uint64_t seed)
+{
+  TC::Tangential_complex<> tc(points, k);
+  tc.compute_tangential_complex();
+  SC::Neighbor_search_d search(points);
+  const std::vector<double> weight = random_weights(points, search, seed);
+  const double max_weight = *std::max_element(weight.begin(), weight.end());
+  for(bool weighted : {false, true}) {
+    auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
+    for(std::uint32_t i = 0; i < points.size(); i += stride) {
+      std::vector<SC::Neighbor> nn = search.nearest_neighbors(i, growth.back());
+      filtered.reset(points, i, tc.tangent_space(i), w);
+      exact.reset(points, i, tc.tangent_space(i), w);
+      std::size_t used = 0;
+      for(std::size_t upto : growth) {
+        filtered.add(nn, used, upto, w);
+        exact.add(nn, used, upto, w);
+        used = upto;
+        TC::internal::Local_star_result a = filtered.star(max_weight), b = exact.star(max_weight);
+        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.certified_radius, b.certified_radius);
+      }
+    }
+  }
+}
+
 } // namespace
 
 TEST(TangentialComplex, CircleInR2AndRotatedIntoR100)
@@ -203,30 +235,8 @@ TEST(TangentialComplex, StarsWithPointsSetAsideEqualFullTriangulations)
   // waits until it does: the stars (k = 3) must be those of the
   // triangulation of all the points, with and without weights.
   const SC::Point_cloud_d points = mr_test::read_gudhi("S3_in_R4_2k_uniform.off");
-  TC::Tangential_complex<> tc(points, 3);
-  tc.compute_tangential_complex();
-  SC::Neighbor_search_d search(points);
   TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<3>>> filtered(3), exact(3, false);
-  const std::vector<double> weight = random_weights(points, search, 4);
-  const double max_weight = *std::max_element(weight.begin(), weight.end());
-  for(bool weighted : {false, true}) {
-    auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
-    for(std::uint32_t i = 0; i < points.size(); i += 2) {
-      std::vector<SC::Neighbor> nn = search.nearest_neighbors(i, 40);
-      filtered.reset(points, i, tc.tangent_space(i), w);
-      exact.reset(points, i, tc.tangent_space(i), w);
-      std::size_t used = 0;
-      for(std::size_t upto : {5, 20, 40}) {
-        filtered.add(nn, used, upto, w);
-        exact.add(nn, used, upto, w);
-        used = upto;
-        TC::internal::Local_star_result a = filtered.star(max_weight), b = exact.star(max_weight);
-        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
-        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
-        ASSERT_EQ(a.certified_radius, b.certified_radius);
-      }
-    }
-  }
+  expect_same_stars(filtered, exact, points, 3, 2, {5, 20, 40}, 4);
   EXPECT_GT(filtered.points_set_aside(), 10 * points.size());  // the filter does set points aside
   EXPECT_EQ(exact.points_set_aside(), 0u);
 }
@@ -294,30 +304,8 @@ TEST(TangentialComplex, StarsWithConflictsInDoublesEqualExactOnes)
   // (a coarse sample, with slivers) must be those of the exact predicates
   // over all the points, with and without weights.
   const SC::Point_cloud_d points = SC::sample_flat_torus(1500, 4, 1., 3);
-  TC::Tangential_complex<> tc(points, 4);
-  tc.compute_tangential_complex();
-  SC::Neighbor_search_d search(points);
   TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<4>>> filtered(4), exact(4, false);
-  const std::vector<double> weight = random_weights(points, search, 5);
-  const double max_weight = *std::max_element(weight.begin(), weight.end());
-  for(bool weighted : {false, true}) {
-    auto w = [&](std::uint32_t j) { return weighted ? weight[j] : 0.; };
-    for(std::uint32_t i = 0; i < points.size(); i += 40) {
-      std::vector<SC::Neighbor> nn = search.nearest_neighbors(i, 120);
-      filtered.reset(points, i, tc.tangent_space(i), w);
-      exact.reset(points, i, tc.tangent_space(i), w);
-      std::size_t used = 0;
-      for(std::size_t upto : {10, 40, 120}) {
-        filtered.add(nn, used, upto, w);
-        exact.add(nn, used, upto, w);
-        used = upto;
-        TC::internal::Local_star_result a = filtered.star(max_weight), b = exact.star(max_weight);
-        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
-        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
-        ASSERT_EQ(a.certified_radius, b.certified_radius);
-      }
-    }
-  }
+  expect_same_stars(filtered, exact, points, 4, 40, {10, 40, 120}, 5);
   EXPECT_GT(filtered.points_set_aside(), 10 * points.size() / 40);
   // Doubles decide nearly every test; the exact predicate the close ones.
   EXPECT_GT(filtered.conflicts_decided_in_doubles(), 100 * filtered.conflicts_decided_exactly());
