@@ -1,4 +1,7 @@
 mr_add_gtest(test_simplicial_complex_d Simplicial_complex_d test_topology.cpp test_io.cpp)
+if(TARGET CGAL::TBB_support)  # the parallel manifold report against the sequential one
+  target_link_libraries(test_simplicial_complex_d PRIVATE CGAL::TBB_support)
+endif()
 
 # The command-line example on bundled data and on bad input.
 add_test(NAME analyze_complex_on_bundled_torus

@@ -381,6 +381,59 @@ TEST(ManifoldChecks, DiskHasBoundaryAndMoebiusBandIsNotOrientable)
   EXPECT_EQ(m.betti_numbers, (Betti{1, 1, 0}));
 }
 
+// For k = 2 the links are first tested by a shortcut that reads the star
+// (link_is_cycle_or_path); it must accept exactly what the general test does.
+TEST(ManifoldChecks, LinkShortcutAgreesWithTheGeneralTestOnRandomComplexes)
+{
+  std::mt19937 random(7);
+  std::size_t accepted = 0, refused = 0;
+  for(int trial = 0; trial < 3000; ++trial) {
+    const SC::Vertex_id n = 5 + random() % 4;
+    Complex c;
+    const int triangles = 1 + int(random() % 12);
+    for(int t = 0; t < triangles; ++t) {
+      SC::Vertex_id a = random() % n, b = random() % n, d = random() % n;
+      if(a != b && b != d && a != d) c.insert({a, b, d});
+    }
+    if(c.dimension() != 2) continue;
+    const SC::Coface_index index(c);
+    for(SC::Simplex_handle v : c.simplices(0)) {
+      const bool general = SC::internal::why_not_sphere_or_ball(index.link(v), 1).empty();
+      EXPECT_EQ(SC::internal::link_is_cycle_or_path(c, index, v), general) << "trial " << trial;
+      (general ? accepted : refused) += 1;
+    }
+  }
+  EXPECT_GT(accepted, 1000u);  // both outcomes are well exercised
+  EXPECT_GT(refused, 1000u);
+}
+
+TEST(ManifoldChecks, ParallelReportIsTheSequentialOne)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  // A torus with a pinch (two vertices identified) and a fin, so that every
+  // check has failures to record, in a complex of several blocks of vertices.
+  Complex c = SC::triangulated_torus(200, 150);
+  c.insert({0, 15075, 40000});
+  c.insert({0, 7, 7000});
+  for(Complex::Simplex t : {Complex::Simplex{1, 2, 100}, Complex::Simplex{1, 2, 101}}) c.insert(t);
+  const SC::Manifold_report a = SC::manifold_report(c, 2), b = SC::manifold_report<CGAL::Parallel_tag>(c, 2);
+  EXPECT_FALSE(a.is_manifold());
+  EXPECT_FALSE(a.combinatorial_manifold.failing_simplices.empty());
+  EXPECT_EQ(a.betti_numbers, b.betti_numbers);
+  EXPECT_EQ(a.connected_components, b.connected_components);
+  for(auto [x, y] : {std::pair{&a.pure, &b.pure}, {&a.pseudomanifold, &b.pseudomanifold},
+                     {&a.combinatorial_manifold, &b.combinatorial_manifold}, {&a.orientable, &b.orientable}}) {
+    EXPECT_EQ(x->passed, y->passed);
+    EXPECT_EQ(x->reason, y->reason);
+    EXPECT_EQ(x->failing_simplices, y->failing_simplices);
+    EXPECT_EQ(x->boundary_facets, y->boundary_facets);
+  }
+  EXPECT_EQ(a.boundary_betti_numbers, b.boundary_betti_numbers);
+#else
+  GTEST_SKIP() << "needs TBB";
+#endif
+}
+
 TEST(ManifoldChecks, ThreeDimensionalFailures)
 {
   // The suspension of a torus: a 3-pseudo-manifold whose two apexes have a torus as link.

@@ -49,6 +49,11 @@ public:
     for(Vertex_id v : sv)
       if(degree(position(v)) < degree(best)) best = position(v);
     std::vector<Simplex_handle> result{s};
+    if(s.dimension == 0) {  // every simplex on a vertex's list contains it
+      result.insert(result.end(), cofaces_.begin() + std::ptrdiff_t(offsets_[best]),
+                    cofaces_.begin() + std::ptrdiff_t(offsets_[best + 1]));
+      return result;
+    }
     for(std::size_t k = offsets_[best]; k < offsets_[best + 1]; ++k) {
       Simplex_handle t = cofaces_[k];
       if(t.dimension <= s.dimension) continue;

@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/Homology.h>
 #include <CGAL/Simplicial_complex_d/Manifold_checks.h>
 #include <CGAL/Simplicial_complex_d/Orientability.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <vector>
 
@@ -53,19 +54,30 @@ struct Manifold_report
 /*!
 \ingroup PkgSimplicialComplexDRef
 Runs all checks and invariants of the package on `complex` for dimension `k`.
+With `CGAL::Parallel_tag` (which needs TBB) the homology, the
+orientability and the links of the vertices are computed in parallel; the
+report is the same as with `CGAL::Sequential_tag`.
 */
-inline Manifold_report manifold_report(const Abstract_simplicial_complex& complex, int k)
+template <class ConcurrencyTag = CGAL::Sequential_tag>
+Manifold_report manifold_report(const Abstract_simplicial_complex& complex, int k)
 {
   Manifold_report r;
   r.intrinsic_dimension = k;
   r.f_vector = complex.f_vector();
   r.euler_characteristic = complex.euler_characteristic();
-  r.betti_numbers = betti_numbers(complex);
-  r.connected_components = connected_components(complex).count;
   r.pure = check_pure(complex, k);
-  r.pseudomanifold = check_pseudomanifold(complex, k);
-  r.combinatorial_manifold = check_combinatorial_manifold(complex, k);
-  r.orientable = check_orientable(complex, k);
+  // Three independent parts, each writing only its own fields.
+  internal::parallel_for<ConcurrencyTag>(3, [&](std::size_t part) {
+    if(part == 0) {
+      r.betti_numbers = betti_numbers(complex);
+      r.connected_components = connected_components(complex).count;
+    } else if(part == 1) {
+      r.pseudomanifold = internal::pseudomanifold_given_pure(complex, k, r.pure);
+      r.orientable = internal::orientable_given_pseudomanifold(complex, k, r.pseudomanifold);
+    } else {
+      r.combinatorial_manifold = internal::combinatorial_manifold_given_pure<ConcurrencyTag>(complex, k, r.pure);
+    }
+  }, 1);
   if(r.has_boundary()) {
     Abstract_simplicial_complex boundary;
     for(const auto& f : r.pseudomanifold.boundary_facets) boundary.insert(f);

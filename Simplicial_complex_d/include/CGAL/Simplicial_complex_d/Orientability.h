@@ -23,9 +23,13 @@ walk from its first simplex; the failing simplices are the pairs of
 `k`-simplices found inconsistent. Fails with the pseudo-manifold check's reason
 when `complex` is not a pseudo-manifold.
 */
-inline Check_result check_orientable(const Abstract_simplicial_complex& complex, int k)
+inline Check_result check_orientable(const Abstract_simplicial_complex& complex, int k);
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// check_orientable() once check_pseudomanifold() gave `r`.
+inline Check_result orientable_given_pseudomanifold(const Abstract_simplicial_complex& complex, int k, Check_result r)
 {
-  Check_result r = check_pseudomanifold(complex, k);
   r.boundary_facets.clear();
   if(!r.passed || k == 0) return r;
 
@@ -35,10 +39,13 @@ inline Check_result check_orientable(const Abstract_simplicial_complex& complex,
   std::vector<std::array<Simplex_handle::Index, 2>> coface(complex.number_of_simplices(k - 1), {none, none});
   std::vector<std::array<int, 2>> omitted(coface.size());
   std::vector<Simplex_handle> facets;
+  std::vector<Simplex_handle::Index> facets_of;  // the k + 1 facets of each k-simplex, found once
+  facets_of.reserve(complex.number_of_simplices(k) * std::size_t(k + 1));
   for(Simplex_handle s : complex.simplices(k)) {
     facets.clear();
     complex.facets(s, std::back_inserter(facets));
     for(int p = 0; p <= k; ++p) {
+      facets_of.push_back(facets[p].index);
       int slot = coface[facets[p].index][0] == none ? 0 : 1;
       coface[facets[p].index][slot] = s.index;
       omitted[facets[p].index][slot] = p;
@@ -54,9 +61,8 @@ inline Check_result check_orientable(const Abstract_simplicial_complex& complex,
     while(!queue.empty()) {
       Simplex_handle s{k, queue.front()};
       queue.pop_front();
-      facets.clear();
-      complex.facets(s, std::back_inserter(facets));
-      for(Simplex_handle f : facets) {
+      for(int p = 0; p <= k; ++p) {
+        const Simplex_handle f{k - 1, facets_of[std::size_t(s.index) * std::size_t(k + 1) + std::size_t(p)]};
         const auto& c = coface[f.index];
         if(c[1] == none) continue;  // boundary face
         int mine = c[0] == s.index ? 0 : 1, other = 1 - mine;
@@ -77,6 +83,11 @@ inline Check_result check_orientable(const Abstract_simplicial_complex& complex,
   }
   return r;
 }
+} // namespace internal
+/// \endcond
+
+inline Check_result check_orientable(const Abstract_simplicial_complex& complex, int k)
+{ return internal::orientable_given_pseudomanifold(complex, k, check_pseudomanifold(complex, k)); }
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL
