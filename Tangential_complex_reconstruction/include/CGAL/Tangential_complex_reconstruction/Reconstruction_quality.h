@@ -7,6 +7,7 @@
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex.h>
 
 #include <Eigen/Dense>
@@ -61,65 +62,111 @@ inline double distance_to_simplex(const Simplicial_complex_d::Point_cloud_d& poi
 
 } // namespace internal
 
+namespace internal {
+
+// reconstruction_quality() of the simplices given flat, `width` ids each.
+template <class ConcurrencyTag>
+Reconstruction_quality flat_reconstruction_quality(const Simplicial_complex_d::Point_cloud_d& vertices,
+                                                   const std::vector<std::uint32_t>& flat, std::size_t width,
+                                                   const Simplicial_complex_d::Point_cloud_d& input)
+{
+  namespace SC = Simplicial_complex_d;
+  Reconstruction_quality q;
+  q.simplices = width == 0 ? 0 : flat.size() / width;
+  if(q.simplices == 0) return q;
+  // Shapes in parallel by blocks of simplices, the blocks' sums added in
+  // block order: the same sums on any number of threads.
+  struct Partial { double min_thickness = 1, thickness = 0, max_ratio = 0, ratio = 0; };
+  constexpr std::size_t block = 4096;
+  std::vector<Partial> partial((q.simplices + block - 1) / block);
+  SC::internal::parallel_for<ConcurrencyTag>(partial.size(), [&](std::size_t b) {
+    Partial& p = partial[b];
+    for(std::size_t i = b * block; i < (std::min)(q.simplices, (b + 1) * block); ++i) {
+      const std::uint32_t* ids = flat.data() + i * width;
+      const SC::Simplex_shape shape = SC::simplex_shape(vertices, ids, ids + width);
+      p.min_thickness = (std::min)(p.min_thickness, shape.thickness);
+      p.thickness += shape.thickness;
+      p.max_ratio = (std::max)(p.max_ratio, shape.radius_edge_ratio);
+      p.ratio += shape.radius_edge_ratio;
+    }
+  }, 1);
+  q.min_thickness = 1;
+  for(const Partial& p : partial) {
+    q.min_thickness = (std::min)(q.min_thickness, p.min_thickness);
+    q.mean_thickness += p.thickness;
+    q.max_radius_edge_ratio = (std::max)(q.max_radius_edge_ratio, p.max_ratio);
+    q.mean_radius_edge_ratio += p.ratio;
+  }
+  q.mean_thickness /= double(q.simplices);
+  q.mean_radius_edge_ratio /= double(q.simplices);
+  // Input points at the place of the vertex of their index are at distance 0
+  // from the complex: only the others are searched for (none in the common
+  // case, the points the removal moved, or those sparsification left out).
+  const std::size_t m = vertices.size(), D = vertices.dimension();
+  std::vector<std::uint32_t> off;
+  if(&input != &vertices)
+    for(std::size_t i = 0; i < input.size(); ++i)
+      if(i >= m || !std::equal(input.point(i), input.point(i) + D, vertices.point(i))) off.push_back(std::uint32_t(i));
+  if(off.empty()) return q;
+  // Those against the simplices around their nearest vertex (the simplices
+  // of each vertex in `around`, by offsets), found among the neighbours of
+  // the point in the cloud of the vertices and these points.
+  std::vector<std::uint32_t> first(m + 1, 0), around(flat.size());
+  for(std::uint32_t v : flat) ++first[v + 1];
+  for(std::size_t v = 0; v < m; ++v) first[v + 1] += first[v];
+  {
+    std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+    for(std::size_t i = 0; i < flat.size(); ++i) around[next[flat[i]]++] = std::uint32_t(i - i % width);
+  }
+  SC::Point_cloud_d both(D);
+  both.reserve(m + off.size());
+  for(std::size_t v = 0; v < m; ++v) both.push_back(vertices.point(v));
+  for(std::uint32_t i : off) both.push_back(input.point(i));
+  const SC::Neighbor_search_d search(both);
+  std::vector<double> distance(off.size(), 0.);
+  SC::internal::parallel_for<ConcurrencyTag>(off.size(), [&](std::size_t j) {
+    Eigen::Map<const Eigen::VectorXd> x(input.point(off[j]), Eigen::Index(D));
+    std::uint32_t nearest = std::uint32_t(-1);
+    double d2 = 0;
+    for(std::size_t wanted = 8; nearest == std::uint32_t(-1); wanted *= 2) {
+      for(const SC::Neighbor& nb : search.nearest_neighbors(m + j, wanted))
+        if(nb.index < m) { nearest = nb.index; d2 = nb.squared_distance; break; }
+      if(wanted >= both.size()) break;
+    }
+    if(nearest == std::uint32_t(-1) || d2 == 0) return;
+    double best = std::sqrt(d2);
+    for(std::uint32_t a = first[nearest]; a < first[nearest + 1]; ++a)
+      best = (std::min)(best, distance_to_simplex(vertices, flat.data() + around[a], width, x));
+    distance[j] = best;
+  });
+  for(double d : distance) q.max_distance_to_complex = (std::max)(q.max_distance_to_complex, d);
+  return q;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgTangentialComplexReconstructionRef
 The quality of the complex whose top-dimensional simplices are the
 `simplices` (each a range of indices into `vertices`), against the
 `input` points: the distance from an input point is measured to the
-simplices around its nearest vertex.
+simplices around its nearest vertex. With `CGAL::Parallel_tag` (which needs
+TBB) the shapes and the distances are computed in parallel, with the same
+result.
 */
-template <class SimplexRange>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class SimplexRange>
 Reconstruction_quality reconstruction_quality(const Simplicial_complex_d::Point_cloud_d& vertices,
                                               const SimplexRange& simplices,
                                               const Simplicial_complex_d::Point_cloud_d& input)
 {
-  Reconstruction_quality q;
-  q.min_thickness = 1;
-  std::vector<std::vector<std::uint32_t>> around(vertices.size());
   std::vector<std::uint32_t> flat;
   std::size_t width = 0;
   for(const auto& s : simplices) {
-    std::vector<std::uint32_t> ids(std::begin(s), std::end(s));
-    width = ids.size();
-    const Simplicial_complex_d::Simplex_shape shape = Simplicial_complex_d::simplex_shape(vertices, ids.begin(), ids.end());
-    ++q.simplices;
-    q.min_thickness = (std::min)(q.min_thickness, shape.thickness);
-    q.mean_thickness += shape.thickness;
-    q.max_radius_edge_ratio = (std::max)(q.max_radius_edge_ratio, shape.radius_edge_ratio);
-    q.mean_radius_edge_ratio += shape.radius_edge_ratio;
-    for(std::uint32_t v : ids) around[v].push_back(std::uint32_t(flat.size()));
-    flat.insert(flat.end(), ids.begin(), ids.end());
+    const std::size_t before = flat.size();
+    flat.insert(flat.end(), std::begin(s), std::end(s));
+    width = flat.size() - before;
   }
-  if(q.simplices == 0) { q.min_thickness = 0; return q; }
-  q.mean_thickness /= double(q.simplices);
-  q.mean_radius_edge_ratio /= double(q.simplices);
-  // Input points that are the vertices are at distance 0 from the complex
-  // (each is a vertex of it): no search needed, the common case.
-  if(&input == &vertices || input.coordinates() == vertices.coordinates()) return q;
-  // Input points against the simplices around their nearest vertex, found
-  // among the neighbours of the point in the cloud of vertices and input points.
-  const std::size_t m = vertices.size();
-  const Eigen::Index D = Eigen::Index(vertices.dimension());
-  Simplicial_complex_d::Point_cloud_d both(vertices.dimension());
-  both.reserve(m + input.size());
-  for(std::size_t v = 0; v < m; ++v) both.push_back(vertices.point(v));
-  for(std::size_t i = 0; i < input.size(); ++i) both.push_back(input.point(i));
-  Simplicial_complex_d::Neighbor_search_d search(both);
-  for(std::size_t i = 0; i < input.size(); ++i) {
-    Eigen::Map<const Eigen::VectorXd> x(input.point(i), D);
-    std::uint32_t nearest = std::uint32_t(-1);
-    double d2 = 0;
-    for(std::size_t wanted = 8; nearest == std::uint32_t(-1); wanted *= 2) {
-      for(const Simplicial_complex_d::Neighbor& nb : search.nearest_neighbors(m + i, wanted))
-        if(nb.index < m) { nearest = nb.index; d2 = nb.squared_distance; break; }
-      if(wanted >= both.size()) break;
-    }
-    if(nearest == std::uint32_t(-1) || d2 == 0) continue;
-    double best = std::sqrt(d2);
-    for(std::uint32_t s : around[nearest]) best = (std::min)(best, internal::distance_to_simplex(vertices, flat.data() + s, width, x));
-    q.max_distance_to_complex = (std::max)(q.max_distance_to_complex, best);
-  }
-  return q;
+  return internal::flat_reconstruction_quality<ConcurrencyTag>(vertices, flat, width, input);
 }
 
 } // namespace Tangential_complex_reconstruction

@@ -391,12 +391,9 @@ public:
     CGAL_precondition(computed_);
     Simplicial_complex_d::Abstract_simplicial_complex c;
     const std::size_t w = std::size_t(k_) + 1;
-    std::vector<Simplicial_complex_d::Vertex_id> s(w);
-    for(const auto& star : stars_)
-      for(std::size_t i = 0; i < star.size(); i += w) {
-        std::copy(star.begin() + i, star.begin() + i + w, s.begin());
-        c.insert(s);
-      }
+    const std::vector<std::uint32_t> flat = internal::simplices_of_stars<ConcurrencyTag>(stars_, w, false);
+    c.reserve(k_, flat.size() / w);
+    for(std::size_t i = 0; i < flat.size(); i += w) c.insert(Simplicial_complex_d::Vertex_range(flat.data() + i, flat.data() + i + w));
     return c;
   }
 
@@ -417,15 +414,10 @@ public:
   {
     CGAL_precondition(computed_);
     const std::size_t w = std::size_t(k_) + 1;
-    std::vector<std::uint32_t> flat;
-    for(const auto& star : stars_) flat.insert(flat.end(), star.begin(), star.end());
-    internal::sort_flat_simplices(flat, w);
-    flat.erase(internal::unique_flat(flat, w), flat.end());
-    std::vector<Simplex> simplices;
-    for(std::size_t i = 0; i < flat.size(); i += w) simplices.emplace_back(flat.begin() + std::ptrdiff_t(i), flat.begin() + std::ptrdiff_t(i + w));
+    const std::vector<std::uint32_t> flat = internal::simplices_of_stars<ConcurrencyTag>(stars_, w, false);
     const Simplicial_complex_d::Point_cloud_d& input =
       !input_points_.empty() ? input_points_ : !original_points_.empty() ? original_points_ : points_;
-    return reconstruction_quality(points_, simplices, input);
+    return internal::flat_reconstruction_quality<ConcurrencyTag>(points_, flat, w, input);
   }
 
   /// Timings and counts of the last computation.
