@@ -1,8 +1,9 @@
 # Runs COMMAND with ARGS (which write the JSON report REPORT), checks exit 0,
 # then checks each "path=value" of CHECKS (path: JSON keys joined by '/',
 # value as string(JSON GET) prints it: booleans as ON and OFF), each
-# "path<path" of LESS (two integer entries of the report, the first
-# smaller) and that each file of FILES exists.
+# "a<b" of LESS (a and b each an entry of the report or a number, such as
+# "-0.001<timings_seconds/unaccounted"; compared as numbers) and that each
+# file of FILES exists.
 file(REMOVE ${REPORT})
 execute_process(COMMAND ${COMMAND} ${ARGS} RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
 if(NOT code EQUAL 0)
@@ -32,13 +33,22 @@ function(report_entry path out)
   endif()
   set(${out} "${value}" PARENT_SCOPE)
 endfunction()
+# A number as it is, or the report's entry at that path.
+function(operand_value text out)
+  if(text MATCHES "^-?[0-9.]+$")
+    set(${out} "${text}" PARENT_SCOPE)
+  else()
+    report_entry("${text}" value)
+    set(${out} "${value}" PARENT_SCOPE)
+  endif()
+endfunction()
 foreach(check IN LISTS LESS)
   string(FIND "${check}" "<" lt)
   string(SUBSTRING "${check}" 0 ${lt} left)
   math(EXPR start "${lt} + 1")
   string(SUBSTRING "${check}" ${start} -1 right)
-  report_entry("${left}" a)
-  report_entry("${right}" b)
+  operand_value("${left}" a)
+  operand_value("${right}" b)
   if(NOT a LESS b)
     message(FATAL_ERROR "report ${left} is ${a}, not less than ${right}, ${b}")
   endif()

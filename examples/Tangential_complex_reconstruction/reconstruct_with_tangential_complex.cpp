@@ -25,7 +25,6 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -49,53 +48,78 @@ struct Options
 };
 
 using manifold_tools::sparsification_radius;
-using manifold_tools::since;
+
+// The phases of the run, the reconstruction split into the library's own
+// (neighbors, tangent spaces, stars, detection; `reconstruction_setup` is the
+// rest: copies, sparsification), and `unaccounted`, the total less their sum
+// (0 unless the library's phases add up to more than the reconstruction took).
+// The total ends before the report file is written.
+nlohmann::json timings_to_json(const manifold_tools::Phase_clock& clock, const TC::Statistics& s)
+{
+  nlohmann::json t = nlohmann::json::object();
+  double total = 0, sum = 0;
+  auto put = [&](const std::string& name, double seconds) {
+    t[name] = seconds;
+    sum += seconds;
+  };
+  for(const auto& [name, seconds] : clock.phases()) {
+    total += seconds;
+    if(name != "reconstruction") { put(name, seconds); continue; }
+    const double library = s.neighbors_seconds + s.tangent_spaces_seconds + s.stars_seconds + s.inconsistencies_seconds;
+    put("neighbors", s.neighbors_seconds);
+    put("tangent_spaces", s.tangent_spaces_seconds);
+    put("stars", s.stars_seconds);
+    put("inconsistency_detection", s.inconsistencies_seconds);
+    put("reconstruction_setup", (std::max)(0., seconds - library));  // below 0: the library's phases overlap
+  }
+  t["total"] = total;
+  t["unaccounted"] = total - sum;
+  return t;
+}
 
 template <class Concurrency>
 std::unique_ptr<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>
 compute(const Options& o, const SC::Point_cloud_d& points, int k, double radius, const SC::Progress_callback& callback,
-        std::size_t& before, double& removal_seconds)
+        std::size_t& before, manifold_tools::Phase_clock& clock)
 {
   auto tc = std::make_unique<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>(
     points, k, TC::parameters::callback(callback).sparsification_radius(radius).star_reach(o.star_reach));
   tc->compute_tangential_complex();
   before = tc->number_of_inconsistent_simplices();
-  auto t = std::chrono::steady_clock::now();
+  clock.lap("reconstruction");
   tc->remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(o.strategy))
                                .random_seed(o.seed)
                                .maximum_running_time(o.time_limit)
                                .number_of_iterations(o.max_rounds)
                                .repair_inconsistencies(!o.no_repair)
                                .closed_manifold(o.closed));
-  removal_seconds = since(t);
+  clock.lap("inconsistency_removal");
   return tc;
 }
 
 template <class Concurrency>
 int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json& report,
-        manifold_tools::Progress_bar& bar, double read_seconds, std::chrono::steady_clock::time_point start)
+        manifold_tools::Progress_bar& bar, manifold_tools::Phase_clock& clock)
 {
-  auto t = std::chrono::steady_clock::now();
   const int passes = manifold_tools::parse_smoothing(o.smooth);
   const TC::Smoothing_choice smoothing = manifold_tools::smooth<Concurrency>(input, k, passes, o.star_reach);
-  const double smoothing_seconds = since(t);
+  clock.lap("smoothing");
   report["smoothing"] = manifold_tools::smoothing_to_json(smoothing, passes < 0);
   report["smoothing_passes"] = smoothing.passes;
   const double radius = sparsification_radius(o.sparsify, smoothing.points);
   std::size_t before = 0;
-  double removal_seconds = 0;
-  auto tc = compute<Concurrency>(o, smoothing.points, k, radius, bar.callback(), before, removal_seconds);
-  t = std::chrono::steady_clock::now();
+  auto tc = compute<Concurrency>(o, smoothing.points, k, radius, bar.callback(), before, clock);
   SC::Abstract_simplicial_complex complex = tc->complex();
-  SC::Manifold_report m = SC::manifold_report(complex, k);
-  double homology_seconds = since(t);
-  t = std::chrono::steady_clock::now();
+  clock.lap("complex");
+  SC::Manifold_report m = SC::manifold_report<Concurrency>(complex, k);
+  clock.lap("homology_and_checks");
   const TC::Reconstruction_quality quality = tc->quality();
-  double quality_seconds = since(t);
+  clock.lap("quality");
   bar.done();
   const SC::Point_cloud_d& points = tc->points();  // the kept points, as the removal left them
   manifold_tools::throw_if_interrupted("reconstruction");
   if(!o.output.empty()) manifold_tools::write_complex_file(o.output, points, complex);
+  clock.lap("write_complex");
   const TC::Statistics& s = tc->statistics();
   report["strategy"] = o.strategy;
   report["star_reach"] = std::isfinite(o.star_reach) ? nlohmann::json(o.star_reach) : nlohmann::json("inf");
@@ -146,16 +170,6 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
                      {"incomplete_stars", s.incomplete_stars},
                      {"truncated_stars", s.truncated_stars},
                      {"empty_stars", s.empty_stars}};
-  report["timings_seconds"] = {{"total", since(start)},
-                               {"read", read_seconds},
-                               {"smoothing", smoothing_seconds},
-                               {"neighbors", s.neighbors_seconds},
-                               {"tangent_spaces", s.tangent_spaces_seconds},
-                               {"stars", s.stars_seconds},
-                               {"inconsistency_detection", s.inconsistencies_seconds},
-                               {"inconsistency_removal", removal_seconds},
-                               {"homology_and_checks", homology_seconds},
-                               {"quality", quality_seconds}};
   report["normal_spread"] = s.normal_spread;
   report["long_simplices"] = s.long_simplices;
   std::vector<std::string> warnings = s.warnings;
@@ -163,6 +177,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   manifold_tools::add_dimension_warning(report, warnings);
   report["warnings"] = warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
+  clock.lap("report");
+  report["timings_seconds"] = timings_to_json(clock, s);
   if(!o.report.empty()) manifold_tools::write_json_report(o.report, report);
   if(!o.quiet) {
     const auto& d = report["intrinsic_dimension"];
@@ -252,9 +268,9 @@ int main(int argc, char** argv)
 
   manifold_tools::catch_interrupts();
   try {
-    auto start = std::chrono::steady_clock::now();
+    manifold_tools::Phase_clock clock;
     SC::IO::Point_file_content content = SC::IO::read_point_file(o.input);
-    double read_seconds = since(start);
+    clock.lap("read");
     for(const std::string& w : content.warnings) std::cerr << tool << ": warning: " << o.input << ": " << w << '\n';
     const SC::Point_cloud_d& points = content.points;
 
@@ -268,14 +284,15 @@ int main(int argc, char** argv)
     } else {
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
     }
+    clock.lap("dimension_estimate");
 
     manifold_tools::Progress_bar bar(!o.quiet);
     const manifold_tools::Thread_limit limit(o.threads);
     report["threads"] = limit.threads();
 #ifdef CGAL_LINKED_WITH_TBB
-    if(limit.threads() > 1) return run<CGAL::Parallel_tag>(o, points, k, report, bar, read_seconds, start);
+    if(limit.threads() > 1) return run<CGAL::Parallel_tag>(o, points, k, report, bar, clock);
 #endif
-    return run<CGAL::Sequential_tag>(o, points, k, report, bar, read_seconds, start);
+    return run<CGAL::Sequential_tag>(o, points, k, report, bar, clock);
   } catch(const SC::Cancelled& e) {
     std::cerr << tool << ": interrupted (" << e.what() << "): nothing written\n";
     return manifold_tools::interrupted_exit_code;

@@ -4,11 +4,12 @@ mr_add_gtest(test_tangential_complex_reconstruction Tangential_complex_reconstru
 # The command-line tool: results in its JSON report, outputs, errors.
 set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)
 set(tc_out ${CMAKE_CURRENT_BINARY_DIR})
-# Runs the tool with ARGS and checks values of its JSON report (see check_json_report.cmake).
+# Runs the tool with ARGS and checks values of its JSON report (see
+# check_json_report.cmake); an optional fifth argument gives its LESS checks.
 function(tc_tool_report name args checks files)
   add_test(NAME tangential_tool_${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=${tc_tool} "-DARGS=${args};--quiet;--report;${tc_out}/${name}.json"
-            -DREPORT=${tc_out}/${name}.json "-DCHECKS=${checks}" "-DFILES=${files}"
+            -DREPORT=${tc_out}/${name}.json "-DCHECKS=${checks}" "-DFILES=${files}" "-DLESS=${ARGV4}"
             -P ${PROJECT_SOURCE_DIR}/cmake/check_json_report.cmake)
 endfunction()
 tc_tool_report(torus_report
@@ -114,6 +115,19 @@ tc_tool_report(torus_has_no_boundary
   "has_boundary=OFF;boundary/facets=0;boundary/betti_numbers_z2=[];stars/truncated_stars=0;warnings=[]"
   "")
 set_tests_properties(tangential_tool_hemisphere_boundary tangential_tool_torus_has_no_boundary PROPERTIES LABELS fast)
+
+# The report's timings cover the whole run: every phase is there, and the
+# phases add up to the total (nothing left unaccounted).
+set(tc_phases read dimension_estimate smoothing neighbors tangent_spaces stars inconsistency_detection
+    reconstruction_setup inconsistency_removal complex homology_and_checks quality write_complex report)
+set(tc_phase_checks "0<timings_seconds/total;-0.000001<timings_seconds/unaccounted;timings_seconds/unaccounted<0.000001")
+foreach(phase IN LISTS tc_phases)
+  list(APPEND tc_phase_checks "-0.000001<timings_seconds/${phase}")
+endforeach()
+tc_tool_report(timings_cover_the_run
+  "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;--output;${tc_out}/timed_torus.txt"
+  "betti_numbers_z2=[1,2,1]" "${tc_out}/timed_torus.txt" "${tc_phase_checks}")
+set_tests_properties(tangential_tool_timings_cover_the_run PROPERTIES LABELS fast)
 
 # The intrinsic dimension is estimated when it is not given.
 tc_tool_report(dimension_by_default "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off"
