@@ -22,3 +22,11 @@ mr_add_benchmark(benchmark_tangential_complex Tangential_complex_reconstruction/
 target_compile_definitions(benchmark_tangential_complex PRIVATE MR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 mr_add_benchmark(benchmark_witness_complex Witness_complex/benchmark_witness_complex.cpp CGAL::Witness_complex)
+
+# The tool's whole process against GUDHI's (reading, complex, fix, persistence).
+find_package(nlohmann_json 3 REQUIRED)
+mr_add_benchmark(benchmark_whole_process Tangential_complex_reconstruction/benchmark_whole_process.cpp
+                 CGAL::Simplicial_complex_d nlohmann_json::nlohmann_json)
+add_dependencies(benchmark_whole_process reconstruct_with_tangential_complex)
+target_compile_definitions(benchmark_whole_process PRIVATE
+                           MR_TANGENTIAL_TOOL="$<TARGET_FILE:reconstruct_with_tangential_complex>")
