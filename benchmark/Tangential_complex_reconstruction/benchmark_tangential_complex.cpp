@@ -3,12 +3,14 @@
 // in its own forked child so that peak memory is its own; both in parallel
 // with all cores (TBB's default).
 //
-// Usage: benchmark_tangential_complex [--quick] [--removal|--boundary [--time-limit S] [--gudhi-time-limit S]]
+// Usage: benchmark_tangential_complex [--quick] [--removal|--boundary|--density [--time-limit S] [--gudhi-time-limit S]]
 //                                     [--high-k] [--gudhi-max-points N] [DATA_DIR]
 //   --removal             the whole pipeline, stars and inconsistency removal (ours: at most 30 s,
 //                         GUDHI's perturbation: at most 60 s), with Betti numbers and manifoldness
 //   --boundary            the whole pipeline on samples of manifolds with boundary, with the
 //                         Betti numbers of the boundary
+//   --density             the whole pipeline on the flat 3-torus rotated into R^12 at 5000 to
+//                         30000 points, with the sample's spacing against its reach (1)
 //   --quick               skips the 10^6-point torus and D = 256
 //   --high-k              the stars only of the flat 4-torus in R^8 and the flat 3-torus in R^12
 //                         (5000 points each)
@@ -176,11 +178,15 @@ void print_pipeline(const char* side, const Measure& m, int k)
 }
 
 // --removal: the whole pipeline on the inputs of the inconsistency removal issue.
-int run_pipelines(bool quick, bool boundary, std::size_t gudhi_max, const std::string& data, double limit,
+int run_pipelines(bool quick, bool boundary, bool density, std::size_t gudhi_max, const std::string& data, double limit,
                   double gudhi_limit)
 {
   struct Input { std::string name; std::function<SC::Point_cloud_d()> points; int k; };
   std::vector<Input> inputs;
+  if(density)  // the product of three unit circles: reach 1
+    for(std::size_t n : {5000u, 10000u, 15000u, 20000u, 30000u})
+      inputs.push_back({"flat 3-torus rotated into R^12, " + std::to_string(n) + " points",
+                        [n] { return SC::random_isometric_embedding(SC::sample_flat_torus(n, 3, 1., 1), 12, 2); }, 3});
   if(boundary) {  // --boundary: manifolds with boundary only (5000 points, as in the issue)
     inputs.push_back({"hemisphere (disk; boundary a circle)", [] { return SC::sample_hemisphere(5000, 2, 1., 1); }, 2});
     inputs.push_back({"cylinder (boundary two circles)", [] { return SC::sample_cylinder(5000, 1., 1., 2); }, 2});
@@ -195,7 +201,7 @@ int run_pipelines(bool quick, bool boundary, std::size_t gudhi_max, const std::s
     if(std::filesystem::exists(path)) inputs.push_back({name, [path] { return SC::IO::read_point_file(path).points; }, k});
     else std::printf("(skipping %s: not found)\n", path.c_str());
   };
-  if(!boundary) {
+  if(!boundary && !density) {
     inputs.push_back({"flat torus R^4, 10^4 random points", [] { return SC::sample_flat_torus(10000, 2, 1., 1); }, 2});
     inputs.push_back({"flat torus R^4, 10^5 random points", [] { return SC::sample_flat_torus(100000, 2, 1., 1); }, 2});
     if(!quick)
@@ -214,7 +220,8 @@ int run_pipelines(bool quick, bool boundary, std::size_t gudhi_max, const std::s
   }
   for(const Input& in : inputs) {
     const SC::Point_cloud_d points = in.points();
-    std::printf("%s (k = %d, %zu points)\n", in.name.c_str(), in.k, points.size());
+    std::printf("%s (k = %d, %zu points, median spacing %.3f)\n", in.name.c_str(), in.k, points.size(),
+                SC::median_nearest_neighbor_distance(points));
     std::fflush(stdout);
     Measure a = run_in_child<Measure>([&] { return ours_pipeline(points, in.k, limit); });
     if(a.ran) print_pipeline("ours", a, in.k);
@@ -288,7 +295,7 @@ void print(const char* side, const Measure& m)
 
 int main(int argc, char** argv)
 {
-  bool quick = false, removal = false, boundary = false, high_k = false;
+  bool quick = false, removal = false, boundary = false, density = false, high_k = false;
   double limit = 30, gudhi_limit = 60;
   std::size_t gudhi_max = 1000000;
   std::string data = MR_SHARED_DATA_DIR "/gudhi";
@@ -297,13 +304,14 @@ int main(int argc, char** argv)
     if(arg == "--quick") quick = true;
     else if(arg == "--removal") removal = true;
     else if(arg == "--boundary") boundary = true;
+    else if(arg == "--density") density = true;
     else if(arg == "--high-k") high_k = true;
     else if(arg == "--time-limit" && a + 1 < argc) limit = std::strtod(argv[++a], nullptr);
     else if(arg == "--gudhi-time-limit" && a + 1 < argc) gudhi_limit = std::strtod(argv[++a], nullptr);
     else if(arg == "--gudhi-max-points" && a + 1 < argc) gudhi_max = std::strtoul(argv[++a], nullptr, 10);
     else data = arg;
   }
-  if(removal || boundary) return run_pipelines(quick, boundary, gudhi_max, data, limit, gudhi_limit);
+  if(removal || boundary || density) return run_pipelines(quick, boundary, density, gudhi_max, data, limit, gudhi_limit);
   std::vector<Case> cases;
   if(high_k) {  // intrinsic dimension 3 and 4 (the stars only: several minutes a side)
     cases.push_back({"flat 4-torus in R^8, 5000 points", [] { return SC::sample_flat_torus(5000, 4, 1., 1); }, 4});

@@ -27,6 +27,9 @@
 
 #include <iostream>
 #include <memory>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace TC = CGAL::Tangential_complex_reconstruction;
@@ -102,32 +105,41 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
         manifold_tools::Progress_bar& bar, manifold_tools::Phase_clock& clock)
 {
   const int passes = manifold_tools::parse_smoothing(o.smooth);
-  const TC::Smoothing_choice smoothing = manifold_tools::smooth<Concurrency>(input, k, passes, o.star_reach);
+  TC::Smoothing_choice smoothing = manifold_tools::smooth<Concurrency>(input, k, passes, o.star_reach);
   clock.lap("smoothing");
   report["smoothing"] = manifold_tools::smoothing_to_json(smoothing, passes < 0);
   report["smoothing_passes"] = smoothing.passes;
   const double radius = sparsification_radius(o.sparsify, smoothing.points);
   std::size_t before = 0;
   auto tc = compute<Concurrency>(o, smoothing.points, k, radius, bar.callback(), before, clock);
+  smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
   SC::Abstract_simplicial_complex complex = tc->complex();
   clock.lap("complex");
-  SC::Manifold_report m = SC::manifold_report<Concurrency>(complex, k);
-  clock.lap("homology_and_checks");
   const TC::Reconstruction_quality quality = tc->quality();
   clock.lap("quality");
-  bar.done();
-  const SC::Point_cloud_d& points = tc->points();  // the kept points, as the removal left them
   manifold_tools::throw_if_interrupted("reconstruction");
-  if(!o.output.empty()) manifold_tools::write_complex_file(o.output, points, complex);
+  // The kept points, as the removal left them.
+  if(!o.output.empty()) manifold_tools::write_complex_file(o.output, tc->points(), complex);
   clock.lap("write_complex");
-  const TC::Statistics& s = tc->statistics();
+  // What the report needs of the reconstruction, which is then let go: the
+  // checks below are the run's largest working memory.
+  const TC::Statistics s = tc->statistics();
+  const std::size_t points_used = tc->points().size(), left = tc->number_of_inconsistent_simplices(),
+                    configurations = tc->number_of_inconsistent_configurations();
+  tc.reset();
+#ifdef __GLIBC__
+  malloc_trim(0);  // the stars' many small blocks back to the system, not kept beside the checks' arrays
+#endif
+  SC::Manifold_report m = SC::manifold_report<Concurrency>(complex, k);
+  bar.done();
+  clock.lap("homology_and_checks");
   report["strategy"] = o.strategy;
   report["star_reach"] = std::isfinite(o.star_reach) ? nlohmann::json(o.star_reach) : nlohmann::json("inf");
-  report["points_used"] = points.size();
+  report["points_used"] = points_used;
   report["sparsification_radius"] = radius;
   report["inconsistent_simplices_before"] = before;
-  report["inconsistent_simplices"] = tc->number_of_inconsistent_simplices();
-  report["inconsistent_configurations"] = tc->number_of_inconsistent_configurations();
+  report["inconsistent_simplices"] = left;
+  report["inconsistent_configurations"] = configurations;
   report["removal"] = {{"rounds", s.removal_rounds},
                        {"changed_points", s.removal_changed_points},
                        {"recomputed_stars", s.removal_recomputed_stars},
@@ -183,7 +195,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   if(!o.quiet) {
     const auto& d = report["intrinsic_dimension"];
     std::cout << o.input << ": " << input.size() << " points in R^" << input.dimension();
-    if(points.size() != input.size()) std::cout << ", " << points.size() << " kept by sparsification";
+    if(points_used != input.size()) std::cout << ", " << points_used << " kept by sparsification";
     std::cout << "\n"
               << "intrinsic dimension: " << k
               << (d["source"] == "estimated"
@@ -195,7 +207,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
               << (smoothing.normal_spreads.empty() ? std::string()
                                                    : ", normal spread " + std::to_string(smoothing.normal_spreads.front()))
               << ")\n"
-              << "inconsistent simplices: " << before << " before removal, " << tc->number_of_inconsistent_simplices()
+              << "inconsistent simplices: " << before << " before removal, " << left
               << " after (" << o.strategy << ", " << s.removal_rounds << " rounds"
               << (s.removal_time_limit_reached ? ", time limit reached" : "")
               << (s.removal_round_undone ? ", the round it cut short undone" : "") << ")\n";

@@ -141,6 +141,27 @@ TEST(CofaceIndex, StarAndLink)
   EXPECT_EQ(index.link(*c.find({0, 2, 4})).number_of_simplices(), 0u);
 }
 
+// Vertex ids far apart (no array of positions by id: the hash table instead)
+// give the same stars and links as dense ones.
+TEST(CofaceIndex, SparseVertexIds)
+{
+  Complex dense = octahedron(), sparse;
+  const SC::Vertex_id big = 3000000000u;
+  for(SC::Simplex_handle t : dense.simplices(2)) {
+    std::vector<SC::Vertex_id> v = dense.simplex(t);
+    for(SC::Vertex_id& x : v) x = big + 7 * x;
+    sparse.insert(v);
+  }
+  const SC::Coface_index a(dense), b(sparse);
+  for(SC::Simplex_handle v : dense.simplices(0)) {
+    const SC::Vertex_id id = dense.vertices(v)[0];
+    const SC::Simplex_handle w = *sparse.find({big + 7 * id});
+    EXPECT_EQ(a.degree_of_vertex(id), b.degree_of_vertex(big + 7 * id));
+    EXPECT_EQ(a.link(v).f_vector(), b.link(w).f_vector());
+  }
+  EXPECT_TRUE(SC::check_combinatorial_manifold(sparse, 2).passed);
+}
+
 TEST(Homology, HandBuiltTriangulations)
 {
   EXPECT_EQ(SC::betti_numbers(circle(5)), (Betti{1, 1}));

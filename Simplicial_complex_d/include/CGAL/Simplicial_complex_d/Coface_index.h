@@ -28,6 +28,14 @@ public:
   explicit Coface_index(const Abstract_simplicial_complex& complex) : complex_(complex)
   {
     std::size_t n = complex.number_of_vertices();
+    // Vertex ids to positions by an array when the ids are dense enough (the
+    // usual case: point indices), else by the complex's hash table.
+    Vertex_id largest = 0;
+    for(Simplex_handle v : complex.simplices(0)) largest = (std::max)(largest, complex.vertices(v)[0]);
+    if(n > 0 && std::size_t(largest) < 4 * n + 1024) {
+      position_of_id_.assign(std::size_t(largest) + 1, Simplex_handle::Index(-1));
+      for(Simplex_handle v : complex.simplices(0)) position_of_id_[complex.vertices(v)[0]] = v.index;
+    }
     offsets_.assign(n + 1, 0);
     for(int d = 1; d <= complex.dimension(); ++d)
       for(Simplex_handle s : complex.simplices(d))
@@ -86,6 +94,11 @@ public:
 private:
   std::size_t position(Vertex_id v) const
   {
+    if(!position_of_id_.empty()) {
+      CGAL_precondition_msg(v < position_of_id_.size() && position_of_id_[v] != Simplex_handle::Index(-1),
+                            "vertex is not in the complex");
+      return position_of_id_[v];
+    }
     auto h = complex_.find_sorted(&v, 0);
     CGAL_precondition_msg(bool(h), "vertex is not in the complex");
     return h->index;
@@ -93,6 +106,7 @@ private:
   std::size_t degree(std::size_t p) const { return offsets_[p + 1] - offsets_[p]; }
 
   const Abstract_simplicial_complex& complex_;
+  std::vector<Simplex_handle::Index> position_of_id_;  // empty: positions from the complex's hash table
   std::vector<std::size_t> offsets_;
   std::vector<Simplex_handle> cofaces_;
 };

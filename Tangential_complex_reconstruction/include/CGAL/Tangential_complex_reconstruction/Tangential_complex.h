@@ -307,9 +307,10 @@ public:
       throw std::invalid_argument("max_relative_weight must be in (0, 0.5), got " + std::to_string(settings.omega));
     const Simplicial_complex_d::Progress_callback callback =
       choose_parameter(get_parameter(np, CGAL::internal_np::callback), callback_);
-    // Work on copies: cancellation leaves the object as it was.
+    // Work on copies: cancellation leaves the object as it was. The original
+    // positions are read only: those before the first moves are points_.
     Simplicial_complex_d::Point_cloud_d points = points_;
-    Simplicial_complex_d::Point_cloud_d original = original_points_.empty() ? points_ : original_points_;
+    const Simplicial_complex_d::Point_cloud_d& original = original_points_.empty() ? points_ : original_points_;
     std::vector<std::vector<std::uint32_t>> stars = stars_;
     std::vector<double> radius = max_squared_radius_, weights = squared_weights_;
     std::vector<char> truncated = truncated_;
@@ -320,8 +321,8 @@ public:
     Simplicial_complex_d::internal::Progress_reporter progress(callback, "inconsistencies", inconsistent.size() / (std::size_t(k_) + 1));
     internal::Removal_outcome outcome = internal::remove_inconsistencies_of<ConcurrencyTag>(state, settings, progress);
     progress.finish();
-    if(outcome.moved_points) original_points_.swap(original);
-    points_.swap(points);
+    if(outcome.moved_points && original_points_.empty()) original_points_ = std::move(points_);
+    points_ = std::move(points);
     stars_.swap(stars);
     max_squared_radius_.swap(radius);
     truncated_.swap(truncated);
