@@ -140,6 +140,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   report["inconsistent_simplices_before"] = before;
   report["inconsistent_simplices"] = left;
   report["inconsistent_configurations"] = configurations;
+  report["inconsistent_regions"] = {{"left", s.inconsistent_regions_left},
+                                    {"largest_vertices", s.largest_inconsistent_region_vertices}};
   report["removal"] = {{"rounds", s.removal_rounds},
                        {"changed_points", s.removal_changed_points},
                        {"recomputed_stars", s.removal_recomputed_stars},

@@ -129,6 +129,15 @@ tc_tool_report(timings_cover_the_run
   "betti_numbers_z2=[1,2,1]" "${tc_out}/timed_torus.txt" "${tc_phase_checks}")
 set_tests_properties(tangential_tool_timings_cover_the_run PROPERTIES LABELS fast)
 
+# A sample too sparse for k = 3 (2000 points of the flat 3-torus): the
+# inconsistent simplices left form one region over most of the points, and
+# the warnings say that a denser sample, not more time, is what helps.
+tc_tool_report(sparse_3_torus_warns
+  "--input;${CMAKE_CURRENT_SOURCE_DIR}/data/sparse_flat_3_torus_2000.txt;-k;3;--max-rounds;2;--time-limit;0;--no-repair"
+  "is_manifold=OFF;inconsistent_simplices=5987;inconsistent_regions/left=1;inconsistent_regions/largest_vertices=1832;warnings/1=oneinconsistentregionspans1832ofthe2000points,toowidetorepair:thesampleisprobablytoosparseforitsintrinsicdimension(moretimefortheremovalrarelyhelps,adensersampledoes)"
+  "")
+set_tests_properties(tangential_tool_sparse_3_torus_warns PROPERTIES LABELS fast)
+
 # The intrinsic dimension is estimated when it is not given.
 tc_tool_report(dimension_by_default "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off"
   "intrinsic_dimension/source=estimated;intrinsic_dimension/value=2;betti_numbers_z2=[1,2,1];is_manifold=ON" "")

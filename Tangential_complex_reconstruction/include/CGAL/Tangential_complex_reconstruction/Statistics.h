@@ -92,6 +92,10 @@ struct Statistics
   /// `k`-simplices of the complex with an edge longer than `long_simplex_factor` times the local
   /// spacing of its vertices (the largest distance from one of them to its `max(2k, 6)`-th nearest neighbour).
   std::size_t long_simplices = 0;
+  /// Regions of the inconsistent simplices left (sets of them joined where they share a vertex).
+  std::size_t inconsistent_regions_left = 0;
+  /// Vertices of the largest of those regions (0 when none is left).
+  std::size_t largest_inconsistent_region_vertices = 0;
   /// How far the points spread across the manifold, relative to the sample spacing
   /// (`Simplicial_complex_d::estimate_normal_spread()`); above `noisy_spread` the sample looks noisy.
   double normal_spread = 0;
@@ -99,9 +103,12 @@ struct Statistics
   static constexpr double noisy_spread = 0.03;
   /// The factor of `long_simplices`.
   static constexpr double long_simplex_factor = 4.;
+  /// The share of the points above which a region left inconsistent is said
+  /// to be too wide for the repair, a sign of a sample too sparse for `k`.
+  static constexpr double wide_region_share = 0.05;
 
   /// What a user should read before trusting the result, in plain sentences with their numbers:
-  /// inconsistencies left, regions left open at the boundary of the sample or retriangulated,
+  /// inconsistencies left (and a region of them too wide to repair), regions left open at the boundary of the sample or retriangulated,
   /// long simplices, a removal stopped by its time limit, a sample that looks noisy. Empty when
   /// all is well.
   std::vector<std::string> warnings;

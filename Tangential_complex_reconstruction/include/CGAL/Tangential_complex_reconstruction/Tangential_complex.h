@@ -533,8 +533,9 @@ private:
   {
     statistics_.long_simplices =
       internal::count_long_simplices(points_, stars_, inconsistent_, squared_spacing_, k_, Statistics::long_simplex_factor);
+    internal::count_inconsistent_regions(inconsistent_, std::size_t(k_) + 1, points_.size(), statistics_);
     statistics_.warnings =
-      internal::reconstruction_warnings(statistics_, number_of_inconsistent_simplices());
+      internal::reconstruction_warnings(statistics_, number_of_inconsistent_simplices(), points_.size());
   }
 
   std::vector<Simplex> unflatten(const std::vector<std::uint32_t>& flat) const

@@ -10,6 +10,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
@@ -57,9 +58,22 @@ inline std::size_t count_long_simplices(const Simplicial_complex_d::Point_cloud_
   return count;
 }
 
+// The number of regions of the inconsistent simplices `inconsistent` (flat,
+// `width` ids each) and the vertices of the largest, into `s`.
+inline void count_inconsistent_regions(const std::vector<std::uint32_t>& inconsistent, std::size_t width,
+                                       std::size_t points, Statistics& s)
+{
+  const std::vector<std::vector<std::uint32_t>> regions = inconsistent_regions(inconsistent, width, points);
+  s.inconsistent_regions_left = regions.size();
+  s.largest_inconsistent_region_vertices = 0;
+  for(const std::vector<std::uint32_t>& r : regions)
+    s.largest_inconsistent_region_vertices = (std::max)(s.largest_inconsistent_region_vertices, r.size());
+}
+
 // The sentences of Statistics::warnings for `s`, with `inconsistent_left`
 // inconsistent simplices.
-inline std::vector<std::string> reconstruction_warnings(const Statistics& s, std::size_t inconsistent_left)
+inline std::vector<std::string> reconstruction_warnings(const Statistics& s, std::size_t inconsistent_left,
+                                                        std::size_t points)
 {
   auto n = [](std::size_t x) { return std::to_string(x); };
   std::vector<std::string> w;
@@ -73,6 +87,10 @@ inline std::vector<std::string> reconstruction_warnings(const Statistics& s, std
   if(inconsistent_left > 0)
     w.push_back(n(inconsistent_left) + " inconsistent simplices are left: the stars of their vertices disagree, "
                 "and the complex is not a manifold there");
+  if(inconsistent_left > 0 && double(s.largest_inconsistent_region_vertices) > Statistics::wide_region_share * double(points))
+    w.push_back("one inconsistent region spans " + n(s.largest_inconsistent_region_vertices) + " of the " + n(points) +
+                " points, too wide to repair: the sample is probably too sparse for its intrinsic dimension "
+                "(more time for the removal rarely helps, a denser sample does)");
   if(s.repair_boundary_regions > 0)
     w.push_back(n(s.repair_boundary_regions) + " inconsistent regions at the boundary of the sample were left as they "
                 "are; if the manifold has no boundary, say so (closed_manifold, the tool's --closed)");

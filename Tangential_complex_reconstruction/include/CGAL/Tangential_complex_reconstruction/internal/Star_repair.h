@@ -17,6 +17,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
@@ -64,7 +65,7 @@ public:
   Repair_outcome run(const std::vector<std::uint32_t>& inconsistent)
   {
     Repair_outcome outcome;
-    std::vector<std::vector<std::uint32_t>> regions = seed_regions(inconsistent);
+    const std::vector<std::vector<std::uint32_t>> regions = inconsistent_regions(inconsistent, width_, points_.size());
     std::vector<char> handled(points_.size(), 0);
     for(const std::vector<std::uint32_t>& seed : regions) {
       if(std::all_of(seed.begin(), seed.end(), [&](std::uint32_t v) { return handled[v] != 0; })) continue;
@@ -101,27 +102,6 @@ private:
     std::size_t n = 0;
     for(std::uint32_t v : s) n += flat_contains(stars_[v], s.data(), width_) ? 1 : 0;
     return n;
-  }
-
-  // The vertex sets of the inconsistent simplices, joined where they share a vertex.
-  std::vector<std::vector<std::uint32_t>> seed_regions(const std::vector<std::uint32_t>& inconsistent) const
-  {
-    Simplicial_complex_d::internal::Union_find<std::uint32_t> sets(points_.size());
-    for(std::size_t i = 0; i < inconsistent.size(); i += width_)
-      for(std::size_t j = 1; j < width_; ++j) sets.unite(inconsistent[i], inconsistent[i + j]);
-    std::vector<std::uint32_t> vertices(inconsistent);
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_root;
-    for(std::uint32_t v : vertices) by_root.emplace_back(sets.root(v), v);
-    std::sort(by_root.begin(), by_root.end());
-    std::vector<std::vector<std::uint32_t>> regions;
-    for(std::size_t i = 0; i < by_root.size(); ++i) {
-      if(i == 0 || by_root[i].first != by_root[i - 1].first) regions.emplace_back();
-      regions.back().push_back(by_root[i].second);
-    }
-    std::sort(regions.begin(), regions.end());  // by smallest vertex: a deterministic order
-    return regions;
   }
 
   // Tries the region of `seed` with star candidates, then new ones, then
