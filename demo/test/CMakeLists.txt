@@ -1,7 +1,7 @@
 # The demo's tests: Qt Test cases of the dialogs, items and file loading,
-# and scripted runs of both plugins (under xvfb-run: the "offscreen"
-# platform has no OpenGL) whose summaries and screenshots are checked; the
-# runs under Xvfb take turns (xvfb-run -a can race for a display number).
+# and scripted runs of both plugins (under Xvfb, by cmake/run_under_xvfb.sh:
+# the "offscreen" platform has no OpenGL) whose summaries and screenshots are
+# checked; the runs under Xvfb take turns (lighter on 2 cores).
 set(lab_test_environment "XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/runtime")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
@@ -15,15 +15,16 @@ add_dependencies(test_lab tangential_complex_plugin witness_complex_plugin)
 add_test(NAME lab_qt_test COMMAND test_lab)
 set_tests_properties(lab_qt_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${lab_test_environment}" LABELS demo)
 
-find_program(XVFB_RUN xvfb-run)
-if(NOT XVFB_RUN)
-  message(STATUS "xvfb-run not found (Debian: xvfb): the demo's scripted-run tests are not added")
+find_program(XVFB Xvfb)
+if(NOT XVFB)
+  message(STATUS "Xvfb not found (Debian: xvfb): the demo's scripted-run tests are not added")
   return()
 endif()
 add_executable(check_screenshot check_screenshot.cpp)
 target_link_libraries(check_screenshot PRIVATE Qt6::Gui)
 
-set(lab ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:manifold_reconstruction_lab>)
+set(xvfb ${PROJECT_SOURCE_DIR}/cmake/run_under_xvfb.sh)
+set(lab ${xvfb} $<TARGET_FILE:manifold_reconstruction_lab>)
 set(data ${PROJECT_SOURCE_DIR}/data/gudhi)
 
 # lab_run_test(NAME PLUGIN FILE REGEX): the scripted run of PLUGIN on FILE
@@ -66,7 +67,7 @@ set_tests_properties(lab_witness_dimension_warning PROPERTIES
 # Failures: exit code 1 and exactly one line on stderr.
 function(lab_error_test name expected)
   add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${XVFB_RUN} "-DARGS=-a;$<TARGET_FILE:manifold_reconstruction_lab>;${ARGN}"
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${xvfb} "-DARGS=$<TARGET_FILE:manifold_reconstruction_lab>;${ARGN}"
             -DEXPECTED_EXIT=1 "-DEXPECTED_STDERR=manifold_reconstruction_lab: error: ${expected}\n"
             -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${lab_test_environment}" LABELS demo RESOURCE_LOCK xvfb)
