@@ -353,7 +353,7 @@ TEST(InconsistencyRemoval, TimeLimitCutsALongRound)
   std::vector<std::vector<TC::Tangential_complex<Kernel, CGAL::Parallel_tag>::Simplex>> stars;
   for(std::size_t i = 0; i < tc.number_of_points(); ++i) stars.push_back(tc.star(i));
   const std::size_t before = tc.number_of_inconsistent_simplices();
-  const double limit = 1;
+  const double limit = 0.25;  // a round takes about 0.4 s here: the rounds stop at 0.2 s
   tc.remove_inconsistencies(TC::parameters::maximum_running_time(limit).repair_inconsistencies(false));
   const TC::Statistics& s = tc.statistics();
   EXPECT_TRUE(s.removal_time_limit_reached);

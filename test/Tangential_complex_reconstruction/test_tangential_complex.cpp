@@ -238,6 +238,7 @@ TEST(TangentialComplex, StarsWithPointsSetAsideEqualFullTriangulations)
   TC::internal::Local_star<CGAL::Epick_d<CGAL::Dimension_tag<3>>> filtered(3), exact(3, false);
   expect_same_stars(filtered, exact, points, 3, 2, {5, 20, 40}, 4);
   EXPECT_GT(filtered.points_set_aside(), 10 * points.size());  // the filter does set points aside
+  EXPECT_GT(filtered.conflicts_decided_in_doubles(), 10 * filtered.conflicts_decided_exactly());
   EXPECT_EQ(exact.points_set_aside(), 0u);
 }
 
