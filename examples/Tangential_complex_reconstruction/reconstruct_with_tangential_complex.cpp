@@ -162,7 +162,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
                       {"untried_regions", s.repair_untried_regions},
                       {"retriangulated_regions", s.repair_retriangulated_regions},
                       {"reinserted_vertices", s.repair_reinserted_vertices},
-                      {"left_out_vertices", s.repair_left_out_vertices}};
+                      {"left_out_vertices", s.repair_left_out_vertices},
+                      {"seconds", s.repair_seconds}};
   report["quality"] = {{"simplices", quality.simplices},
                        {"min_thickness", quality.min_thickness},
                        {"mean_thickness", quality.mean_thickness},

@@ -6,6 +6,8 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
 #include <CGAL/Simplicial_complex_d/internal/Skyline.h>
 
 #include <CGAL/Simplicial_complex_d.h>
@@ -573,4 +575,59 @@ TEST(Sparsification, KeepsANetAndMeasuresTheDistanceToTheInput)
   EXPECT_EQ(q.simplices, tc.complex().number_of_simplices(2));
   // Without sparsification every input point is a vertex.
   EXPECT_EQ(removed(sphere, 2).quality().max_distance_to_complex, 0.);
+}
+
+namespace {
+
+// The stars of tc as the removal holds them: flat, sorted simplices of k + 1 ids.
+std::vector<std::vector<std::uint32_t>> flat_stars(const TC::Tangential_complex<Kernel, CGAL::Parallel_tag>& tc)
+{
+  std::vector<std::vector<std::uint32_t>> stars(tc.number_of_points());
+  for(std::size_t i = 0; i < stars.size(); ++i)
+    for(const auto& s : tc.star(i))
+      for(auto v : s) stars[i].push_back(std::uint32_t(v));
+  return stars;
+}
+
+} // namespace
+
+TEST(InconsistencyRemoval, ParallelRepairIsTheSequentialOne)
+{
+  // The raw stars of the scanned bunny: many regions, some close enough
+  // that a region's repair reads stars that one before it rewrites. The
+  // parallel repair must give the sequential stars and counts.
+  const SC::Point_cloud_d points = mr_test::read_gudhi("bunny_5000.off");
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, 2);
+  tc.compute_tangential_complex();
+  const std::vector<std::vector<std::uint32_t>> stars = flat_stars(tc);
+  const std::vector<std::uint32_t> inconsistent = TC::internal::inconsistent_simplices<CGAL::Sequential_tag>(stars, 3);
+  ASSERT_GT(inconsistent.size(), 1000u);
+  for(bool closed : {false, true}) {
+    std::vector<std::vector<std::uint32_t>> sequential_stars = stars, parallel_stars = stars;
+    const TC::internal::Repair_settings settings{closed, nullptr};
+    TC::internal::Star_repair sequential(points, sequential_stars, 2, {}, {}, settings);
+    TC::internal::Star_repair parallel(points, parallel_stars, 2, {}, {}, settings);
+    const TC::internal::Repair_outcome a = sequential.run<CGAL::Sequential_tag>(inconsistent);
+    const TC::internal::Repair_outcome b = parallel.run<CGAL::Parallel_tag>(inconsistent);
+    EXPECT_TRUE(sequential_stars == parallel_stars) << "closed " << closed;
+    EXPECT_TRUE(sequential_stars != stars);  // the repair did something
+    EXPECT_EQ(a.regions, b.regions);
+    EXPECT_EQ(a.repaired_regions, b.repaired_regions);
+    EXPECT_EQ(a.added_simplices, b.added_simplices);
+    EXPECT_EQ(a.removed_simplices, b.removed_simplices);
+    EXPECT_EQ(a.boundary_regions, b.boundary_regions);
+    EXPECT_EQ(a.retriangulated_regions, b.retriangulated_regions);
+    EXPECT_EQ(a.reinserted_vertices, b.reinserted_vertices);
+    EXPECT_EQ(a.left_out_vertices, b.left_out_vertices);
+    EXPECT_EQ(a.refused_fillings, b.refused_fillings);
+    EXPECT_EQ(a.regions_ahead, 0u);
+    EXPECT_EQ(a.redone_regions, 0u);
+    EXPECT_GT(b.regions, 100u);
+    // Both paths ran: most regions kept what their tries ahead gave (110 of
+    // 137 and 134 here), a few were redone (2 and 3) because a region before
+    // them changed what they had read.
+    EXPECT_GT(2 * b.regions_ahead, b.regions);
+    EXPECT_GT(b.redone_regions, 0u);
+    EXPECT_LT(10 * b.redone_regions, b.regions);
+  }
 }

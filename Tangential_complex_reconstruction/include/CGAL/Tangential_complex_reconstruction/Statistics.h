@@ -84,6 +84,8 @@ struct Statistics
   /// Inconsistent regions the repair did not try: it stopped at the time limit (a quarter of it after
   /// it starts, when the rounds before it took the whole limit).
   std::size_t repair_untried_regions = 0;
+  /// Seconds the repair took, every try of it (part of `removal_seconds`).
+  double repair_seconds = 0;
   /// Inconsistent simplices at the rim of partial stars (at the boundary of the sample) taken out
   /// of the stars that had them.
   std::size_t trimmed_rim_simplices = 0;

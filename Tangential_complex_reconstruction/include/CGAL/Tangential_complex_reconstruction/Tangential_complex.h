@@ -345,6 +345,7 @@ public:
     statistics_.repair_left_out_vertices = outcome.repair.left_out_vertices;
     statistics_.repair_refused_fillings = outcome.repair.refused_fillings;
     statistics_.repair_untried_regions = outcome.repair.untried_regions;
+    statistics_.repair_seconds += outcome.repair_seconds;
     statistics_.trimmed_rim_simplices = outcome.rim.trimmed;
     statistics_.added_rim_simplices = outcome.rim.added;
     update_warnings();

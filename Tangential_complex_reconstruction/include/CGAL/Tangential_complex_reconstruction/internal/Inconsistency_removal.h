@@ -106,6 +106,7 @@ private:
   bool repair(Removal_outcome& outcome, bool keep_partial, double deadline)
   {
     auto in_time = [this, deadline] { return before(deadline); };
+    const Clock::time_point started = Clock::now();
     std::vector<std::vector<std::uint32_t>> stars = s_.stars;
     // Without the closed hint, the rim inconsistencies of partial stars go first.
     std::vector<std::uint32_t> inconsistent = s_.inconsistent;
@@ -115,7 +116,8 @@ private:
     // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     Star_repair repairer(s_.points, stars, s_.k, [this, in_time] { return progress_.poll() && in_time(); }, in_time,
                          Repair_settings{settings_.closed_manifold, &s_.truncated});
-    Repair_outcome result = repairer.run(inconsistent);
+    Repair_outcome result = repairer.run<ConcurrencyTag>(inconsistent);
+    outcome.repair_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
     std::vector<std::uint32_t> left = inconsistent_simplices<ConcurrencyTag>(stars, std::size_t(s_.k) + 1);
     if(!left.empty() && !keep_partial) return false;

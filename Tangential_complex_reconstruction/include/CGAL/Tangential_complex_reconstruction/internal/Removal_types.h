@@ -36,6 +36,27 @@ struct Repair_outcome
   std::size_t refused_fillings = 0;
   // Regions not tried: the repair stopped (its time limit) before them.
   std::size_t untried_regions = 0;
+  // Parallel_tag: regions repaired ahead of their turn, in parallel, and
+  // those repaired again in their turn because a region before them changed
+  // what they had read (not results: they depend on the threads).
+  std::size_t regions_ahead = 0;
+  std::size_t redone_regions = 0;
+
+  void add(const Repair_outcome& o)
+  {
+    regions += o.regions;
+    repaired_regions += o.repaired_regions;
+    added_simplices += o.added_simplices;
+    removed_simplices += o.removed_simplices;
+    boundary_regions += o.boundary_regions;
+    retriangulated_regions += o.retriangulated_regions;
+    reinserted_vertices += o.reinserted_vertices;
+    left_out_vertices += o.left_out_vertices;
+    refused_fillings += o.refused_fillings;
+    untried_regions += o.untried_regions;
+    regions_ahead += o.regions_ahead;
+    redone_regions += o.redone_regions;
+  }
 };
 
 // The stars and what they depend on, owned by the tangential complex.
@@ -72,6 +93,7 @@ struct Removal_outcome
   bool time_limit_reached = false, moved_points = false;
   bool round_undone = false;  // the time limit cut a round short, and it was undone
   double seconds = 0;
+  double repair_seconds = 0;                   // of every repair tried, within `seconds`
   std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
   Rim_resolution rim;                          // rim inconsistencies resolved (internal/Rim_inconsistencies.h)
   Repair_outcome repair;

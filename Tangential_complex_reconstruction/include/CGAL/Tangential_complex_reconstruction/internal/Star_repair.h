@@ -11,27 +11,32 @@
 // (internal/Local_delaunay_faces.h), smallest circumradius first. The stars of
 // the hole's vertices become their stars in the filled complex, so they
 // agree, and the stars of all other points are untouched.
+//
+// With Parallel_tag every region is first tried in parallel against the
+// stars as they are, with the cheap tries only (no widening), noting what it
+// read of them (whole stars, and whether a star has a simplex); then, in
+// order, a region whose reads no region before it changed keeps what they
+// gave, which is what the sequential run finds (and goes on to the costly
+// tries if they did not repair it), and any other region is repaired anew:
+// the result does not depend on the threads. (The costly tries wait for
+// their turn: near regions change each other's holes, and a costly try on a
+// hole that a region before it then changes is wasted.)
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Hole_candidates.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
-#include <CGAL/Simplicial_complex_d/Simplex_quality.h>
-#include <CGAL/Simplicial_complex_d/internal/Union_find.h>
-
-#include <Eigen/Dense>
+#include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <map>
 #include <set>
 #include <utility>
@@ -62,26 +67,111 @@ public:
 
   // Repairs the regions of the inconsistent simplices `inconsistent` (flat),
   // one after the other, from the one with the smallest vertex.
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
   Repair_outcome run(const std::vector<std::uint32_t>& inconsistent)
   {
     Repair_outcome outcome;
     const std::vector<std::vector<std::uint32_t>> regions = inconsistent_regions(inconsistent, width_, points_.size());
-    std::vector<char> handled(points_.size(), 0);
-    for(const std::vector<std::uint32_t>& seed : regions) {
+    std::vector<char> handled(points_.size(), 0), rewritten;
+    std::vector<Region_repair> ahead;  // found in parallel, on the stars as they were
+    if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+      if(regions.size() > 1) {
+        ahead.resize(regions.size());
+        rewritten.assign(points_.size(), 0);
+        Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(
+          regions.size(), [&](std::size_t i) { ahead[i] = attempt(regions[i], cheap_tries); }, 1);
+        for(const Region_repair& r : ahead) outcome.regions_ahead += r.answered ? 1 : 0;
+      }
+    }
+    for(std::size_t i = 0; i < regions.size(); ++i) {
+      const std::vector<std::uint32_t>& seed = regions[i];
       if(std::all_of(seed.begin(), seed.end(), [&](std::uint32_t v) { return handled[v] != 0; })) continue;
       if(go_on_ && !go_on_()) {
         ++outcome.untried_regions;
         continue;
       }
+      const bool still_valid = !ahead.empty() && reads_unchanged(ahead[i].reads, rewritten);
+      if(!ahead.empty() && !still_valid) ++outcome.redone_regions;
+      Region_repair r = still_valid ? std::move(ahead[i]) : attempt(seed, all_tries);
+      if(!r.answered) {  // the cheap tries, which had the same reads as now, failed: the costly ones
+        r.answered = true;
+        r.repaired = repair(seed, r, all_tries);
+      }
       ++outcome.regions;
-      std::vector<std::uint32_t> touched;
-      if(repair(seed, outcome, touched)) ++outcome.repaired_regions;
-      for(std::uint32_t v : touched) handled[v] = 1;
+      if(r.repaired) ++outcome.repaired_regions;
+      outcome.add(r.counts);
+      for(auto& e : r.stars) {
+        if(!rewritten.empty()) rewritten[e.first] = 1;
+        stars_[e.first] = std::move(e.second);
+      }
+      for(std::uint32_t v : r.touched) handled[v] = 1;
     }
     return outcome;
   }
 
 private:
+  // What a repair read of the stars: the repair is a function of it.
+  struct Star_reads
+  {
+    struct Question
+    {
+      std::uint32_t star, simplex;  // simplex: its offset in `simplices`
+      bool answer;                  // whether the star had it
+    };
+    std::vector<std::uint32_t> whole;      // stars read whole, sorted
+    std::vector<std::uint32_t> simplices;  // flat
+    std::vector<Question> questions;
+  };
+
+  // The repair of one region, found without writing any star.
+  struct Region_repair
+  {
+    bool answered = true;  // false: it needs the tries from next_try on
+    int next_try = 0;
+    bool repaired = false;
+    Repair_outcome counts;               // of this region (its regions and repaired_regions unset)
+    std::vector<std::uint32_t> touched;  // the vertices it handled
+    Star_reads reads;                    // when asked
+    std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> stars;  // the new stars of the hole's vertices
+  };
+
+  // The tries of a region: with star candidates (0), new ones (1), widened
+  // (2, 3), retriangulated (4).
+  static constexpr int widenings = 2;
+  static constexpr int cheap_tries = 1, all_tries = widenings + 2;
+
+  // The repair of `seed` with the tries up to `last_try`, noting its reads unless it has them all.
+  Region_repair attempt(const std::vector<std::uint32_t>& seed, int last_try) const
+  {
+    Region_repair r;
+    Star_repair reader(*this);
+    if(last_try < all_tries) reader.reads_ = &r.reads;
+    r.repaired = reader.repair(seed, r, last_try);
+    std::vector<std::uint32_t>& whole = r.reads.whole;
+    std::sort(whole.begin(), whole.end());
+    whole.erase(std::unique(whole.begin(), whole.end()), whole.end());
+    return r;
+  }
+
+  // Whether the stars as they are now give the same reads (only the stars
+  // flagged in `rewritten` may have changed).
+  bool reads_unchanged(const Star_reads& reads, const std::vector<char>& rewritten) const
+  {
+    for(std::uint32_t v : reads.whole)
+      if(rewritten[v]) return false;
+    for(const Star_reads::Question& q : reads.questions)
+      if(rewritten[q.star] && flat_contains(stars_[q.star], reads.simplices.data() + q.simplex, width_) != q.answer)
+        return false;
+    return true;
+  }
+
+  // The star of v, read whole.
+  const std::vector<std::uint32_t>& star(std::uint32_t v) const
+  {
+    if(reads_) reads_->whole.push_back(v);
+    return stars_[v];
+  }
+
   // Fillings found on SO(3), the flat 3-torus and the bunny took at most 300
   // search nodes; a hole that needs more is rarely filled at all.
   static constexpr std::size_t node_limit = 2000;
@@ -89,7 +179,6 @@ private:
   // The bunny's ears are retriangulated as a hole of about 310 points; the
   // search's nodes cost more with the links checked, so larger holes are not tried.
   static constexpr std::size_t max_retriangulated_vertices = 1000;
-  static constexpr int widenings = 2;
 
   Simplex_key simplex_at(const std::vector<std::uint32_t>& flat, std::size_t i) const
   {
@@ -100,16 +189,30 @@ private:
   std::size_t votes(const Simplex_key& s) const
   {
     std::size_t n = 0;
-    for(std::uint32_t v : s) n += flat_contains(stars_[v], s.data(), width_) ? 1 : 0;
+    const std::uint32_t at = reads_ ? std::uint32_t(reads_->simplices.size()) : 0;
+    if(reads_) reads_->simplices.insert(reads_->simplices.end(), s.begin(), s.end());
+    for(std::uint32_t v : s) {
+      const bool has = flat_contains(stars_[v], s.data(), width_);
+      if(reads_) reads_->questions.push_back({v, at, has});
+      n += has ? 1 : 0;
+    }
     return n;
   }
 
   // Tries the region of `seed` with star candidates, then new ones, then
   // widened, then retriangulated; on success, rewrites the stars of the hole's vertices.
-  bool repair(const std::vector<std::uint32_t>& seed, Repair_outcome& outcome, std::vector<std::uint32_t>& touched)
+  // Goes on from result.next_try.
+  bool repair(const std::vector<std::uint32_t>& seed, Region_repair& result, int last_try)
   {
-    const int retriangulation = widenings + 2;
-    for(int level = 0; level <= retriangulation; ++level) {
+    Repair_outcome& outcome = result.counts;
+    std::vector<std::uint32_t>& touched = result.touched;
+    const int retriangulation = all_tries;
+    for(int level = result.next_try; level <= retriangulation; ++level) {
+      if(level > last_try) {
+        result.answered = false;
+        result.next_try = level;
+        return false;
+      }
       const bool last = level == retriangulation;
       if(go_on_ && !go_on_()) break;
       if(last && may_retriangulate_ && !may_retriangulate_()) break;
@@ -131,13 +234,13 @@ private:
       if(last && !settings_.closed_manifold) break;
       std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
       if(last) {
-        hole.candidates = by_circumradius(from_stars);
-        std::vector<Simplex_key> made = delaunay_candidates(hole, removed);
+        hole.candidates = by_circumradius(points_, from_stars);
+        std::vector<Simplex_key> made = delaunay_candidates(points_, hole, removed);
         hole.candidates.insert(hole.candidates.end(), made.begin(), made.end());
       } else {
         hole.candidates = by_preference(from_stars);
         if(level >= 1) {
-          std::vector<Simplex_key> made = new_candidates(hole, removed);
+          std::vector<Simplex_key> made = new_candidates(points_, hole, removed);
           hole.candidates.insert(hole.candidates.end(), made.begin(), made.end());
         }
       }
@@ -155,10 +258,10 @@ private:
         continue;
       }
       if(last) {
-        cover_left_out_vertices(hole, chosen, outcome);
+        cover_left_out_vertices(points_, hole, chosen, outcome);
         ++outcome.retriangulated_regions;
       }
-      apply(hole, chosen, removed, outcome);
+      apply(hole, chosen, removed, result);
       touched.insert(touched.end(), hole.vertices.begin(), hole.vertices.end());
       return true;
     }
@@ -176,21 +279,24 @@ private:
   {
     for(int r = 0; r < rings; ++r) {
       std::vector<std::uint32_t> ring(vertices.begin(), vertices.end());
-      for(std::uint32_t v : ring)
-        for(std::size_t i = 0; i < stars_[v].size(); i += width_) {
-          Simplex_key s = simplex_at(stars_[v], i);
+      for(std::uint32_t v : ring) {
+        const std::vector<std::uint32_t>& flat = star(v);
+        for(std::size_t i = 0; i < flat.size(); i += width_) {
+          Simplex_key s = simplex_at(flat, i);
           removed.insert(s);
           vertices.insert(s.begin(), s.end());
         }
+      }
     }
     std::set<Simplex_key> kept;
     for(bool grew = true; grew;) {
       grew = false;
       if(vertices.size() > (drop_pinched ? max_retriangulated_vertices : max_hole_vertices)) return false;
       kept.clear();
-      for(std::uint32_t v : vertices)
-        for(std::size_t i = 0; i < stars_[v].size(); i += width_) {
-          Simplex_key s = simplex_at(stars_[v], i);
+      for(std::uint32_t v : vertices) {
+        const std::vector<std::uint32_t>& flat = star(v);
+        for(std::size_t i = 0; i < flat.size(); i += width_) {
+          Simplex_key s = simplex_at(flat, i);
           if(removed.count(s)) continue;
           if(votes(s) == width_) {
             kept.insert(s);
@@ -199,6 +305,7 @@ private:
           removed.insert(s);
           for(std::uint32_t w : s) grew |= vertices.insert(w).second;
         }
+      }
       if(drop_pinched) {  // before the open faces, which it changes
         const std::vector<Simplex_key> pinched = kept_at_pinched_vertices(kept, vertices);
         for(const Simplex_key& s : pinched) {
@@ -230,56 +337,6 @@ private:
     return true;
   }
 
-  // The kept simplices at the vertices of the hole whose kept simplices form
-  // several parts, connected through the ridges of the vertex's link.
-  std::vector<Simplex_key> kept_at_pinched_vertices(const std::set<Simplex_key>& kept,
-                                                    const std::set<std::uint32_t>& vertices) const
-  {
-    std::map<std::uint32_t, std::vector<const Simplex_key*>> at;
-    for(const Simplex_key& s : kept)
-      for(std::uint32_t v : s)
-        if(vertices.count(v)) at[v].push_back(&s);
-    std::set<Simplex_key> result;
-    for(const auto& e : at) {
-      Simplicial_complex_d::internal::Union_find<std::size_t> parts(e.second.size());
-      std::map<Simplex_key, std::size_t> owner;  // ridge of the link -> a simplex that has it
-      for(std::size_t i = 0; i < e.second.size(); ++i) {
-        Simplex_key link;
-        for(std::uint32_t w : *e.second[i])
-          if(w != e.first) link.push_back(w);
-        for(const Simplex_key& r : facets_of(link)) parts.unite(i, owner.emplace(r, i).first->second);
-      }
-      bool several = false;
-      for(std::size_t i = 1; i < e.second.size(); ++i) several |= parts.root(i) != parts.root(0);
-      if(several)
-        for(const Simplex_key* s : e.second) result.insert(*s);
-    }
-    return std::vector<Simplex_key>(result.begin(), result.end());
-  }
-
-  std::vector<Simplex_key> by_circumradius(const std::vector<Simplex_key>& candidates) const
-  {
-    std::vector<std::pair<double, Simplex_key>> key;
-    for(const Simplex_key& s : candidates) key.emplace_back(circumradius(s), s);
-    std::sort(key.begin(), key.end());
-    std::vector<Simplex_key> sorted;
-    for(auto& e : key) sorted.push_back(std::move(e.second));
-    return sorted;
-  }
-
-  // The local Delaunay faces of the hole's points and its kept simplices'
-  // points, with all vertices in the hole, not kept or known; smallest circumradius first.
-  std::vector<Simplex_key> delaunay_candidates(const Hole& hole, const std::set<Simplex_key>& known) const
-  {
-    std::set<std::uint32_t> around(hole.vertices.begin(), hole.vertices.end());
-    for(const Simplex_key& s : hole.kept) around.insert(s.begin(), s.end());
-    const std::set<Simplex_key> kept(hole.kept.begin(), hole.kept.end());
-    std::vector<Simplex_key> faces;
-    for(Simplex_key& f : local_delaunay_faces(points_, std::vector<std::uint32_t>(around.begin(), around.end()), k_, hole.vertices))
-      if(!kept.count(f) && !known.count(f)) faces.push_back(std::move(f));
-    return by_circumradius(faces);
-  }
-
   // Whether a vertex of the hole has a truncated star (the hole reaches the
   // boundary of the sample).
   bool at_sample_boundary(const Hole& hole) const
@@ -289,119 +346,39 @@ private:
                        [&](std::uint32_t v) { return (*settings_.truncated)[v] != 0; });
   }
 
-  // A hole vertex the filling leaves out goes into the chosen simplex it
-  // projects into (the nearest centroid among them), which it subdivides
-  // (the complex stays a manifold); with none, it stays out and is counted.
-  void cover_left_out_vertices(const Hole& hole, std::vector<Simplex_key>& chosen, Repair_outcome& outcome) const
-  {
-    std::set<std::uint32_t> covered;
-    for(const Simplex_key& s : hole.kept) covered.insert(s.begin(), s.end());
-    for(const Simplex_key& s : chosen) covered.insert(s.begin(), s.end());
-    const std::size_t D = points_.dimension();
-    for(std::uint32_t v : hole.vertices) {
-      if(covered.count(v)) continue;
-      double nearest = std::numeric_limits<double>::infinity();
-      std::size_t at = 0;
-      for(std::size_t i = 0; i < chosen.size(); ++i) {
-        if(!projects_into(v, chosen[i])) continue;
-        double d2 = 0;
-        for(std::size_t c = 0; c < D; ++c) {
-          double m = 0;
-          for(std::uint32_t w : chosen[i]) m += points_.coordinate(w, c);
-          m = m / double(width_) - points_.coordinate(v, c);
-          d2 += m * m;
-        }
-        if(d2 < nearest) { nearest = d2; at = i; }
-      }
-      if(!(nearest < std::numeric_limits<double>::infinity())) {
-        ++outcome.left_out_vertices;
-        continue;
-      }
-      ++outcome.reinserted_vertices;
-      const Simplex_key split = chosen[at];
-      chosen.erase(chosen.begin() + std::ptrdiff_t(at));
-      for(Simplex_key f : facets_of(split)) {
-        f.insert(std::upper_bound(f.begin(), f.end(), v), v);
-        chosen.push_back(f);
-      }
-      covered.insert(v);
-    }
-  }
-
   // Candidates from the stars: the most votes first, then the smallest circumradius.
   std::vector<Simplex_key> by_preference(std::vector<Simplex_key> candidates) const
   {
     std::vector<std::pair<std::pair<long, double>, std::size_t>> key;
     for(std::size_t i = 0; i < candidates.size(); ++i)
-      key.push_back({{-long(votes(candidates[i])), circumradius(candidates[i])}, i});
+      key.push_back({{-long(votes(candidates[i])), circumradius(points_, candidates[i])}, i});
     std::sort(key.begin(), key.end());
     std::vector<Simplex_key> sorted;
     for(const auto& e : key) sorted.push_back(candidates[e.second]);
     return sorted;
   }
 
-  double circumradius(const Simplex_key& s) const
-  {
-    return Simplicial_complex_d::simplex_shape(points_, s.begin(), s.end()).circumradius;
-  }
-
-  // New simplices: each open face with each of the hole vertices nearest
-  // to its centroid, smallest circumradius first.
-  std::vector<Simplex_key> new_candidates(const Hole& hole, const std::set<Simplex_key>& known) const
-  {
-    const std::set<Simplex_key> kept(hole.kept.begin(), hole.kept.end());
-    const std::size_t D = points_.dimension(), apexes = 4 * width_;
-    std::vector<std::pair<double, Simplex_key>> made;
-    std::set<Simplex_key> seen;
-    for(const Simplex_key& face : hole.open_faces) {
-      std::vector<double> centroid(D, 0.);
-      for(std::uint32_t v : face)
-        for(std::size_t c = 0; c < D; ++c) centroid[c] += points_.coordinate(v, c) / double(face.size());
-      std::vector<std::pair<double, std::uint32_t>> near;
-      for(std::uint32_t w : hole.vertices) {
-        if(std::binary_search(face.begin(), face.end(), w)) continue;
-        double d2 = 0;
-        for(std::size_t c = 0; c < D; ++c) d2 += (points_.coordinate(w, c) - centroid[c]) * (points_.coordinate(w, c) - centroid[c]);
-        near.emplace_back(d2, w);
-      }
-      const std::size_t m = (std::min)(apexes, near.size());
-      std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(m), near.end());
-      for(std::size_t a = 0; a < m; ++a) {
-        Simplex_key s = face;
-        s.insert(std::upper_bound(s.begin(), s.end(), near[a].second), near[a].second);
-        if(kept.count(s) || known.count(s) || !seen.insert(s).second) continue;
-        const double r = circumradius(s);
-        if(r < std::numeric_limits<double>::infinity()) made.emplace_back(r, s);
-      }
-    }
-    std::sort(made.begin(), made.end());
-    std::vector<Simplex_key> result;
-    for(auto& e : made) result.push_back(std::move(e.second));
-    return result;
-  }
-
+  // The new stars of the hole's vertices: the kept and chosen simplices at them.
   void apply(const Hole& hole, const std::vector<Simplex_key>& chosen, const std::set<Simplex_key>& removed,
-             Repair_outcome& outcome)
+             Region_repair& result) const
   {
-    for(const Simplex_key& s : chosen) outcome.added_simplices += removed.count(s) ? 0 : 1;
+    for(const Simplex_key& s : chosen) result.counts.added_simplices += removed.count(s) ? 0 : 1;
     const std::set<Simplex_key> chosen_set(chosen.begin(), chosen.end());
-    for(const Simplex_key& s : removed) outcome.removed_simplices += chosen_set.count(s) ? 0 : 1;
-    for(std::uint32_t v : hole.vertices) stars_[v].clear();
+    for(const Simplex_key& s : removed) result.counts.removed_simplices += chosen_set.count(s) ? 0 : 1;
+    result.stars.clear();
+    for(std::uint32_t v : hole.vertices) result.stars.emplace_back(v, std::vector<std::uint32_t>());
     auto add = [&](const Simplex_key& s) {
-      for(std::uint32_t v : s)
-        if(std::binary_search(hole.vertices.begin(), hole.vertices.end(), v)) stars_[v].insert(stars_[v].end(), s.begin(), s.end());
+      for(std::uint32_t v : s) {
+        const auto at = std::lower_bound(hole.vertices.begin(), hole.vertices.end(), v);
+        if(at != hole.vertices.end() && *at == v) {
+          std::vector<std::uint32_t>& flat = result.stars[std::size_t(at - hole.vertices.begin())].second;
+          flat.insert(flat.end(), s.begin(), s.end());
+        }
+      }
     };
     for(const Simplex_key& s : hole.kept) add(s);
     for(const Simplex_key& s : chosen) add(s);
-    for(std::uint32_t v : hole.vertices) sort_flat_simplices(stars_[v], width_);
-  }
-
-  // Whether v's orthogonal projection onto the affine hull of s lies in s
-  // (all barycentric coordinates at least -1e-9).
-  bool projects_into(std::uint32_t v, const Simplex_key& s) const
-  {
-    const Eigen::Map<const Eigen::VectorXd> x(points_.point(v), Eigen::Index(points_.dimension()));
-    return project_onto_simplex(points_, s.data(), s.size(), x).inside(1e-9);
+    for(auto& e : result.stars) sort_flat_simplices(e.second, width_);
   }
 
   const Simplicial_complex_d::Point_cloud_d& points_;
@@ -410,6 +387,7 @@ private:
   std::size_t width_;
   std::function<bool()> go_on_, may_retriangulate_;
   Repair_settings settings_;
+  Star_reads* reads_ = nullptr;  // where the reads are noted, if anywhere
 };
 
 } // namespace internal
