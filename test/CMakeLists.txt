@@ -36,3 +36,10 @@ add_test(NAME install_and_find_package
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
 set_tests_properties(install_and_find_package PROPERTIES LABELS install)
+
+# Each package's umbrella header includes every public header of the package.
+add_test(NAME umbrella_headers_include_every_public_header
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 "-DPACKAGES=Simplicial_complex_d;Tangential_complex_reconstruction;Witness_complex"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_umbrella_headers.cmake)
+set_tests_properties(umbrella_headers_include_every_public_header PROPERTIES LABELS fast)

@@ -13,5 +13,6 @@
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/Tangential_complex.h>
 #include <CGAL/Tangential_complex_reconstruction/reconstruct_with_tangential_complex.h>
+#include <CGAL/Tangential_complex_reconstruction/version.h>
 
 #endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_H

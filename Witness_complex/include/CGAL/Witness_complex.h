@@ -6,6 +6,7 @@
 #ifndef CGAL_WITNESS_COMPLEX_H
 #define CGAL_WITNESS_COMPLEX_H
 
+#include <CGAL/Witness_complex/Betti_plateau.h>
 #include <CGAL/Witness_complex/Landmarks.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Metric_spaces.h>
@@ -18,5 +19,6 @@
 #include <CGAL/Witness_complex/Witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
 #include <CGAL/Witness_complex/Witness_surface.h>
+#include <CGAL/Witness_complex/version.h>
 
 #endif // CGAL_WITNESS_COMPLEX_H
