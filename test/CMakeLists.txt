@@ -43,3 +43,15 @@ add_test(NAME umbrella_headers_include_every_public_header
                  "-DPACKAGES=Simplicial_complex_d;Tangential_complex_reconstruction;Witness_complex"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_umbrella_headers.cmake)
 set_tests_properties(umbrella_headers_include_every_public_header PROPERTIES LABELS fast)
+
+# Each package's PackageDescription.txt names every entity of its reference group.
+foreach(entry "Simplicial_complex_d;PkgSimplicialComplexDRef"
+              "Tangential_complex_reconstruction;PkgTangentialComplexReconstructionRef"
+              "Witness_complex;PkgWitnessComplexRef")
+  list(GET entry 0 package)
+  list(GET entry 1 group)
+  add_test(NAME package_description_names_everything_${package}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE=${package} -DGROUP=${group}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_package_description.cmake)
+  set_tests_properties(package_description_names_everything_${package} PROPERTIES LABELS fast)
+endforeach()
