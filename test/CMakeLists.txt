@@ -55,3 +55,11 @@ foreach(entry "Simplicial_complex_d;PkgSimplicialComplexDRef"
                    -P ${PROJECT_SOURCE_DIR}/cmake/check_package_description.cmake)
   set_tests_properties(package_description_names_everything_${package} PROPERTIES LABELS fast)
 endforeach()
+
+# Each package's manual gives every message its headers throw as std::invalid_argument.
+foreach(package Simplicial_complex_d Tangential_complex_reconstruction Witness_complex)
+  add_test(NAME manual_gives_every_error_message_${package}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE=${package}
+                   -DMANUAL=doc/${package}/${package}.txt -P ${PROJECT_SOURCE_DIR}/cmake/check_errors_documented.cmake)
+  set_tests_properties(manual_gives_every_error_message_${package} PROPERTIES LABELS fast)
+endforeach()
