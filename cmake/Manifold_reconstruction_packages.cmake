@@ -16,7 +16,7 @@ endforeach()
 target_link_libraries(Simplicial_complex_d INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 
 # In this tree the core's heaviest functions (its principal component
-# analysis and neighbour search: Eigen's solvers and CGAL's kd-tree) are
+# analysis and neighbor search: Eigen's solvers and CGAL's kd-tree) are
 # compiled once and linked (see internal/Compiled_functions.h); installed,
 # the package stays header-only.
 add_library(simplicial_complex_d_functions STATIC Simplicial_complex_d/src/functions.cpp)

@@ -12,17 +12,17 @@ coordinates, then F faces `n i_1 ... i_n`. Triangles are drawn; polygons of
 more than three vertices are cut into a fan of triangles, and faces of one or
 two vertices (isolated points, maximal edges) are skipped.
 
-The mesh is centred, turned by the azimuth about the up axis, then tilted by
+The mesh is centered, turned by the azimuth about the up axis, then tilted by
 the elevation (the angle of the view direction above the horizontal plane),
 and projected orthographically. Each triangle gets a flat Lambert shade from
 one light above, to the left of and in front of the viewer (two-sided, since
 the faces need not be consistently oriented), and the triangles are painted
 from the farthest to the nearest (painter's algorithm). Each triangle is
-stroked thinly with its own fill colour, which hides the seams that
+stroked thinly with its own fill color, which hides the seams that
 anti-aliasing leaves between adjacent triangles. Coordinates are rounded to
 one decimal to keep the file small. With --boundary, the edges of exactly
 one triangle (the boundary of a surface with boundary) are drawn as thick
-lines of that colour, in depth order with the triangles.
+lines of that color, in depth order with the triangles.
 
 Python 3 standard library only.
 """
@@ -77,12 +77,12 @@ def view_transform(vertices, azimuth, elevation, up):
     """Vertices in view coordinates (x right, y up, z towards the viewer)."""
     # Put the up axis last: (a, b, up).
     order = {"x": (1, 2, 0), "y": (2, 0, 1), "z": (0, 1, 2)}[up]
-    centre = [(min(v[c] for v in vertices) + max(v[c] for v in vertices)) / 2 for c in range(3)]
+    center = [(min(v[c] for v in vertices) + max(v[c] for v in vertices)) / 2 for c in range(3)]
     ca, sa = math.cos(math.radians(azimuth)), math.sin(math.radians(azimuth))
     ce, se = math.cos(math.radians(elevation)), math.sin(math.radians(elevation))
     out = []
     for v in vertices:
-        a, b, h = (v[order[0]] - centre[order[0]], v[order[1]] - centre[order[1]], v[order[2]] - centre[order[2]])
+        a, b, h = (v[order[0]] - center[order[0]], v[order[1]] - center[order[1]], v[order[2]] - center[order[2]])
         # Turn about the up axis; the viewer stands on the -b side.
         x, y = ca * a - sa * b, sa * a + ca * b
         # Raise the viewer by the elevation: what is far (+y) moves up the screen.
@@ -174,19 +174,19 @@ def main(argv):
     parser.add_argument("--elevation", type=float, default=35.0,
                         help="angle of the view above the horizontal plane, in degrees (default 35)")
     parser.add_argument("--width", type=int, default=480, help="width of the picture in pixels (default 480)")
-    parser.add_argument("--color", default="4f8fd0", help="base colour as RRGGBB (default 4f8fd0)")
+    parser.add_argument("--color", default="4f8fd0", help="base color as RRGGBB (default 4f8fd0)")
     parser.add_argument("--up", choices=("x", "y", "z"), default="z", help="the vertical axis of the model (default z)")
-    parser.add_argument("--boundary", help="draw the boundary edges (in one triangle) in this colour, RRGGBB")
+    parser.add_argument("--boundary", help="draw the boundary edges (in one triangle) in this color, RRGGBB")
     args = parser.parse_args(argv)
 
-    def hex_colour(option, value):
+    def hex_color(option, value):
         c = value.lstrip("#")
         if len(c) != 6 or any(x not in "0123456789abcdefABCDEF" for x in c):
             parser.error(f"--{option} must be RRGGBB, got '{value}'")
         return c
 
-    color = hex_colour("color", args.color)
-    boundary = hex_colour("boundary", args.boundary) if args.boundary is not None else None
+    color = hex_color("color", args.color)
+    boundary = hex_color("boundary", args.boundary) if args.boundary is not None else None
     if args.width < 16:
         parser.error("--width must be at least 16")
     try:

@@ -127,7 +127,7 @@ Measure gudhi(const SC::Point_cloud_d& cloud)
 }
 
 // GUDHI's pipeline: stars, then its random moves (fix_inconsistencies_using_perturbation)
-// of at most omega times the median nearest-neighbour distance, as ours, for at most `limit` seconds.
+// of at most omega times the median nearest-neighbor distance, as ours, for at most `limit` seconds.
 template <int K>
 Measure gudhi_pipeline(const SC::Point_cloud_d& cloud, double limit)
 {
@@ -214,7 +214,7 @@ int run_pipelines(bool quick, bool boundary, bool density, std::size_t gudhi_max
     auto noisy_torus = [] { return SC::add_gaussian_noise(SC::sample_flat_torus(10000, 2, 1., 5), 0.01, 6); };
     inputs.push_back({"sphere, 10^4 points, noise 0.01", noisy_sphere, 2});
     inputs.push_back({"flat torus R^4, 10^4 points, noise 0.01", noisy_torus, 2});
-    // The same, smoothed first (two passes of projection onto local PCA planes, 30 neighbours), for both sides.
+    // The same, smoothed first (two passes of projection onto local PCA planes, 30 neighbors), for both sides.
     inputs.push_back({"sphere, noise 0.01, smoothed", [=] { return SC::smooth_by_local_pca(noisy_sphere(), 2); }, 2});
     inputs.push_back({"flat torus R^4, noise 0.01, smoothed", [=] { return SC::smooth_by_local_pca(noisy_torus(), 2); }, 2});
   }
@@ -350,7 +350,7 @@ int main(int argc, char** argv)
       continue;
     }
     print("ours", a);
-    std::printf("         phases: neighbours %.3f s, tangent spaces %.3f s, stars %.3f s\n", a.neighbors, a.tangents, a.stars);
+    std::printf("         phases: neighbors %.3f s, tangent spaces %.3f s, stars %.3f s\n", a.neighbors, a.tangents, a.stars);
 #ifdef MR_WITH_GUDHI
     if(points.size() > gudhi_max) {
       std::printf("  GUDHI  skipped (more than %zu points)\n", gudhi_max);
@@ -363,7 +363,7 @@ int main(int argc, char** argv)
     }
     print("GUDHI", g);
     std::fflush(stdout);
-    // Totals only: GUDHI's star phase holds its neighbour queries and
+    // Totals only: GUDHI's star phase holds its neighbor queries and
     // tangent spaces, which ours times apart, so the phases do not compare.
     std::printf("  ratio ours / GUDHI: total %.2f  peak memory %.2f\n", a.total / g.total,
                 double(a.peak_kb) / double(g.peak_kb));

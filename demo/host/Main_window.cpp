@@ -46,7 +46,7 @@ Main_window::Main_window()
   });
   connect(items_, &QListView::doubleClicked, this, [this](const QModelIndex& i) {
     Scene_item* it = scene_->item(i.row());
-    const QColor c = it ? QColorDialog::getColor(it->color(), this, "Colour of " + it->name()) : QColor();
+    const QColor c = it ? QColorDialog::getColor(it->color(), this, "Color of " + it->name()) : QColor();
     if(c.isValid()) { it->set_color(c); scene_->item_changed(i.row()); }
   });
   create_menus();

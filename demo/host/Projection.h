@@ -3,7 +3,7 @@
 //
 // How points of R^D are shown in 3D: their first coordinates (D <= 3, or
 // three chosen ones), or their coordinates on three principal axes of a
-// point set (centred on its mean).
+// point set (centered on its mean).
 
 #ifndef MANIFOLD_LAB_PROJECTION_H
 #define MANIFOLD_LAB_PROJECTION_H

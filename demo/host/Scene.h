@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The host's scene: owns the items and shows them to an item list (a Qt
-// list model: name, colour, visibility check box).
+// list model: name, color, visibility check box).
 
 #ifndef MANIFOLD_LAB_SCENE_H
 #define MANIFOLD_LAB_SCENE_H

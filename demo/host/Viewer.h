@@ -26,7 +26,7 @@ public:
   Projection& projection() { return projection_; }
 
 public Q_SLOTS:
-  // Centres the visible items and zooms to see them all.
+  // Centers the visible items and zooms to see them all.
   void fit_to_scene();
   // Rebuilds what is drawn from the scene (its items or the projection changed).
   void rebuild();
@@ -39,7 +39,7 @@ protected:
   void wheelEvent(QWheelEvent* e) override;
 
 private:
-  // One item's geometry, projected: flat-shaded triangles, lines, points, each with its colour.
+  // One item's geometry, projected: flat-shaded triangles, lines, points, each with its color.
   struct Batch { std::vector<float> triangles, triangle_normals, lines, points; QColor color; float point_size = 3; };
   void add_item(const Scene_item& item);
   void draw(const std::vector<float>& positions, const std::vector<float>* normals, GLenum mode, QColor color, float size);

@@ -54,7 +54,7 @@ protected:
 };
 
 // The estimated intrinsic dimension, in [1, max] (2 when there are too few
-// points to estimate it), and the warning when 10, 20 and 40 neighbours
+// points to estimate it), and the warning when 10, 20 and 40 neighbors
 // disagree, as in the tools.
 struct Estimated_dimension
 {

@@ -39,7 +39,7 @@ QString check_tangential_settings(const Tangential_settings& s, std::size_t dime
     return QString("the intrinsic dimension k = %1 must be smaller than the ambient dimension D = %2").arg(s.k).arg(dimension);
   if(points < std::size_t(s.k) + 2)
     return QString("a tangential complex of dimension %1 needs at least %2 points, got %3").arg(s.k).arg(s.k + 2).arg(points);
-  if(s.neighbors != 0 && s.neighbors < s.k) return QString("at least k = %1 neighbours are needed for the tangent spaces").arg(s.k);
+  if(s.neighbors != 0 && s.neighbors < s.k) return QString("at least k = %1 neighbors are needed for the tangent spaces").arg(s.k);
   if(!s.sparsify.isEmpty() && s.sparsify != "auto") {
     bool ok = false;
     const double r = s.sparsify.toDouble(&ok);
@@ -86,7 +86,7 @@ Tangential_dialog::Tangential_dialog(const Tangential_settings& initial, std::si
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   form->addRow(QString("Intrinsic dimension k (D = %1)").arg(dimension), k_);
-  form->addRow("Neighbours for the tangent spaces", neighbors_);
+  form->addRow("Neighbors for the tangent spaces", neighbors_);
   form->addRow("Inconsistency removal", strategy_);
   form->addRow("Sparsification radius", sparsify_);
   form->addRow("Time limit of the removal (s)", time_limit_);

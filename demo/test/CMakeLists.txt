@@ -61,7 +61,7 @@ add_test(NAME lab_witness_dimension_warning
   COMMAND ${lab} --run-plugin witness --screenshot ${CMAKE_CURRENT_BINARY_DIR}/lab_witness_dimension_warning.png
           ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/thin_annulus_2000.txt)
 set_tests_properties(lab_witness_dimension_warning PROPERTIES
-  PASS_REGULAR_EXPRESSION "witness complex of thin_annulus_2000.txt: weak, k = 1, .*warning: witness complex of thin_annulus_2000.txt: the estimated dimension differs between scales: 2 with 10 neighbours, 1 with 20, 1 with 40.*screenshot written to"
+  PASS_REGULAR_EXPRESSION "witness complex of thin_annulus_2000.txt: weak, k = 1, .*warning: witness complex of thin_annulus_2000.txt: the estimated dimension differs between scales: 2 with 10 neighbors, 1 with 20, 1 with 40.*screenshot written to"
   FAIL_REGULAR_EXPRESSION "error:" ENVIRONMENT "${lab_test_environment}" LABELS demo RESOURCE_LOCK xvfb)
 
 # Failures: exit code 1 and exactly one line on stderr.

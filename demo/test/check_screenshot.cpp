@@ -3,7 +3,7 @@
 //
 // check_screenshot FILE.png MIN_COLOURS MIN_DRAWN_FRACTION
 // Exits 0 when the picture is not blank: at least MIN_COLOURS distinct
-// colours, and at least MIN_DRAWN_FRACTION of its pixels not background
+// colors, and at least MIN_DRAWN_FRACTION of its pixels not background
 // (white), of which most are the complex's shaded green; else prints why.
 
 #include <QColor>
@@ -25,23 +25,23 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "check_screenshot: error: cannot read %s\n", argv[1]);
     return 1;
   }
-  const long min_colours = std::atol(argv[2]);
+  const long min_colors = std::atol(argv[2]);
   const double min_drawn = std::atof(argv[3]);
-  std::set<QRgb> colours;
+  std::set<QRgb> colors;
   long drawn = 0, green = 0;
   for(int y = 0; y < image.height(); ++y)
     for(int x = 0; x < image.width(); ++x) {
       const QColor c = image.pixelColor(x, y);
-      colours.insert(c.rgb());
+      colors.insert(c.rgb());
       if(c.rgb() == qRgb(255, 255, 255)) continue;
       ++drawn;
       if(c.green() > c.red() + 20 && c.green() > c.blue() + 20) ++green;
     }
   const double pixels = double(image.width()) * image.height();
-  std::printf("%s: %dx%d, %zu colours, %.1f%% drawn, %.1f%% of it green\n", argv[1], image.width(), image.height(),
-              colours.size(), 100. * drawn / pixels, drawn ? 100. * green / drawn : 0.);
-  if(long(colours.size()) < min_colours) {
-    std::fprintf(stderr, "check_screenshot: error: %zu colours, expected at least %ld\n", colours.size(), min_colours);
+  std::printf("%s: %dx%d, %zu colors, %.1f%% drawn, %.1f%% of it green\n", argv[1], image.width(), image.height(),
+              colors.size(), 100. * drawn / pixels, drawn ? 100. * green / drawn : 0.);
+  if(long(colors.size()) < min_colors) {
+    std::fprintf(stderr, "check_screenshot: error: %zu colors, expected at least %ld\n", colors.size(), min_colors);
     return 1;
   }
   if(drawn < min_drawn * pixels || green < drawn / 2) {

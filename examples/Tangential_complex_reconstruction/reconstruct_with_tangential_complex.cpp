@@ -258,7 +258,7 @@ int main(int argc, char** argv)
     ("no-repair", po::bool_switch(&o.no_repair), "leave the regions that weights and moves cannot make consistent as they are")
     ("closed", po::bool_switch(&o.closed), "the manifold has no boundary: close holes (the repair may close the sample's boundary and retriangulate regions)")
     ("star-reach", po::value(&o.star_reach),
-     "reach of a star in local spacings (distance to the max(2k, 6)-th neighbour; default 5): farther cells are left out, "
+     "reach of a star in local spacings (distance to the max(2k, 6)-th neighbor; default 5): farther cells are left out, "
      "so that stars at the sample's boundary stay local; 'inf' keeps whole stars")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");

@@ -48,7 +48,7 @@ inline void write_betti_svg(const std::string& path, const CGAL::Witness_complex
   ymax = std::min(ymax, 10.);  // large counts are clipped: the plateau is what matters
   auto X = [&](double radius) { return left + (W - left - right) * (std::log10(1 / radius) - x0) / (x1 - x0); };
   auto Y = [&](double b) { return H - bottom - (H - top - bottom) * std::min(b, ymax) / ymax; };
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
   CGAL::Simplicial_complex_d::IO::internal::write_file(path, [&](std::ostream& out) {
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
@@ -70,13 +70,13 @@ inline void write_betti_svg(const std::string& path, const CGAL::Witness_complex
         << "; shaded: plateau (yellow), runner-up (blue), coarse steps (grey)</text>\n";
     const std::size_t dims = steps.empty() ? 0 : steps.front()->betti_numbers.size();
     for(std::size_t d = 0; d < dims; ++d) {
-      out << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << colours[d % 5] << "\" points=\"";
+      out << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << colors[d % 5] << "\" points=\"";
       for(std::size_t i = 0; i < steps.size(); ++i) {
         const double y = Y(double(steps[i]->betti_numbers[d])) + 2. * double(d);  // offset so equal curves stay visible
         out << X(steps[i]->radius) << ',' << y << ' ';
         if(i + 1 < steps.size()) out << X(steps[i + 1]->radius) << ',' << y << ' ';
       }
-      out << "\"/>\n<text x=\"" << W - right - 60 << "\" y=\"" << top + 14 * (d + 1) << "\" fill=\"" << colours[d % 5]
+      out << "\"/>\n<text x=\"" << W - right - 60 << "\" y=\"" << top + 14 * (d + 1) << "\" fill=\"" << colors[d % 5]
           << "\">Betti " << d << "</text>\n";
     }
     out << "</svg>\n";

@@ -25,7 +25,7 @@ inline int estimate_dimension_into(const CGAL::Simplicial_complex_d::Point_cloud
                                    {"mean_local_dimension", e.estimate.mean_local_dimension},
                                    {"agreement", e.estimate.agreement},
                                    {"by_neighbors", by_scale},
-                                   {"method", "local PCA, 90% of the variance of 20 neighbours, majority vote"}};
+                                   {"method", "local PCA, 90% of the variance of 20 neighbors, majority vote"}};
   if(!e.warning.empty()) report["intrinsic_dimension"]["warning"] = e.warning;
   return e.estimate.dimension;
 }

@@ -1,5 +1,5 @@
 // The sparsification radius a user gives as text: empty (none), 'auto' (the
-// median distance to the nearest neighbour) or a positive radius.
+// median distance to the nearest neighbor) or a positive radius.
 #ifndef MANIFOLD_RECONSTRUCTION_EXAMPLES_SPARSIFICATION_RADIUS_H
 #define MANIFOLD_RECONSTRUCTION_EXAMPLES_SPARSIFICATION_RADIUS_H
 

@@ -196,9 +196,9 @@ add_test(NAME tangential_tool_interrupted
           ${tc_tool} --input ${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off -k 3 --quiet --threads 1 --time-limit 0
           --output ${tc_out}/so3_interrupted.txt --report ${tc_out}/so3_interrupted.json)
 # A band 0.02 wide with k left to the estimate: k = 1, the estimate at 20
-# neighbours, and the warning that 10 neighbours see a surface.
+# neighbors, and the warning that 10 neighbors see a surface.
 tc_tool_report(thin_band_dimension_warning
   "--input;${CMAKE_CURRENT_SOURCE_DIR}/data/thin_annulus_2000.txt"
-  "intrinsic_dimension/value=1;intrinsic_dimension/source=estimated;intrinsic_dimension/by_neighbors/10=2;intrinsic_dimension/by_neighbors/40=1;warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbours,1with20,1with40(k=1,theestimateat20neighbours,isused)"
+  "intrinsic_dimension/value=1;intrinsic_dimension/source=estimated;intrinsic_dimension/by_neighbors/10=2;intrinsic_dimension/by_neighbors/40=1;warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbors,1with20,1with40(k=1,theestimateat20neighbors,isused)"
   "")
 set_tests_properties(tangential_tool_thin_band_dimension_warning PROPERTIES LABELS fast)

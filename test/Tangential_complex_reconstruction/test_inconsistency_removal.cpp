@@ -5,7 +5,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
 #include <CGAL/Simplicial_complex_d/internal/Skyline.h>
@@ -100,8 +100,8 @@ TEST(FlipWeight, FourPointsHaveEqualPowerAtTheReturnedWeight)
   ASSERT_TRUE(bool(w));
   weights[3] = *w;
   const std::uint32_t abc[3] = {0, 1, 2};
-  TC::internal::Power_centre c = TC::internal::power_centre_on_plane(points, weights, abc, 2, points.point(0), plane);
-  const double power = (c.centre - Eigen::Vector3d(points.point(3))).squaredNorm() - weights[3];
+  TC::internal::Power_center c = TC::internal::power_center_on_plane(points, weights, abc, 2, points.point(0), plane);
+  const double power = (c.center - Eigen::Vector3d(points.point(3))).squaredNorm() - weights[3];
   EXPECT_NEAR(power, c.squared_radius, 1e-12);
   // Three collinear points and a fourth do not flip at a single weight.
   SC::Point_cloud_d line(3);
@@ -195,11 +195,11 @@ TEST(HoleFilling, LeftOutVertex)
   EXPECT_EQ(lenient.chosen(), (std::vector<std::size_t>{0, 1}));
 }
 
-TEST(LocalDelaunayFaces, TetrahedronAndItsCentreInR5)
+TEST(LocalDelaunayFaces, TetrahedronAndItsCenterInR5)
 {
-  // A tetrahedron and its centre, in a 3-dimensional subspace of R^5: the
-  // Delaunay triangulation has 4 tetrahedra around the centre, so 4 outer
-  // and 6 inner triangles; without the centre allowed, only the outer 4.
+  // A tetrahedron and its center, in a 3-dimensional subspace of R^5: the
+  // Delaunay triangulation has 4 tetrahedra around the center, so 4 outer
+  // and 6 inner triangles; without the center allowed, only the outer 4.
   const double corners[5][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0, 0, 0}};
   SC::Point_cloud_d points(5);
   for(const auto& c : corners)  // x, y, z on the orthonormal directions (e1 + e2) / sqrt 2, e3, e5

@@ -73,7 +73,7 @@ void expect_manifold(const Outcome& o, const Betti& betti)
   EXPECT_EQ(o.report.betti_numbers, betti);
 }
 
-// Squared weights up to a fifth of each point's squared distance to its nearest neighbour.
+// Squared weights up to a fifth of each point's squared distance to its nearest neighbor.
 std::vector<double> random_weights(const SC::Point_cloud_d& points, const SC::Neighbor_search_d& search, std::uint64_t seed)
 {
   SC::internal::Random_source random(seed);
@@ -83,7 +83,7 @@ std::vector<double> random_weights(const SC::Point_cloud_d& points, const SC::Ne
   return weight;
 }
 
-// Every `stride`-th point's star, grown through the neighbour counts of
+// Every `stride`-th point's star, grown through the neighbor counts of
 // `growth`, is the same from `filtered` as from `exact` (which inserts every
 // point), with and without random weights.
 template <class LocalStar>
@@ -107,8 +107,8 @@ void expect_same_stars(LocalStar& filtered, LocalStar& exact, const SC::Point_cl
         exact.add(nn, used, upto, w);
         used = upto;
         TC::internal::Local_star_result a = filtered.star(max_weight), b = exact.star(max_weight);
-        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
-        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
+        ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbors";
+        ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbors";
         ASSERT_EQ(a.certified_radius, b.certified_radius);
       }
     }
@@ -158,7 +158,7 @@ TEST(TangentialComplex, ParallelEqualsSequential)
 
 TEST(TangentialComplex, StarsEqualBruteForceStars)
 {
-  // Every star, certified from a few neighbours, equals the star computed
+  // Every star, certified from a few neighbors, equals the star computed
   // from all points projected onto the same tangent space.
   for(const SC::Point_cloud_d& points :
       {SC::add_gaussian_noise(SC::sample_torus_of_revolution(400, 2., 0.8, 6), 0.01, 7),
@@ -212,9 +212,9 @@ TEST(TangentialComplex, FilteredStarsEqualTriangulatedStars)
           used = upto;
           TC::internal::Local_star_result a = fast.star(max_weight), b = exact.star(max_weight);
           ++stars;
-          ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbours";
+          ASSERT_EQ(a.complete, b.complete) << "point " << i << ", " << upto << " neighbors";
           if(!b.complete) continue;
-          ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbours";
+          ASSERT_EQ(a.simplices, b.simplices) << "point " << i << ", " << upto << " neighbors";
           ASSERT_NEAR(a.certified_radius, b.certified_radius, 1e-9 * b.certified_radius);
           ASSERT_NEAR(a.max_squared_radius, b.max_squared_radius, 1e-9 * b.max_squared_radius);
         }
@@ -451,7 +451,7 @@ TEST(IntrinsicDimension, EstimatedOnTheSampleManifolds)
   }
 }
 
-// A band 0.02 wide is a surface at 10 neighbours and a curve at 40: the
+// A band 0.02 wide is a surface at 10 neighbors and a curve at 40: the
 // estimate at 20 is used and the warning says the scales disagree; on a
 // sphere they agree and there is no warning.
 TEST(IntrinsicDimension, ScalesThatDisagreeAreReported)
@@ -465,14 +465,14 @@ TEST(IntrinsicDimension, ScalesThatDisagreeAreReported)
   EXPECT_EQ(b.by_scale[2].dimension, 1);
   EXPECT_EQ(b.estimate.neighbors, 20u);
   EXPECT_EQ(b.estimate.dimension, 1);
-  EXPECT_EQ(b.warning, "the estimated dimension differs between scales: 2 with 10 neighbours, 1 with 20, 1 with 40 "
-                       "(k = 1, the estimate at 20 neighbours, is used)");
+  EXPECT_EQ(b.warning, "the estimated dimension differs between scales: 2 with 10 neighbors, 1 with 20, 1 with 40 "
+                       "(k = 1, the estimate at 20 neighbors, is used)");
   const SC::Point_cloud_d sphere = SC::sample_sphere(2000, 2, 1., 7);
   const SC::Neighbor_search_d sphere_search(sphere);
   const SC::Intrinsic_dimension_across_scales s = SC::estimate_intrinsic_dimension_across_scales(sphere, sphere_search);
-  for(const SC::Intrinsic_dimension_estimate& e : s.by_scale) EXPECT_EQ(e.dimension, 2) << e.neighbors << " neighbours";
+  for(const SC::Intrinsic_dimension_estimate& e : s.by_scale) EXPECT_EQ(e.dimension, 2) << e.neighbors << " neighbors";
   EXPECT_EQ(s.warning, "");
-  // 30 points allow 10 and 20 neighbours only; 10 points none.
+  // 30 points allow 10 and 20 neighbors only; 10 points none.
   const SC::Point_cloud_d few = SC::sample_sphere(30, 2, 1., 7);
   const SC::Neighbor_search_d few_search(few);
   const SC::Intrinsic_dimension_across_scales f = SC::estimate_intrinsic_dimension_across_scales(few, few_search);

@@ -31,12 +31,12 @@ wc_tool_report(witness_tool_dimension_by_default FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
   ARGS --max-landmarks 200 --growth 0.02
   CHECKS "intrinsic_dimension/source=estimated" "intrinsic_dimension/value=2" "plateau/betti_numbers_z2=[1,0,1]")
-# A band 0.02 wide: the estimate at 20 neighbours (a curve) is used, and the
-# first warning says that 10 neighbours see a surface.
+# A band 0.02 wide: the estimate at 20 neighbors (a curve) is used, and the
+# first warning says that 10 neighbors see a surface.
 wc_tool_report(witness_tool_dimension_warning FAST
   INPUT ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/thin_annulus_2000.txt
   ARGS --max-landmarks 200
-  CHECKS "intrinsic_dimension/value=1" "intrinsic_dimension/by_neighbors/20=1" "warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbours,1with20,1with40(k=1,theestimateat20neighbours,isused)")
+  CHECKS "intrinsic_dimension/value=1" "intrinsic_dimension/by_neighbors/20=1" "warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbors,1with20,1with40(k=1,theestimateat20neighbors,isused)")
 # --weighted at the sphere's plateau: the weights remove slivers from the
 # weighted witness complex, and the file written is the surface from the
 # weighted witness filtration, a closed 2-manifold on the 119 landmarks.

@@ -162,7 +162,7 @@ TEST(Multiscale, ConeFraction)
   EXPECT_DOUBLE_EQ(WC::internal::cone_fraction(3, cone), 1.);
   // The hexagon 1..6: the apex cones its 6 vertices and 6 edges, all of them.
   EXPECT_DOUBLE_EQ(WC::internal::cone_fraction(2, cone), 1.);
-  // A 7-cycle: the apex 0 (smallest of the degree-2 vertices) cones its 2 neighbours, of 6 vertices and 5 edges.
+  // A 7-cycle: the apex 0 (smallest of the degree-2 vertices) cones its 2 neighbors, of 6 vertices and 5 edges.
   EXPECT_DOUBLE_EQ(WC::internal::cone_fraction(2, cycle), 2. / 11.);
   SC::Abstract_simplicial_complex point;
   point.insert({4});

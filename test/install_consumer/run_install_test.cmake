@@ -12,7 +12,7 @@ if(EXISTS ${prefix}/include/CGAL/Simplicial_complex_d/internal/Simplex_table.h A
 else()
   message(FATAL_ERROR "headers missing from the install prefix")
 endif()
-# Unoptimised (no build type): the test is about finding and compiling the
+# Unoptimized (no build type): the test is about finding and compiling the
 # installed headers, and -O3 would add 20 s to the longest test of the suite.
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix}
                         -DCMAKE_BUILD_TYPE= RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE out)

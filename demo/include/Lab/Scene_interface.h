@@ -24,7 +24,7 @@ public:
   // The selected item, -1 if none.
   virtual Item_id main_selection_index() const = 0;
   virtual void set_selected_item(Item_id id) = 0;
-  // Tells the scene that the item's data, colour or visibility changed.
+  // Tells the scene that the item's data, color or visibility changed.
   virtual void item_changed(Item_id id) = 0;
 };
 

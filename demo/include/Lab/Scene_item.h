@@ -3,7 +3,7 @@
 //
 // An item of the scene: points of R^D (shared with other items), what of
 // them is drawn (points, edges, triangles, and the marked ones, drawn in
-// red), a name, a colour and a visibility.
+// red), a name, a color and a visibility.
 
 #ifndef MANIFOLD_LAB_SCENE_ITEM_H
 #define MANIFOLD_LAB_SCENE_ITEM_H
@@ -26,7 +26,7 @@ using Shared_points = std::shared_ptr<const CGAL::Simplicial_complex_d::Point_cl
 struct Item_drawing
 {
   std::vector<std::uint32_t> points, edges, triangles, marked_edges, marked_triangles;
-  std::vector<std::uint32_t> boundary_edges, boundary_triangles;  // of the boundary facets, in a colour of their own
+  std::vector<std::uint32_t> boundary_edges, boundary_triangles;  // of the boundary facets, in a color of their own
 };
 
 class Scene_item

@@ -121,7 +121,7 @@ case('ply_integer_coordinates.ply', ply(['format ascii 1.0', 'element vertex 3',
 case('ply_vertices_list_coordinate.ply', ply(['format ascii 1.0', 'element vertices 1', 'property float x',
                                               'property list uchar float y', 'property float z'], b'0 1 0 0\n'), 0,
      "the 'vertices' property 'y' is a list: CGAL's PLY reader needs a float or a double")
-case('ply_colour_types.ply', ply(['format ascii 1.0'] + xyz + ['property uchar red', 'property float green',
+case('ply_color_types.ply', ply(['format ascii 1.0'] + xyz + ['property uchar red', 'property float green',
                                                                'property uchar g', 'property uchar blue'],
                                  b'0 0 0 1 0.5 1 1\n1 0 0 1 0.5 1 1\n0 1 0 1 0.5 1 1\n'), 0,
      "the 'vertex' property 'green' is of type 'float': CGAL's PLY reader needs a uchar")

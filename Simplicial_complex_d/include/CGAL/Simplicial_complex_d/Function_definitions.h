@@ -5,7 +5,7 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_FUNCTION_DEFINITIONS_H
 
 // The definitions of the package's heaviest functions (principal component
-// analysis, the neighbour search, the noise and dimension estimates, the
+// analysis, the neighbor search, the noise and dimension estimates, the
 // smoothing, the affine dimension), to compile once: include this header in
 // exactly one translation unit of a program and define
 // `CGAL_SIMPLICIAL_COMPLEX_D_FUNCTIONS_COMPILED` for all of its units. The

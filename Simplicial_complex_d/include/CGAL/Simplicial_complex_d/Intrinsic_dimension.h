@@ -30,7 +30,7 @@ struct Intrinsic_dimension_estimate
   double agreement;
   /// Number of points examined.
   std::size_t points_used;
-  /// Neighbours of each point examined: the scale of the estimate.
+  /// Neighbors of each point examined: the scale of the estimate.
   std::size_t neighbors = 0;
 };
 
@@ -40,14 +40,14 @@ struct Intrinsic_dimension_estimate
 Estimates the intrinsic dimension of `points` by local principal component
 analysis: at each of at most `max_points` evenly spaced points, the local
 dimension is the number of principal axes of the point and its `neighbors`
-nearest neighbours needed to explain `explained_variance` of their variance;
+nearest neighbors needed to explain `explained_variance` of their variance;
 the estimate is the most frequent local dimension.
 
 This is robust to structured samples (grids), on which the
 maximum-likelihood estimator of Levina and Bickel, which assumes a Poisson
 process, goes wrong (it gives 2.5 for the grid-like torus `tore3D_1307.off`
 and 3.7 for `SO3_10000.off`). Like every estimator it answers at the scale of
-the neighbourhood: a curve that winds more tightly than the sampling step
+the neighborhood: a curve that winds more tightly than the sampling step
 looks two-dimensional.
 
 \throws std::invalid_argument when there are fewer than `neighbors + 1` points.
@@ -60,28 +60,28 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_estimate estimate_intrinsic
 
 /*!
 \ingroup PkgSimplicialComplexDRef
-The intrinsic dimension estimated at several neighbourhood sizes.
+The intrinsic dimension estimated at several neighborhood sizes.
 */
 struct Intrinsic_dimension_across_scales
 {
-  /// The estimate used: the one at the middle neighbourhood size.
+  /// The estimate used: the one at the middle neighborhood size.
   Intrinsic_dimension_estimate estimate;
-  /// The estimate at each neighbourhood size, smallest first.
+  /// The estimate at each neighborhood size, smallest first.
   std::vector<Intrinsic_dimension_estimate> by_scale;
   /// Empty when every scale gives `estimate.dimension`; otherwise a
   /// sentence for the user ("the estimated dimension differs between
-  /// scales: 2 with 10 neighbours, 1 with 20, 1 with 40 (k = 1, the estimate
-  /// at 20 neighbours, is used)").
+  /// scales: 2 with 10 neighbors, 1 with 20, 1 with 40 (k = 1, the estimate
+  /// at 20 neighbors, is used)").
   std::string warning;
 };
 
 /*!
 \ingroup PkgSimplicialComplexDRef
 
-`estimate_intrinsic_dimension()` with 10, 20 and 40 neighbours (those that
+`estimate_intrinsic_dimension()` with 10, 20 and 40 neighbors (those that
 the number of points allows, at least one); the estimate used is the one
 with 20 (or the middle size kept). A sample whose answer depends on the
-scale (a thin band that is a surface at 10 neighbours and a curve at 40, or
+scale (a thin band that is a surface at 10 neighbors and a curve at 40, or
 noise of the size of the sampling step) gets a warning, since no single
 `k` describes it.
 

@@ -20,12 +20,12 @@ namespace Simplicial_complex_d {
 /*!
 \ingroup PkgSimplicialComplexDRef
 Denoises a sample of a `k`-manifold: each point moves to its projection onto
-the affine `k`-plane of its `neighbors` nearest neighbours (through their
+the affine `k`-plane of its `neighbors` nearest neighbors (through their
 centroid, along their `k` principal axes), all from the positions of the
 previous pass, `iterations` times. Noise across the manifold shrinks by about
-the square root of the number of neighbours each pass; the price is a bias
+the square root of the number of neighbors each pass; the price is a bias
 towards the inside of curved parts, of the order of the squared radius of a
-neighbourhood over the radius of curvature.
+neighborhood over the radius of curvature.
 \throws std::invalid_argument when `k` is not in [1, D) or `neighbors < k`.
 */
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d smooth_by_local_pca(const Point_cloud_d& points, int k, std::size_t neighbors = 30,

@@ -179,7 +179,7 @@ Checks that `complex` is a combinatorial `k`-manifold, possibly with boundary:
 the link of every vertex is a `(k-1)`-sphere, or a `(k-1)`-ball for a
 boundary vertex. A link is accepted as a sphere (a ball) when it is a
 connected pseudo-manifold without (with) boundary, has the Z/2 homology of a
-sphere (a point), and is itself a combinatorial manifold; this recognises
+sphere (a point), and is itself a combinatorial manifold; this recognizes
 spheres exactly up to `k = 3`, and homology spheres above. The failing
 simplices are the vertices whose link fails. With `CGAL::Parallel_tag` (which
 needs TBB) the links are tested in parallel, with the same result.

@@ -136,7 +136,7 @@ inline Point_cloud_d sample_klein_bottle(std::size_t n, double R, double r, std:
 namespace internal {
 
 // The double torus as the zero set of a smooth minimum (width 0.15) of two
-// tori of revolution, major radius 1 and minor 0.4, centred at x = -1.15 and
+// tori of revolution, major radius 1 and minor 0.4, centered at x = -1.15 and
 // x = 1.15 (their tubes cross at an angle: tangent rings would leave a thin
 // gap, a reach far below the tubes'); `gradient` receives its gradient.
 inline double double_torus_function(const double* p, double* gradient)
@@ -159,7 +159,7 @@ inline double double_torus_function(const double* p, double* gradient)
 
 /// \ingroup PkgSimplicialComplexDSamples
 /// `n` points on a double torus (a closed orientable surface of genus 2) in
-/// R^3: two tori of revolution (major radius 1, minor radius 0.4, centres
+/// R^3: two tori of revolution (major radius 1, minor radius 0.4, centers
 /// 2.3 apart) side by side, blended where they meet. The points are uniform in a shell of
 /// half-width 0.01 about the surface, then moved onto it along the gradient,
 /// so that their density is nearly uniform for the area.

@@ -15,7 +15,7 @@ namespace CGAL {
 namespace Simplicial_complex_d {
 
 /// \ingroup PkgSimplicialComplexDRef
-/// A neighbour found by `Neighbor_search_d`: its index and squared distance.
+/// A neighbor found by `Neighbor_search_d`: its index and squared distance.
 struct Neighbor
 {
   /// Index of the point.
@@ -30,7 +30,7 @@ struct Neighbor
 /*!
 \ingroup PkgSimplicialComplexDRef
 
-Exact nearest-neighbour and range queries among the points of a cloud in
+Exact nearest-neighbor and range queries among the points of a cloud in
 R^D, at a cost that stays low when D is large and the data is close to a
 low-dimensional subspace (a k-manifold embedded in R^D).
 

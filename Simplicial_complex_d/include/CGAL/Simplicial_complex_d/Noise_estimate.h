@@ -25,10 +25,10 @@ namespace Simplicial_complex_d {
 
 How far the points of a sample of a `k`-manifold spread across it, relative
 to the sample spacing: at each of at most `max_points` evenly spaced points,
-the normal coordinates of the point and its nearest neighbours (in the frame
+the normal coordinates of the point and its nearest neighbors (in the frame
 of their `k` principal axes) are fitted by quadratic functions of their
 tangent coordinates, which absorbs the curvature; the root-mean-square
-residual, over the distance from the point to its `max(2k, 6)`-th neighbour,
+residual, over the distance from the point to its `max(2k, 6)`-th neighbor,
 is the point's spread. The result is the median spread.
 
 Measured on 2026-12-16: below 0.02 on clean samples (0.016 on the coarse

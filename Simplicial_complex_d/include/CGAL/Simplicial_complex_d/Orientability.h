@@ -68,7 +68,7 @@ inline Check_result orientable_given_pseudomanifold(const Abstract_simplicial_co
         int mine = c[0] == s.index ? 0 : 1, other = 1 - mine;
         int sign_mine = (omitted[f.index][mine] % 2 ? -1 : 1) * orientation[s.index];
         int sign_other = omitted[f.index][other] % 2 ? -1 : 1;
-        int wanted = -sign_mine * sign_other;  // the neighbour must induce -sign_mine
+        int wanted = -sign_mine * sign_other;  // the neighbor must induce -sign_mine
         int& o = orientation[c[other]];
         if(o == 0) { o = wanted; queue.push_back(c[other]); }
         else if(o != wanted && c[other] > s.index) {  // report each conflicting pair once

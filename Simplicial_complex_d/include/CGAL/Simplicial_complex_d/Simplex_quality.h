@@ -101,7 +101,7 @@ Simplex_shape simplex_shape(const Point_cloud_d& points, IdIterator first, IdIte
   const Eigen::MatrixXd G = E.transpose() * E;
   // j! vol = sqrt(det G); the regular simplex of edge L: j! vol = L^j sqrt(j + 1) / 2^(j/2).
   shape.thickness = internal::thickness_of_gram(G, longest);
-  // Circumcentre v0 + E a with 2 G a = diag(G).
+  // Circumcenter v0 + E a with 2 G a = diag(G).
   Eigen::FullPivLU<Eigen::MatrixXd> lu(G);
   lu.setThreshold(1e-12);
   if(shortest > 0 && lu.isInvertible()) {

@@ -46,7 +46,7 @@ inline std::vector<std::uint32_t> epsilon_net(const Point_cloud_d& points, doubl
 
 /*!
 \ingroup PkgSimplicialComplexDRef
-The median distance from a point to its nearest neighbour (0 for fewer than 2 points).
+The median distance from a point to its nearest neighbor (0 for fewer than 2 points).
 */
 inline double median_nearest_neighbor_distance(const Point_cloud_d& points)
 {

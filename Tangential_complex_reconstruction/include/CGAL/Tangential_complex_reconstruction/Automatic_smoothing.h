@@ -46,7 +46,7 @@ struct Smoothing_choice
 
 Denoises `points`, a sample of a `k`-manifold, when it looks noisy, and only
 as far as it helps: when its normal spread is above
-`Statistics::noisy_spread`, one pass of local PCA projection (30 neighbours)
+`Statistics::noisy_spread`, one pass of local PCA projection (30 neighbors)
 is tried, and kept when it leaves at most a third of the inconsistent
 simplices of the tangential complex (before removal); passes go on, at most
 `max_passes`, while the spread is still above the threshold and each pass

@@ -67,7 +67,7 @@ using CGAL::parameters::default_values;
   {                                                                              \
     return Named_parameters<K, TAG>(k);                                          \
   }
-/// Number of nearest neighbours whose principal component analysis gives a tangent space.
+/// Number of nearest neighbors whose principal component analysis gives a tangent space.
 CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
 /// A property map from point index to the tangent space at the point, given by `k` spanning vectors.
 CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
@@ -78,14 +78,14 @@ CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
 /// An `Inconsistency_removal_strategy`.
 CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
 /// The relative amplitude omega_0 (in (0, 1/2)) of weights and moves: a squared weight at most
-/// `omega_0^2 l_p^2`, a move at most `omega_0 l_p`, `l_p` the distance from `p` to its nearest neighbour.
+/// `omega_0^2 l_p^2`, a move at most `omega_0 l_p`, `l_p` the distance from `p` to its nearest neighbor.
 CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
 /// The radius of the epsilon-net the points are first thinned to (0: keep all points).
 CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
 /// Whether the inconsistency removal repairs the regions that weights and moves leave inconsistent (a `bool`).
 CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
 /// The reach of a star (a `double`), in units of its point's local spacing (the distance to its
-/// `max(2k, 6)`-th nearest neighbour): the cells of a star whose power centre is farther from its point are
+/// `max(2k, 6)`-th nearest neighbor): the cells of a star whose power center is farther from its point are
 /// left out, so that the stars at the boundary of the sample are partial (half-balls) and stay local.
 /// Infinity keeps whole stars; default 5.
 CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)

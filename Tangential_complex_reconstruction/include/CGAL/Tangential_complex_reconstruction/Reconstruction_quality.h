@@ -109,7 +109,7 @@ Reconstruction_quality flat_reconstruction_quality(const Simplicial_complex_d::P
       if(i >= m || !std::equal(input.point(i), input.point(i) + D, vertices.point(i))) off.push_back(std::uint32_t(i));
   if(off.empty()) return q;
   // Those against the simplices around their nearest vertex (the simplices
-  // of each vertex in `around`, by offsets), found among the neighbours of
+  // of each vertex in `around`, by offsets), found among the neighbors of
   // the point in the cloud of the vertices and these points.
   std::vector<std::uint32_t> first(m + 1, 0), around(flat.size());
   for(std::uint32_t v : flat) ++first[v + 1];

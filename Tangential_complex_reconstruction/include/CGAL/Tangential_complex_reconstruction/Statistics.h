@@ -14,13 +14,13 @@ namespace Tangential_complex_reconstruction {
 /*!
 \ingroup PkgTangentialComplexReconstructionRef
 Timings (wall-clock seconds) and counts of a tangential complex computation.
-Neighbour queries, tangent spaces and stars are computed in one pass over the
+Neighbor queries, tangent spaces and stars are computed in one pass over the
 points; its wall time is split between them in proportion to the CPU time of
 each step.
 */
 struct Statistics
 {
-  /// Building the neighbour search structure and all neighbour queries.
+  /// Building the neighbor search structure and all neighbor queries.
   double neighbors_seconds = 0;
   /// Estimating the tangent spaces (0 when given).
   double tangent_spaces_seconds = 0;
@@ -28,13 +28,13 @@ struct Statistics
   double stars_seconds = 0;
   /// Detecting the inconsistent simplices.
   double inconsistencies_seconds = 0;
-  /// Coordinates the neighbour search works in (see `Simplicial_complex_d::Neighbor_search_d`).
+  /// Coordinates the neighbor search works in (see `Simplicial_complex_d::Neighbor_search_d`).
   std::size_t neighbor_search_dimension = 0;
-  /// Times a star's neighbourhood had to grow before it was certified.
+  /// Times a star's neighborhood had to grow before it was certified.
   std::size_t neighborhood_enlargements = 0;
-  /// Mean number of neighbours a star used.
+  /// Mean number of neighbors a star used.
   double mean_star_neighbors = 0;
-  /// Largest number of neighbours a star used.
+  /// Largest number of neighbors a star used.
   std::size_t max_star_neighbors = 0;
   /// Stars that do not span the tangent space, or stay unbounded with whole stars
   /// (`star_reach` infinite), even with all points: degenerate input.
@@ -92,7 +92,7 @@ struct Statistics
   /// Inconsistent simplices that fit at the rim of the partial stars that lacked them, put into those stars.
   std::size_t added_rim_simplices = 0;
   /// `k`-simplices of the complex with an edge longer than `long_simplex_factor` times the local
-  /// spacing of its vertices (the largest distance from one of them to its `max(2k, 6)`-th nearest neighbour).
+  /// spacing of its vertices (the largest distance from one of them to its `max(2k, 6)`-th nearest neighbor).
   std::size_t long_simplices = 0;
   /// Regions of the inconsistent simplices left (sets of them joined where they share a vertex).
   std::size_t inconsistent_regions_left = 0;

@@ -46,12 +46,12 @@ The tangential Delaunay complex of Boissonnat and Ghosh of a point cloud
 sampled from a `k`-manifold of R^D.
 
 For every point `p`, the tangent space `T_p` is estimated by local principal
-component analysis (or given), the neighbours of `p` are projected onto `T_p`
+component analysis (or given), the neighbors of `p` are projected onto `T_p`
 with weights that make the `k`-dimensional regular triangulation of the
 projections the restriction to `T_p` of the Voronoi diagram of R^D, and the
 star of `p` in that triangulation is kept. No D-dimensional triangulation is
 built: the cost is linear in D. Each bounded star is certified against all
-points: its neighbourhood grows until no point outside it can change the
+points: its neighborhood grows until no point outside it can change the
 star. A star that stays unbounded (a point on the boundary of the sample)
 grows to all points; such stars are counted in `Statistics::incomplete_stars`.
 
@@ -81,7 +81,7 @@ public:
 
   \cgalNamedParamsBegin
     \cgalParamNBegin{number_of_neighbors_for_pca}
-      \cgalParamDescription{neighbours whose principal components give each tangent space}
+      \cgalParamDescription{neighbors whose principal components give each tangent space}
       \cgalParamType{`std::size_t`}
       \cgalParamDefault{10 for `k = 1`, 25 for `k = 2`, 100 above (at most the number of points minus 1)}
     \cgalParamNEnd
@@ -245,7 +245,7 @@ public:
     \cgalParamNEnd
     \cgalParamNBegin{max_relative_weight}
       \cgalParamDescription{omega_0: squared weights at most `omega_0^2 l_p^2`, moves at most `omega_0 l_p`,
-        with `l_p` the distance from `p` to its nearest neighbour}
+        with `l_p` the distance from `p` to its nearest neighbor}
       \cgalParamType{`double` in (0, 0.5)}
       \cgalParamDefault{0.45}
     \cgalParamNEnd
@@ -472,7 +472,7 @@ private:
     }
   }
 
-  // Neighbours, tangent spaces and certified stars, in one pass over the
+  // Neighbors, tangent spaces and certified stars, in one pass over the
   // points; the pass's wall time is split between the phases in proportion
   // to the CPU time of each step.
   void star_pass(const Simplicial_complex_d::Neighbor_search_d& search, std::vector<double>& bases,
@@ -523,7 +523,7 @@ private:
     statistics.stars_seconds = scale * star;
   }
 
-  // Neighbours a star starts from.
+  // Neighbors a star starts from.
   std::size_t initial_neighbors() const
   {
     return (std::min)(points_.size() - 1, std::size_t(k_ == 1 ? 6 : k_ == 2 ? 10 : k_ == 3 ? 36 : 12 * k_));
@@ -556,7 +556,7 @@ private:
   std::vector<std::uint32_t> inconsistent_;
   std::vector<double> max_squared_radius_, nearest_squared_distance_, squared_weights_;
   std::vector<char> truncated_;  // stars with cells left out (beyond their reach)
-  std::vector<double> squared_spacing_;  // to each point's m-th nearest neighbour (internal::spacing_rank())
+  std::vector<double> squared_spacing_;  // to each point's m-th nearest neighbor (internal::spacing_rank())
   double reach_factor_ = default_reach_factor;
   Simplicial_complex_d::Point_cloud_d original_points_;  // the input, once positions are perturbed
   Simplicial_complex_d::Point_cloud_d input_points_;     // all input points, when sparsified

@@ -65,7 +65,7 @@ inline Simplicial_complex_d::Filtration flag_filtration(const Witnessed_simplice
   std::sort(sorted.begin(), sorted.end());
   for(Vertex v : sorted) f.insert({v}, 0.);
   if(edges.dimensions() < 2 || max_dimension < 1) return f;
-  // Neighbours of higher id, sorted, with the edge values.
+  // Neighbors of higher id, sorted, with the edge values.
   std::vector<std::vector<std::pair<Vertex, double>>> up(sorted.empty() ? 0 : sorted.back() + 1);
   const auto& table = edges.table(1);
   for(std::size_t i = 0; i < table.size(); ++i) {
@@ -74,7 +74,7 @@ inline Simplicial_complex_d::Filtration flag_filtration(const Witnessed_simplice
   }
   for(auto& n : up) std::sort(n.begin(), n.end());
   std::vector<Vertex> clique;
-  // Extends `clique` (of value `value`) by the common higher neighbours `candidates`.
+  // Extends `clique` (of value `value`) by the common higher neighbors `candidates`.
   auto expand = [&](auto& self, const std::vector<std::pair<Vertex, double>>& candidates, double value) -> void {
     for(std::size_t c = 0; c < candidates.size(); ++c) {
       const Vertex v = candidates[c].first;
@@ -82,7 +82,7 @@ inline Simplicial_complex_d::Filtration flag_filtration(const Witnessed_simplice
       clique.push_back(v);
       f.insert(clique, with_v);
       if(int(clique.size()) <= max_dimension) {
-        // Common neighbours: higher than v, adjacent to v and to the clique.
+        // Common neighbors: higher than v, adjacent to v and to the clique.
         std::vector<std::pair<Vertex, double>> next;
         const auto& nv = up[v];
         std::size_t a = c + 1, b = 0;

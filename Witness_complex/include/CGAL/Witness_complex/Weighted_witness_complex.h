@@ -42,7 +42,7 @@ struct Weighted_witness_options
   /// 0 is the weak condition.
   double relaxation = 0;
   /// Rounds over all landmarks: the first weights each landmark with its
-  /// neighbours' weights as far as they are assigned, later ones revise
+  /// neighbors' weights as far as they are assigned, later ones revise
   /// each weight against all the others.
   int passes = 3;
   /// Called with the progress of the phase `"weights"` (landmarks weighted
@@ -149,7 +149,7 @@ chosen is the middle of the widest stretch outside all of them or, when
 there is none, of the stretch where the thinnest sliver present is
 thickest (the skyline's highest point). Only the counts of the witnesses
 listing `p` change, so each landmark costs time in proportion to its
-neighbourhood.
+neighborhood.
 
 The relaxation matters: without one, the witnesses of a sample that is not
 very dense miss simplices of the restricted Delaunay complex (holes), and

@@ -88,16 +88,16 @@ inline void check_ply_property_types(const Line_reader& r, const Ply_element_hea
       if(!e.scalar_of(p, {"float", "float32", "double", "float64"})) wrong(p, "a float or a double");
     }
   if(is_ply_vertex_element(e.name) || is_ply_face_element(e.name)) {
-    // Colours, read when red (or r), green (or g) and blue (or b) are all uchar.
-    const bool colours = (e.scalar_of("red", uchar) || e.scalar_of("r", uchar)) &&
+    // Colors, read when red (or r), green (or g) and blue (or b) are all uchar.
+    const bool colors = (e.scalar_of("red", uchar) || e.scalar_of("r", uchar)) &&
                          (e.scalar_of("green", uchar) || e.scalar_of("g", uchar)) &&
                          (e.scalar_of("blue", uchar) || e.scalar_of("b", uchar));
     static const char* const long_names[] = {"red", "green", "blue"};
     static const char* const short_names[] = {"r", "g", "b"};
-    if(colours)
+    if(colors)
       for(const char* p : e.scalar_of("red", uchar) ? long_names : short_names)
         if(!e.scalar_of(p, uchar)) {
-          if(e.find(p) < 0) r.fail_file("the '" + e.name + "' element has colours without a property '" + p + "'");
+          if(e.find(p) < 0) r.fail_file("the '" + e.name + "' element has colors without a property '" + p + "'");
           wrong(p, "a uchar");
         }
   }

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Point indices along a Hilbert curve (CGAL's median Hilbert sort), for
-// loops whose neighbouring iterations should touch neighbouring memory.
+// loops whose neighboring iterations should touch neighboring memory.
 
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_HILBERT_ORDER_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_HILBERT_ORDER_H

@@ -17,7 +17,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_estimate estimate_intrinsic
                                                                                            std::size_t max_points)
 {
   const std::size_t n = points.size(), D = points.dimension();
-  if(neighbors < 1 || max_points < 1) throw std::invalid_argument("the dimension estimate needs neighbours and points");
+  if(neighbors < 1 || max_points < 1) throw std::invalid_argument("the dimension estimate needs neighbors and points");
   if(n < neighbors + 1)
     throw std::invalid_argument("estimating the intrinsic dimension needs at least " + std::to_string(neighbors + 1) +
                                 " points, there are " + std::to_string(n));
@@ -60,9 +60,9 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_across_scales estimate_intr
     r.warning = "the estimated dimension differs between scales:";
     for(std::size_t i = 0; i < r.by_scale.size(); ++i)
       r.warning += (i == 0 ? " " : ", ") + std::to_string(r.by_scale[i].dimension) + " with " +
-                   std::to_string(r.by_scale[i].neighbors) + (i == 0 ? " neighbours" : "");
+                   std::to_string(r.by_scale[i].neighbors) + (i == 0 ? " neighbors" : "");
     r.warning += " (k = " + std::to_string(r.estimate.dimension) + ", the estimate at " +
-                 std::to_string(r.estimate.neighbors) + " neighbours, is used)";
+                 std::to_string(r.estimate.neighbors) + " neighbors, is used)";
   }
   return r;
 }

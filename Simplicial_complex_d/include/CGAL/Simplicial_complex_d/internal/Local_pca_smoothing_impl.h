@@ -17,7 +17,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d smooth_by_local_pca(const Point_c
   if(k < 1 || std::size_t(k) >= D)
     throw std::invalid_argument("smoothing needs 1 <= k < D, got k = " + std::to_string(k) + " in R^" + std::to_string(D));
   if(neighbors < std::size_t(k))
-    throw std::invalid_argument("smoothing needs at least k neighbours, got " + std::to_string(neighbors));
+    throw std::invalid_argument("smoothing needs at least k neighbors, got " + std::to_string(neighbors));
   Point_cloud_d current = points;
   for(int it = 0; it < iterations && current.size() > std::size_t(k) + 1; ++it) {
     Neighbor_search_d search(current);

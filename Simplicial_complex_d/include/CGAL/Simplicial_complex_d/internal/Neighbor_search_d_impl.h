@@ -83,7 +83,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Neighbor_search_d::Neighbor_search_d(const Poin
       rest -= pca.variances(Eigen::Index(keep++));
     m_ = (std::max<std::size_t>)(keep, 1);
     // Orthonormal to the last bit (Householder), so that the projection
-    // never lengthens a distance by more than rounding; points centred, so
+    // never lengthens a distance by more than rounding; points centered, so
     // that rounding is relative to the cloud's extent, not to its offset.
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(pca.axes.leftCols(Eigen::Index(m_)));
     const Eigen::MatrixXd projection =

@@ -19,7 +19,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE double estimate_normal_spread(const Point_cloud
                                 std::to_string(D));
   const std::size_t terms = std::size_t((k + 1) * (k + 2) / 2);  // 1, linear and quadratic monomials
   const std::size_t spacing_rank = (std::max)(std::size_t(6), 2 * std::size_t(k));
-  const std::size_t m = (std::max)(3 * terms, spacing_rank);  // neighbours a fit uses
+  const std::size_t m = (std::max)(3 * terms, spacing_rank);  // neighbors a fit uses
   if(n < m + 1) return 0;
   const std::size_t used = (std::min)(n, max_points);
   std::vector<double> spread;
@@ -33,7 +33,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE double estimate_normal_spread(const Point_cloud
       X.row(Eigen::Index(r + 1)) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[r].index), Eigen::Index(D));
     X.rowwise() -= X.colwise().mean();
     internal::principal_axes_of_rows(X, pca, k);
-    if(pca.axes.cols() < k) continue;  // a degenerate neighbourhood says nothing
+    if(pca.axes.cols() < k) continue;  // a degenerate neighborhood says nothing
     const Eigen::MatrixXd T = X * pca.axes.leftCols(k);  // tangent coordinates
     const Eigen::MatrixXd N = X - T * pca.axes.leftCols(k).transpose();  // normal parts, in R^D
     for(Eigen::Index r = 0; r < A.rows(); ++r) {

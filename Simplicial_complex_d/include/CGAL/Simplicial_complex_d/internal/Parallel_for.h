@@ -11,7 +11,7 @@
 // With CGAL_SIMPLICIAL_COMPLEX_D_STD_THREADS the parallel parts run on
 // std::threads instead of TBB's scheduler (as many as TBB's
 // max_allowed_parallelism): for ThreadSanitizer, which cannot see the
-// synchronisation inside the uninstrumented libtbb and would report every
+// synchronization inside the uninstrumented libtbb and would report every
 // hand-over of work as a race.
 
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_PARALLEL_FOR_H

@@ -28,7 +28,7 @@ struct Principal_axes
   Eigen::VectorXd variances;  // r, decreasing
 };
 
-// Orthonormal axes of the centred rows of `X` (s x D), largest variance first,
+// Orthonormal axes of the centered rows of `X` (s x D), largest variance first,
 // each signed so that its largest entry is positive (deterministic output);
 // all the variances, but only the first `max_axes` axes.
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE void principal_axes_of_rows(const Eigen::MatrixXd& X, Principal_axes& result,

@@ -17,7 +17,7 @@ namespace Simplicial_complex_d {
 namespace internal {
 
 // The points expressed in R^m: for D <= m their coordinates padded with
-// zeros, otherwise the coordinates of their centred projection onto the m
+// zeros, otherwise the coordinates of their centered projection onto the m
 // principal axes (of largest variance first, computed on all points).
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Point_cloud_d principal_axes_projection(const Point_cloud_d& points, std::size_t m);
 

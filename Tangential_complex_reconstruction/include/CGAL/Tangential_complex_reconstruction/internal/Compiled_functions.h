@@ -5,7 +5,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_COMPILED_FUNCTIONS_H
 
 // The package's few non-template functions with Eigen decompositions in
-// their bodies (tangent spaces, power centres, projections onto simplices)
+// their bodies (tangent spaces, power centers, projections onto simplices)
 // are declared in their headers and defined in an `*_impl.h` beside them,
 // as in Simplicial_complex_d/internal/Compiled_functions.h: inline by
 // default; with CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED

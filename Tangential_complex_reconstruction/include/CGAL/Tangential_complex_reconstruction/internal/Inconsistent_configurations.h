@@ -3,7 +3,7 @@
 //
 // Boissonnat and Ghosh's inconsistent configurations: an inconsistent
 // simplex sigma is in the star of p, not in that of its vertex q; the point
-// u of the star of q with the least power from the centre of sigma on T_q is
+// u of the star of q with the least power from the center of sigma on T_q is
 // the one whose cell T_q crosses instead, and sigma + u is a (k+1)-simplex
 // witnessed by the two stars: the configuration that makes them disagree.
 
@@ -11,7 +11,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENT_CONFIGURATIONS_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
@@ -39,14 +39,14 @@ inline std::vector<std::uint32_t> inconsistent_configurations(const Simplicial_c
       if(flat_contains(stars[q], sigma, width)) continue;
       Eigen::Map<const Eigen::MatrixXd> basis(bases.data() + std::size_t(q) * D * std::size_t(k),
                                               Eigen::Index(D), k);
-      const Power_centre c = power_centre_on_plane(points, squared_weights, sigma, k, points.point(q), basis);
+      const Power_center c = power_center_on_plane(points, squared_weights, sigma, k, points.point(q), basis);
       if(!std::isfinite(c.squared_radius)) continue;
       std::uint32_t best = std::uint32_t(-1);
       double best_power = c.squared_radius;
       for(std::uint32_t u : stars[q]) {
         if(std::find(sigma, sigma + width, u) != sigma + width) continue;
         const double power =
-          (Eigen::Map<const Eigen::VectorXd>(points.point(u), Eigen::Index(D)) - c.centre).squaredNorm() - squared_weights[u];
+          (Eigen::Map<const Eigen::VectorXd>(points.point(u), Eigen::Index(D)) - c.center).squaredNorm() - squared_weights[u];
         if(power < best_power) { best_power = power; best = u; }
       }
       if(best == std::uint32_t(-1)) continue;

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The star of one point p in the k-dimensional regular triangulation of its
-// neighbours projected onto the tangent space T_p. A neighbour q lands at
+// neighbors projected onto the tangent space T_p. A neighbor q lands at
 // q' (coordinates in an orthonormal basis of T_p, p at the origin) with the
 // weight w(q) - |q - p - q'|^2, where w is the point's own squared weight:
 // the power distance from a point x of T_p to it is |x - q|^2 - w(q), so the
@@ -116,7 +116,7 @@ public:
 
   // The star of p among the points added so far; `max_squared_weight`
   // bounds the weights of all points, added or not. Only the cells whose
-  // power centre is within `squared_reach` (squared) of p are kept: the star
+  // power center is within `squared_reach` (squared) of p are kept: the star
   // is exact once every point within reach + sqrt(reach^2 + max weight) of p
   // has been added, whatever lies farther.
   Local_star_result star(double max_squared_weight,
@@ -131,7 +131,7 @@ public:
     }
     triangulate();
     Local_star_result result;
-    if(rt_->current_dimension() < k_) return result;  // the neighbours do not span T_p
+    if(rt_->current_dimension() < k_) return result;  // the neighbors do not span T_p
     result.complete = true;
     std::vector<std::uint32_t> simplex(std::size_t(k_) + 1);
     double radius = 0, max_r2 = 0;
@@ -141,9 +141,9 @@ public:
       if(rt_->is_infinite(c)) { result.complete = false; result.truncated = true; continue; }
       for(int i = 0; i <= k_; ++i) simplex[std::size_t(i)] = c->vertex(i)->data().row;
       const double* sphere = cell_sphere(c);
-      const Eigen::Map<const Eigen::VectorXd> centre(sphere, k_);
+      const Eigen::Map<const Eigen::VectorXd> center(sphere, k_);
       const double r2 = sphere[k_];
-      if(std::isfinite(r2) && centre.squaredNorm() > squared_reach) {  // p is at the origin
+      if(std::isfinite(r2) && center.squaredNorm() > squared_reach) {  // p is at the origin
         result.truncated = true;
         continue;
       }
@@ -202,8 +202,8 @@ private:
     auto v = in_conflict != typename RT::Full_cell_handle() ? rt_->insert_in_conflicting_cell(weighted(r), in_conflict)
                                                             : rt_->insert(weighted(r), vp_);
     if(v == typename RT::Vertex_handle()) return;  // hidden: its power cell is empty
-    // The same weighted point as another neighbour (mirror images across
-    // T_p): CGAL returns the existing vertex, which keeps the first neighbour.
+    // The same weighted point as another neighbor (mirror images across
+    // T_p): CGAL returns the existing vertex, which keeps the first neighbor.
     if(v->data().row == Row::none || r < v->data().row) v->data().row = r;
   }
 
@@ -229,7 +229,7 @@ private:
 
   // A squared distance from p beyond which no point added so far conflicts
   // with p's star: a point q at distance d from p has a power at least
-  // (d - |c|)^2 - w(q) - r2 from a cell of power centre c and squared power
+  // (d - |c|)^2 - w(q) - r2 from a cell of power center c and squared power
   // radius r2. Infinite when the star is unbounded or a cell too flat for doubles.
   double reach_of_star()
   {
@@ -256,7 +256,7 @@ private:
     return out;
   }
 
-  // Per cell: the power centre (k coordinates), the squared power radius,
+  // Per cell: the power center (k coordinates), the squared power radius,
   // and the error below which the power test in doubles decides nothing
   // (negative: the cell is too flat for doubles, the exact test decides).
   std::size_t sphere_width() const { return std::size_t(k_) + 2; }
@@ -264,7 +264,7 @@ private:
   // The power sphere of cell c into out[0, k + 2).
   void power_sphere(typename RT::Full_cell_handle c, double* out)
   {
-    // Power centre c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
+    // Power center c of the cell: 2 (x_i - x_0) . c = |x_i|^2 - w_i - |x_0|^2 + w_0.
     const std::uint32_t r0 = c->vertex(0)->data().row;
     const double* x0 = local(r0);
     const double n0 = squared_norm(x0) - weights_[r0];
@@ -278,37 +278,37 @@ private:
       b(i - 1) = squared_norm(xi) - weights_[ri] - n0;
       scale = (std::max)(scale, squared_norm(xi) + std::abs(weights_[ri]));
     }
-    Vector centre;
+    Vector center;
     double rcond;  // the reciprocal of A's condition number in the 1-norm
     if constexpr(solve_size != Eigen::Dynamic) {
       // Fixed sizes (k <= 4): Eigen's closed-form inverse, and the exact
       // condition number from it, cost less than an LU and its estimate.
       const Matrix inverse = A.inverse();
-      centre = inverse * b;
+      center = inverse * b;
       rcond = 1 / (A.cwiseAbs().colwise().sum().maxCoeff() * inverse.cwiseAbs().colwise().sum().maxCoeff());
     } else {
       const Eigen::PartialPivLU<Matrix> lu(A);
-      centre = lu.solve(b);
+      center = lu.solve(b);
       rcond = lu.rcond();
     }
     // Squared power radius: |c - x_0|^2 - w_0, which is |c~ - q|^2 - w(q) in R^D
-    // for every vertex q, with c~ the centre lifted into R^D.
+    // for every vertex q, with c~ the center lifted into R^D.
     double r2 = -weights_[r0];
-    for(int j = 0; j < k_; ++j) r2 += (centre(j) - x0[j]) * (centre(j) - x0[j]);
-    std::copy_n(centre.data(), centre.size(), out);
+    for(int j = 0; j < k_; ++j) r2 += (center(j) - x0[j]) * (center(j) - x0[j]);
+    std::copy_n(center.data(), center.size(), out);
     out[k_] = r2;
-    // The centre's error is about the unit roundoff over the reciprocal
+    // The center's error is about the unit roundoff over the reciprocal
     // condition number (2e-10 at most here) times |c| + |x|, and a power's
     // at most ten times that of the squares it adds up: 50 times less than
     // power_error of them. Flatter cells: the exact test.
     out[k_ + 1] = std::isfinite(r2) && rcond > 1e-6
-                    ? power_error * (scale + centre.squaredNorm() + std::abs(r2))
+                    ? power_error * (scale + center.squaredNorm() + std::abs(r2))
                     : -1;
   }
 
   static constexpr double power_error = 1e-7;
 
-  // A point q can enter a cell of power centre c~ and squared power radius r2
+  // A point q can enter a cell of power center c~ and squared power radius r2
   // only if |q - c~|^2 - w(q) < r2, so |q - p| < |p - c~| + sqrt(r2 + max w),
   // with |p - c~|^2 = r2 + w(p) (p is a vertex).
   double certified_bound(double r2, double max_squared_weight) const
@@ -355,7 +355,7 @@ private:
   }
 
   // The star read from p's power cell (k = 2): a triangle at each corner,
-  // the corner being its power centre.
+  // the corner being its power center.
   Local_star_result star_from_cell(double max_squared_weight, double squared_reach) const
   {
     Local_star_result result;
@@ -367,7 +367,7 @@ private:
         result.truncated = true;
         continue;
       }
-      const double r2 = cx * cx + cy * cy - weights_[0];  // power of the centre from p, at the origin
+      const double r2 = cx * cx + cy * cy - weights_[0];  // power of the center from p, at the origin
       radius = (std::max)(radius, certified_bound(r2, max_squared_weight));
       max_r2 = (std::max)(max_r2, r2);
       std::uint32_t simplex[3] = {ids_[0], ids_[cell_.edge_row(i)], ids_[cell_.edge_row((i + 1) % cell_.size())]};

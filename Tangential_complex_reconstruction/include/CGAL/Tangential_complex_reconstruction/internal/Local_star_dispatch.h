@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// One pass over the points: for each, its nearest neighbours, its tangent
+// One pass over the points: for each, its nearest neighbors, its tangent
 // space (unless given) and its certified star, with the local
 // triangulation's kernel chosen by the intrinsic dimension k (Epick_d with a
 // static dimension for k <= 4, much faster, a dynamic one above).
@@ -32,7 +32,7 @@ namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
-// Grows the star of point i from `nn` (its nearest neighbours, by
+// Grows the star of point i from `nn` (its nearest neighbors, by
 // increasing distance) until it is certified: every point that could change
 // it (closer to p than its certified radius) has been inserted.
 template <class LocalKernel>
@@ -117,7 +117,7 @@ void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_in
   const double queries_before = out.neighbor_seconds;
   t = Clock::now();
   certified_star(local, i, in, basis, nn, out);
-  out.star_seconds = since(t) - (out.neighbor_seconds - queries_before);  // growth queries count as neighbours
+  out.star_seconds = since(t) - (out.neighbor_seconds - queries_before);  // growth queries count as neighbors
 }
 
 // Runs one_point on points[subset[j]] into outputs[j] (subset nullptr: all points).

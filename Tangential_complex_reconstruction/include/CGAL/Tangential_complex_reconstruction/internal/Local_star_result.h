@@ -17,9 +17,9 @@ struct Local_star_result
 {
   // The k-simplices of the star, (k+1) sorted vertex ids each, sorted.
   std::vector<std::uint32_t> simplices;
-  // The neighbours used span T_p and the star is bounded.
+  // The neighbors used span T_p and the star is bounded.
   bool complete = false;
-  // Cells were left out: unbounded, or with their power centre farther from
+  // Cells were left out: unbounded, or with their power center farther from
   // p than the reach (a point at the boundary of the sample).
   bool truncated = false;
   // Distance from p within which every point must have been used for the

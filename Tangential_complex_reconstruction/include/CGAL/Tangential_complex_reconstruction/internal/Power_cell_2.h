@@ -3,9 +3,9 @@
 //
 // The power cell of p (at the origin of a plane, weight w_0) among weighted
 // points of that plane, by clipping a polygon with one half-plane a
-// neighbour: 2 x.y_r <= |y_r|^2 - w_r + w_0. Its vertices are the power
-// centres of the triangles of p's star in the regular triangulation, its
-// edges the neighbours of p. This is the filter in front of CGAL's
+// neighbor: 2 x.y_r <= |y_r|^2 - w_r + w_0. Its vertices are the power
+// centers of the triangles of p's star in the regular triangulation, its
+// edges the neighbors of p. This is the filter in front of CGAL's
 // Regular_triangulation for k = 2: it answers only when every decision was
 // far from a tie (no four points near a common power circle, no nearly
 // parallel edges, a bounded cell), and otherwise says so, and the caller

@@ -30,9 +30,9 @@ struct Star_pass_input
   const Simplicial_complex_d::Neighbor_search_d& search;
   int k;
   std::size_t pca_neighbors;      // 0 when the tangent spaces are given
-  std::size_t initial_neighbors;  // first neighbourhood of a star
+  std::size_t initial_neighbors;  // first neighborhood of a star
   // The reach of a star, in units of its point's local spacing (the
-  // distance to its m-th nearest neighbour, spacing_rank()): cells whose power centre is
+  // distance to its m-th nearest neighbor, spacing_rank()): cells whose power center is
   // farther from the point are left out, so that a star at the boundary of
   // the sample stays local. Infinite: whole stars.
   double reach_factor = std::numeric_limits<double>::infinity();
@@ -50,15 +50,15 @@ struct Star_pass_output
   Local_star_result star;
   std::uint32_t enlargements = 0, neighbors_used = 0;
   std::uint32_t duplicate_of = std::uint32_t(-1);
-  double nearest_squared_distance = 0;  // to p's nearest neighbour
-  double squared_spacing = 0;           // to p's m-th nearest neighbour (spacing_rank())
+  double nearest_squared_distance = 0;  // to p's nearest neighbor
+  double squared_spacing = 0;           // to p's m-th nearest neighbor (spacing_rank())
   double squared_reach = std::numeric_limits<double>::infinity();  // of its star's cells
   double neighbor_seconds = 0, tangent_seconds = 0, star_seconds = 0;  // CPU time of each step
 };
 
-// The rank m of the neighbour whose distance is a point's local spacing:
+// The rank m of the neighbor whose distance is a point's local spacing:
 // 2k, but at least 6, since the gaps of a random sample of a curve make the
-// distance to a point's second neighbour vary too much.
+// distance to a point's second neighbor vary too much.
 inline std::size_t spacing_rank(int k) { return (std::max)(std::size_t(6), 2 * std::size_t(k)); }
 
 // The squared radius that bounds where the star's cells reach: its cells'

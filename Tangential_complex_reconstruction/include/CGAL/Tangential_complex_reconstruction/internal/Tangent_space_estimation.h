@@ -3,7 +3,7 @@
 //
 // Tangent space at a point by local principal component analysis, in time
 // linear in the ambient dimension D: the principal directions of the
-// centred neighbourhood come from its (K+1) x (K+1) Gram matrix, never from
+// centered neighborhood come from its (K+1) x (K+1) Gram matrix, never from
 // the D x D covariance matrix.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TANGENT_SPACE_ESTIMATION_H
@@ -23,7 +23,7 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 // Writes to `basis` (D x k, orthonormal columns) the k principal directions
-// of point p and its neighbours.
+// of point p and its neighbors.
 CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE void estimate_tangent_space(const Simplicial_complex_d::Point_cloud_d& points, std::size_t p,
                                                                           const std::vector<Simplicial_complex_d::Neighbor>& neighbors, int k,
                                                                           Eigen::Ref<Eigen::MatrixXd> basis);

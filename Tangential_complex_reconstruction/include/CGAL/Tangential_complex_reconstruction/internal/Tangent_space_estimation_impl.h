@@ -22,7 +22,7 @@ CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE void estimate_tangent_space(const 
   X.rowwise() -= X.colwise().mean();
   Simplicial_complex_d::internal::Principal_axes pca;
   Simplicial_complex_d::internal::principal_axes_of_rows(X, pca, k);
-  // Orthonormal to the last bit, and of full rank even when the neighbourhood
+  // Orthonormal to the last bit, and of full rank even when the neighborhood
   // is degenerate (fewer axes than k, or a zero axis).
   Eigen::MatrixXd axes = Eigen::MatrixXd::Zero(D, k);
   axes.leftCols((std::min)(Eigen::Index(k), pca.axes.cols())) = pca.axes.leftCols((std::min)(Eigen::Index(k), pca.axes.cols()));

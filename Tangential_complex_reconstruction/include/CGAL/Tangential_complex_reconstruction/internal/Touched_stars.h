@@ -3,14 +3,14 @@
 //
 // Which stars a new weight or position of some points can change: those
 // with one of the points as a vertex, and those whose cells one of them
-// breaks (its power from a cell's power centre on the tangent plane is
+// breaks (its power from a cell's power center on the tangent plane is
 // below the cell's power radius). A star neither holds is unchanged: its
-// cells stay regular, and they already cover a neighbourhood of its point.
+// cells stay regular, and they already cover a neighborhood of its point.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TOUCHED_STARS_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TOUCHED_STARS_H
 
-#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -38,13 +38,13 @@ public:
                 double max_weight)
     : points_(points), bases_(bases), weights_(squared_weights), stars_(stars), max_r2_(max_squared_radius),
       truncated_(truncated), k_(k),
-      max_weight_(max_weight), centres_(points.size()), valid_(points.size(), 0)
+      max_weight_(max_weight), centers_(points.size()), valid_(points.size(), 0)
   {}
 
   // Whether go_on stopped the last call.
   bool stopped() const { return stopped_; }
 
-  // The star of p was recomputed: its cached centres are stale.
+  // The star of p was recomputed: its cached centers are stale.
   void forget(std::uint32_t p) { valid_[p] = 0; }
 
   // The stars, sorted, that the points of `changed` touch as vertices
@@ -70,7 +70,7 @@ public:
           if(!valid_[p]) { valid_[p] = 1; need.push_back(p); }
       Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(need.size(), [&](std::size_t j) {
         if(late()) valid_[need[j]] = 0;  // left to compute another time
-        else compute_centres(need[j]);
+        else compute_centers(need[j]);
       }, 16);
     }
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(changed.size(), [&](std::size_t c) {
@@ -134,7 +134,7 @@ private:
     if(truncated_[p]) return true;
     const std::size_t D = points_.dimension();
     Eigen::Map<const Eigen::VectorXd> xq(points_.point(q), Eigen::Index(D));
-    const std::vector<double>& cells = centres_[p];
+    const std::vector<double>& cells = centers_[p];
     for(std::size_t i = 0; i < cells.size(); i += D + 1) {
       const double r2 = cells[i + D];
       if(!std::isfinite(r2)) return true;
@@ -144,18 +144,18 @@ private:
     return false;
   }
 
-  // The power centres (D coordinates, then the squared radius) of the cells of the star of p.
-  void compute_centres(std::uint32_t p)
+  // The power centers (D coordinates, then the squared radius) of the cells of the star of p.
+  void compute_centers(std::uint32_t p)
   {
     const std::size_t D = points_.dimension(), width = std::size_t(k_) + 1;
     Eigen::Map<const Eigen::MatrixXd> basis(bases_.data() + std::size_t(p) * D * std::size_t(k_), Eigen::Index(D), k_);
-    std::vector<double>& cells = centres_[p];
+    std::vector<double>& cells = centers_[p];
     cells.clear();
     const std::vector<std::uint32_t>& star = stars_[p];
     for(std::size_t i = 0; i < star.size(); i += width) {
-      Power_centre c = power_centre_on_plane(points_, weights_, star.data() + i, k_, points_.point(p), basis);
-      if(c.centre.size() == 0) c.centre = Eigen::VectorXd::Zero(Eigen::Index(D));
-      cells.insert(cells.end(), c.centre.data(), c.centre.data() + D);
+      Power_center c = power_center_on_plane(points_, weights_, star.data() + i, k_, points_.point(p), basis);
+      if(c.center.size() == 0) c.center = Eigen::VectorXd::Zero(Eigen::Index(D));
+      cells.insert(cells.end(), c.center.data(), c.center.data() + D);
       cells.push_back(c.squared_radius);
     }
   }
@@ -168,7 +168,7 @@ private:
   const std::vector<char>& truncated_;
   int k_;
   double max_weight_;
-  std::vector<std::vector<double>> centres_;  // of the stars, computed when needed
+  std::vector<std::vector<double>> centers_;  // of the stars, computed when needed
   std::vector<char> valid_;
   bool stopped_ = false;
 };

@@ -204,7 +204,7 @@ private:
   void remember_largest(std::uint32_t w) { largest_[w] = begin(w) == end(w) ? 0. : end(w)[-1].value; }
 
   // What witness `w` gives, by increasing value: in its row of `rows_` when
-  // it fits (most witnesses: one array, no allocation, neighbours in
+  // it fits (most witnesses: one array, no allocation, neighbors in
   // memory), else in a vector of its own (`row_size_` is then `in_long`).
   Given* begin(std::uint32_t w)
   { return row_size_[w] == in_long ? long_[w].data() : rows_.data() + std::size_t(w) * row_width; }

@@ -42,7 +42,7 @@ public:
   {
     while(levels_.size() < size) levels_.emplace_back(levels_.size() + 1);
     Level& level = levels_[size - 1];
-    // Witnesses redone one after the other are neighbours and name the same
+    // Witnesses redone one after the other are neighbors and name the same
     // simplices: a small table of the last index met at each hash answers
     // most lookups from the cache, without probing the large table.
     std::uint64_t h = 0;

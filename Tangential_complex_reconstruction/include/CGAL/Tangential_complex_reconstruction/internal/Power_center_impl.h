@@ -1,17 +1,17 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTRE_IMPL_H
-#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTRE_IMPL_H
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTER_IMPL_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTER_IMPL_H
 
-// Definitions of Tangential_complex_reconstruction/internal/Power_centre.h (see internal/Compiled_functions.h).
-#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre.h>
+// Definitions of Tangential_complex_reconstruction/internal/Power_center.h (see internal/Compiled_functions.h).
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
 
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
-CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane(const Simplicial_complex_d::Point_cloud_d& points,
+CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_center power_center_on_plane(const Simplicial_complex_d::Point_cloud_d& points,
                                                                                  const std::vector<double>& squared_weights, const std::uint32_t* simplex,
                                                                                  int k, const double* origin, const Eigen::Ref<const Eigen::MatrixXd>& basis)
 {
@@ -31,9 +31,9 @@ CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane
   Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
   if(!lu.isInvertible()) return {};
   const Eigen::VectorXd y = lu.solve(b);
-  Power_centre result;
-  result.centre = o + basis * y;
-  result.squared_radius = (result.centre - Eigen::Map<const Eigen::VectorXd>(points.point(simplex[0]), D)).squaredNorm() -
+  Power_center result;
+  result.center = o + basis * y;
+  result.squared_radius = (result.center - Eigen::Map<const Eigen::VectorXd>(points.point(simplex[0]), D)).squaredNorm() -
                           squared_weights[simplex[0]];
   return result;
 }
@@ -42,4 +42,4 @@ CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane
 } // namespace Tangential_complex_reconstruction
 } // namespace CGAL
 
-#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTRE_IMPL_H
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTER_IMPL_H

@@ -1,14 +1,14 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The power centre on the tangent plane T_p of a k-simplex of a star of p:
+// The power center on the tangent plane T_p of a k-simplex of a star of p:
 // the point c of T_p with the same power |c - v|^2 - w(v) from all vertices
 // v, and that power r2. A point q whose power |c - q|^2 - w(q) is smaller
 // breaks the cell: this is how a new weight or position of q is checked
 // against the stars it might change.
 
-#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTRE_H
-#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTRE_H
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTER_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTER_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Compiled_functions.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -23,15 +23,15 @@ namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
-struct Power_centre
+struct Power_center
 {
-  Eigen::VectorXd centre;  // in R^D
+  Eigen::VectorXd center;  // in R^D
   double squared_radius = std::numeric_limits<double>::infinity();  // infinite when degenerate
 };
 
 // `simplex`: k + 1 point ids; the plane passes through `origin` (D
 // coordinates) and `basis` (D x k orthonormal) spans it.
-CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane(const Simplicial_complex_d::Point_cloud_d& points,
+CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_center power_center_on_plane(const Simplicial_complex_d::Point_cloud_d& points,
                                                                                  const std::vector<double>& squared_weights, const std::uint32_t* simplex,
                                                                                  int k, const double* origin, const Eigen::Ref<const Eigen::MatrixXd>& basis);
 
@@ -40,7 +40,7 @@ CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INLINE Power_centre power_centre_on_plane
 } // namespace CGAL
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
-#include <CGAL/Tangential_complex_reconstruction/internal/Power_centre_impl.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_center_impl.h>
 #endif
 
-#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTRE_H
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_POWER_CENTER_H
