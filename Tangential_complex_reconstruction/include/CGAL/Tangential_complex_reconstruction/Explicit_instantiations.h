@@ -22,7 +22,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_pass_impl.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_center_impl.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Projection_onto_simplex_impl.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Tangent_space_estimation_impl.h>

@@ -573,7 +573,7 @@ private:
 // (Explicit_instantiations.h): then only their declarations are seen.
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistency_removal.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_pass_impl.h>
 #endif
 
 #endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TANGENTIAL_COMPLEX_H

@@ -9,8 +9,8 @@
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
 #include <CGAL/Witness_complex/internal/Cone_fraction.h>
-#include <CGAL/Witness_complex/internal/Few_landmarks_complex.h>
-#include <CGAL/Witness_complex/internal/Witness_contributions.h>
+#include <CGAL/Witness_complex/internal/Witnessed_landmark_sets.h>
+#include <CGAL/Witness_complex/internal/Simplices_per_witness.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
 
@@ -290,8 +290,8 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
     throw std::invalid_argument("the strong witness complex needs a relaxation above 0 (without one it has only vertices)");
   if(options.lazy_nu < 0 || options.lazy_nu > 2)
     throw std::invalid_argument("the lazy witness complex takes nu = 0, 1 or 2, got " + std::to_string(options.lazy_nu));
-  if(options.few_landmarks > internal::Few_landmarks_complex::max_landmarks)
-    throw std::invalid_argument("few_landmarks goes up to " + std::to_string(internal::Few_landmarks_complex::max_landmarks) +
+  if(options.few_landmarks > internal::Witnessed_landmark_sets::max_landmarks)
+    throw std::invalid_argument("few_landmarks goes up to " + std::to_string(internal::Witnessed_landmark_sets::max_landmarks) +
                                 ", got " + std::to_string(options.few_landmarks));
   using Vertex = Simplicial_complex_d::Vertex_id;
   const std::size_t n = metric.number_of_points();
@@ -305,11 +305,11 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
   auto vertex_of = [&](std::uint32_t position) { return Vertex(renumbered.original(table.landmarks()[position])); };
 
   internal::Witness_counts counts;  // how many witnesses give each simplex
-  internal::Witness_contributions contributions(n, table.list_size());
+  internal::Simplices_per_witness contributions(n, table.list_size());
   const bool lazy = options.complex == Multiscale_complex::lazy;
   // Steps of at most `few` landmarks are found from scratch; the counts start after them.
   const std::size_t few = lazy ? 0 : options.few_landmarks;
-  internal::Few_landmarks_complex few_landmarks_complex;
+  internal::Witnessed_landmark_sets few_landmarks_complex;
   bool counting = false;
 
   Multiscale_result result;

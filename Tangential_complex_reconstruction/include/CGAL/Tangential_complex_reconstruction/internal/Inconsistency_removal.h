@@ -12,7 +12,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
 
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Local_star_dispatch.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_pass_impl.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Rim_inconsistencies.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Skyline_weights.h>
@@ -57,7 +57,7 @@ public:
   }
 
   // Defined below the class, not inline: a project that compiles it once
-  // can make it extern (see Local_star_dispatch.h).
+  // can make it extern (see Star_pass_impl.h).
   Removal_outcome run();
 
 private:
@@ -271,15 +271,15 @@ private:
     const std::function<bool()> in_time = [this] { return before(rounds_deadline_); };
     if(strategy != Inconsistency_removal_strategy::perturb_positions) {
       if(changed.empty()) changed = perturb_weights(q);
-      affected = touched_(*search_, changed, true, true, in_time);
+      affected = touched_.touched_by(*search_, changed, true, true, in_time);
       if(touched_.stopped()) return undo();
     } else {
-      affected = touched_(*search_, q, true, false, in_time);  // stars the points leave
+      affected = touched_.touched_by(*search_, q, true, false, in_time);  // stars the points leave
       if(touched_.stopped()) return undo();
       for(std::uint32_t p : q) positions_before.insert(positions_before.end(), s_.points.point(p), s_.points.point(p) + D);
       perturb_positions(q);
       search_ = std::make_unique<Search>(s_.points);
-      std::vector<std::uint32_t> more = touched_(*search_, q, false, true, in_time);  // and those they break where they land
+      std::vector<std::uint32_t> more = touched_.touched_by(*search_, q, false, true, in_time);  // and those they break where they land
       if(touched_.stopped()) return undo();
       affected.insert(affected.end(), more.begin(), more.end());
       std::sort(affected.begin(), affected.end());

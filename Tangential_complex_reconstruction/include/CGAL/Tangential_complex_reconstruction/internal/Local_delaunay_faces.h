@@ -32,7 +32,7 @@ namespace internal {
 
 // The k-faces of that triangulation of the points `ids`, with all their
 // vertices in `allowed` (sorted); sorted, without repetitions. A template
-// over the kernel so that it can be compiled once (see Local_star_dispatch.h).
+// over the kernel so that it can be compiled once (see Star_pass_impl.h).
 template <class Kernel>
 std::vector<Simplex_key> local_delaunay_faces_in(const Simplicial_complex_d::Point_cloud_d& points,
                                                  const std::vector<std::uint32_t>& ids, int k,

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The star pass's input and output, and its declaration: what the tangential
-// complex needs without the local triangulations (Local_star_dispatch.h).
+// complex needs without the local triangulations (Star_pass_impl.h).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_PASS_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_PASS_H
@@ -71,7 +71,7 @@ inline double reach_of_star(const Star_pass_output& out)
 
 // Runs the pass over the points of `subset` (nullptr: all points), output j
 // for subset[j]; `bases` holds the given tangent spaces, or receives the
-// estimated ones. Defined in internal/Local_star_dispatch.h.
+// estimated ones. Defined in internal/Star_pass_impl.h.
 template <class ConcurrencyTag>
 void star_pass(const Star_pass_input& in, const std::vector<std::uint32_t>* subset, std::vector<double>& bases,
                std::vector<Star_pass_output>& outputs, Simplicial_complex_d::internal::Progress_reporter& progress);

@@ -52,7 +52,7 @@ public:
   // (`conflicts`), found through `search` (over the present positions).
   // `go_on`, if set, is asked at every point and star: once it says no, the
   // answer is incomplete and `stopped()` says so.
-  std::vector<std::uint32_t> operator()(const Simplicial_complex_d::Neighbor_search_d& search,
+  std::vector<std::uint32_t> touched_by(const Simplicial_complex_d::Neighbor_search_d& search,
                                         const std::vector<std::uint32_t>& changed, bool vertices, bool conflicts,
                                         const std::function<bool()>& go_on = {})
   {

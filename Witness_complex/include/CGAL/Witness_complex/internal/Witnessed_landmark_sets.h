@@ -4,13 +4,13 @@
 // The multi-scale complex while there are few landmarks, found from scratch
 // at each step. With few landmarks most witnesses' lists change at every
 // insertion, so updating the counts witness by witness (`Witness_counts`,
-// `Witness_contributions`) redoes nearly every witness anyway, and keeps
+// `Simplices_per_witness`) redoes nearly every witness anyway, and keeps
 // rows that are then longest. One pass that marks each set of landmarks a
 // witness gives, in a byte array indexed by the set, costs less and keeps
 // nothing per witness.
 
-#ifndef CGAL_WITNESS_COMPLEX_INTERNAL_FEW_LANDMARKS_COMPLEX_H
-#define CGAL_WITNESS_COMPLEX_INTERNAL_FEW_LANDMARKS_COMPLEX_H
+#ifndef CGAL_WITNESS_COMPLEX_INTERNAL_WITNESSED_LANDMARK_SETS_H
+#define CGAL_WITNESS_COMPLEX_INTERNAL_WITNESSED_LANDMARK_SETS_H
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
@@ -26,7 +26,7 @@ namespace CGAL {
 namespace Witness_complex {
 namespace internal {
 
-class Few_landmarks_complex
+class Witnessed_landmark_sets
 {
 public:
   using Vertex = Simplicial_complex_d::Vertex_id;
@@ -90,4 +90,4 @@ private:
 } // namespace Witness_complex
 } // namespace CGAL
 
-#endif // CGAL_WITNESS_COMPLEX_INTERNAL_FEW_LANDMARKS_COMPLEX_H
+#endif // CGAL_WITNESS_COMPLEX_INTERNAL_WITNESSED_LANDMARK_SETS_H

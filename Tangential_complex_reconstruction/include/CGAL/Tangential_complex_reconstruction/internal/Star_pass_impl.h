@@ -6,8 +6,8 @@
 // triangulation's kernel chosen by the intrinsic dimension k (Epick_d with a
 // static dimension for k <= 4, much faster, a dynamic one above).
 
-#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
-#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_PASS_IMPL_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_PASS_IMPL_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_pass.h>
@@ -90,7 +90,7 @@ void certified_star(Local_star<LocalKernel>& local, std::size_t i, const Star_pa
 }
 
 template <class LocalKernel>
-void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_input& in, std::vector<double>& bases,
+void star_of_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_input& in, std::vector<double>& bases,
                Star_pass_output& out)
 {
   using Clock = std::chrono::steady_clock;
@@ -120,9 +120,9 @@ void one_point(Local_star<LocalKernel>& local, std::size_t i, const Star_pass_in
   out.star_seconds = since(t) - (out.neighbor_seconds - queries_before);  // growth queries count as neighbors
 }
 
-// Runs one_point on points[subset[j]] into outputs[j] (subset nullptr: all points).
+// Runs star_of_point on points[subset[j]] into outputs[j] (subset nullptr: all points).
 template <class LocalKernel, class ConcurrencyTag>
-void star_pass_in(const Star_pass_input& in, const std::vector<std::uint32_t>* subset, std::vector<double>& bases,
+void star_pass_with_kernel(const Star_pass_input& in, const std::vector<std::uint32_t>* subset, std::vector<double>& bases,
                   std::vector<Star_pass_output>& outputs, Simplicial_complex_d::internal::Progress_reporter& progress)
 {
   const std::size_t m = subset ? subset->size() : in.points.size();
@@ -134,7 +134,7 @@ void star_pass_in(const Star_pass_input& in, const std::vector<std::uint32_t>* s
     tbb::enumerable_thread_specific<Local_star<LocalKernel>> locals(in.k);
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(m, [&](std::size_t j) {
       if(progress.cancelled()) return;
-      one_point(locals.local(), point(j), in, bases, outputs[subset ? j : point(j)]);
+      star_of_point(locals.local(), point(j), in, bases, outputs[subset ? j : point(j)]);
       progress.advance();
     }, 16);
     return;
@@ -147,7 +147,7 @@ void star_pass_in(const Star_pass_input& in, const std::vector<std::uint32_t>* s
   Local_star<LocalKernel> local(in.k);
   for(std::size_t j = 0; j < m; ++j) {
     if(progress.cancelled()) return;
-    one_point(local, point(j), in, bases, outputs[subset ? j : point(j)]);
+    star_of_point(local, point(j), in, bases, outputs[subset ? j : point(j)]);
     progress.advance();
   }
 }
@@ -158,11 +158,11 @@ void star_pass(const Star_pass_input& in, const std::vector<std::uint32_t>* subs
                std::vector<Star_pass_output>& outputs, Simplicial_complex_d::internal::Progress_reporter& progress)
 {
   switch(in.k) {
-  case 1: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<1>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
-  case 2: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<2>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
-  case 3: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<3>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
-  case 4: star_pass_in<CGAL::Epick_d<CGAL::Dimension_tag<4>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
-  default: star_pass_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, ConcurrencyTag>(in, subset, bases, outputs, progress);
+  case 1: star_pass_with_kernel<CGAL::Epick_d<CGAL::Dimension_tag<1>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  case 2: star_pass_with_kernel<CGAL::Epick_d<CGAL::Dimension_tag<2>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  case 3: star_pass_with_kernel<CGAL::Epick_d<CGAL::Dimension_tag<3>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  case 4: star_pass_with_kernel<CGAL::Epick_d<CGAL::Dimension_tag<4>>, ConcurrencyTag>(in, subset, bases, outputs, progress); break;
+  default: star_pass_with_kernel<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, ConcurrencyTag>(in, subset, bases, outputs, progress);
   }
 }
 
@@ -170,4 +170,4 @@ void star_pass(const Star_pass_input& in, const std::vector<std::uint32_t>* subs
 } // namespace Tangential_complex_reconstruction
 } // namespace CGAL
 
-#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LOCAL_STAR_DISPATCH_H
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_PASS_IMPL_H

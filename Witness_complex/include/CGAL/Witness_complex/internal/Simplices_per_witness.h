@@ -16,8 +16,8 @@
 //   take each chunk's changes in order, so that the result is the same for
 //   any number of threads.
 
-#ifndef CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
-#define CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
+#ifndef CGAL_WITNESS_COMPLEX_INTERNAL_SIMPLICES_PER_WITNESS_H
+#define CGAL_WITNESS_COMPLEX_INTERNAL_SIMPLICES_PER_WITNESS_H
 
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
@@ -35,13 +35,13 @@ namespace CGAL {
 namespace Witness_complex {
 namespace internal {
 
-class Witness_contributions
+class Simplices_per_witness
 {
 public:
   using Vertex = Simplicial_complex_d::Vertex_id;
 
   // `list_size` at most 32 (a simplex is a bit set of list positions).
-  Witness_contributions(std::size_t witnesses, std::size_t list_size)
+  Simplices_per_witness(std::size_t witnesses, std::size_t list_size)
     : rows_(witnesses * row_width), row_size_(witnesses, 0), long_(witnesses), largest_(witnesses, 0.),
       listed_(witnesses * list_size, none), list_size_(list_size), dirty_(witnesses, 0)
   { CGAL_precondition(list_size <= 32); }
@@ -260,4 +260,4 @@ private:
 } // namespace Witness_complex
 } // namespace CGAL
 
-#endif // CGAL_WITNESS_COMPLEX_INTERNAL_WITNESS_CONTRIBUTIONS_H
+#endif // CGAL_WITNESS_COMPLEX_INTERNAL_SIMPLICES_PER_WITNESS_H
