@@ -35,6 +35,7 @@
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -78,19 +79,27 @@ public:
       if(regions.size() > 1) {
         ahead.resize(regions.size());
         rewritten.assign(points_.size(), 0);
-        Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(
-          regions.size(), [&](std::size_t i) { ahead[i] = attempt(regions[i], cheap_tries); }, 1);
+        // Each call takes the next region, so that the regions are tried
+        // ahead in their order: a time limit cuts the last ones, as it
+        // would in the sequential run.
+        std::atomic<std::size_t> next{0};
+        Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(regions.size(), [&](std::size_t) {
+          const std::size_t i = next++;
+          ahead[i] = attempt(regions[i], cheap_tries);
+        }, 1);
         for(const Region_repair& r : ahead) outcome.regions_ahead += r.answered ? 1 : 0;
       }
     }
     for(std::size_t i = 0; i < regions.size(); ++i) {
       const std::vector<std::uint32_t>& seed = regions[i];
       if(std::all_of(seed.begin(), seed.end(), [&](std::uint32_t v) { return handled[v] != 0; })) continue;
-      if(go_on_ && !go_on_()) {
+      const bool still_valid = !ahead.empty() && !ahead[i].stopped && reads_unchanged(ahead[i].reads, rewritten);
+      // What was found ahead and holds is kept even past the time limit:
+      // the limit stops new work only.
+      if((!still_valid || !ahead[i].answered) && go_on_ && !go_on_()) {
         ++outcome.untried_regions;
         continue;
       }
-      const bool still_valid = !ahead.empty() && reads_unchanged(ahead[i].reads, rewritten);
       if(!ahead.empty() && !still_valid) ++outcome.redone_regions;
       Region_repair r = still_valid ? std::move(ahead[i]) : attempt(seed, all_tries);
       if(!r.answered) {  // the cheap tries, which had the same reads as now, failed: the costly ones
@@ -128,6 +137,7 @@ private:
   {
     bool answered = true;  // false: it needs the tries from next_try on
     int next_try = 0;
+    bool stopped = false;  // the time limit or a cancellation cut it short
     bool repaired = false;
     Repair_outcome counts;               // of this region (its regions and repaired_regions unset)
     std::vector<std::uint32_t> touched;  // the vertices it handled
@@ -214,8 +224,10 @@ private:
         return false;
       }
       const bool last = level == retriangulation;
-      if(go_on_ && !go_on_()) break;
-      if(last && may_retriangulate_ && !may_retriangulate_()) break;
+      if((go_on_ && !go_on_()) || (last && may_retriangulate_ && !may_retriangulate_())) {
+        result.stopped = true;
+        break;
+      }
       std::set<std::uint32_t> vertices(seed.begin(), seed.end());
       std::set<Simplex_key> removed;
       Hole hole;
