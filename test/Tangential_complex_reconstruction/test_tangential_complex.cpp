@@ -483,3 +483,25 @@ TEST(IntrinsicDimension, ScalesThatDisagreeAreReported)
   EXPECT_EQ(message([&] { SC::estimate_intrinsic_dimension_across_scales(ten, ten_search); }),
             "estimating the intrinsic dimension needs at least 11 points, there are 10");
 }
+
+TEST(TangentialComplex, OwnCallbackTagNotCgals)
+{
+  // The package's callback takes a Progress; CGAL's callback, a bool(double),
+  // is another tag, which the package refuses at compile time (a
+  // static_assert in its functions) instead of ignoring it.
+  const SC::Progress_callback ours = [](const SC::Progress&) { return true; };
+  const std::function<bool(double)> cgals = [](double) { return true; };
+  static_assert(!TC::internal_np::has_cgal_callback<decltype(TC::parameters::callback(ours))>());
+  static_assert(!TC::internal_np::has_cgal_callback<decltype(TC::parameters::star_reach(4.).callback(ours))>());
+  static_assert(TC::internal_np::has_cgal_callback<decltype(CGAL::parameters::callback(cgals))>());
+  // And the package's callback is the one its functions call (the
+  // cancellation tests stop a computation through it).
+  int calls = 0;
+  SC::Point_cloud_d torus = jittered_flat_torus(10, 0.2, 3);
+  TC::Tangential_complex<> tc(torus, 2, TC::parameters::callback(SC::Progress_callback([&](const SC::Progress&) {
+                                ++calls;
+                                return true;
+                              })));
+  tc.compute_tangential_complex();
+  EXPECT_GT(calls, 0);
+}

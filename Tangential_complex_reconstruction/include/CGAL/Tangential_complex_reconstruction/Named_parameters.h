@@ -6,6 +6,8 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <type_traits>
+
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 
@@ -20,6 +22,19 @@ enum sparsification_radius_t { sparsification_radius };
 enum repair_inconsistencies_t { repair_inconsistencies };
 enum star_reach_t { star_reach };
 enum closed_manifold_t { closed_manifold };
+// This package's own tag: its callback takes a `Progress` and returns
+// whether to go on, not CGAL's `bool(double)`.
+enum progress_callback_t { progress_callback };
+
+// A named-parameter pack must not carry CGAL's `callback`, whose signature
+// differs: refused at compile time rather than silently ignored.
+template <class NamedParameters>
+constexpr bool has_cgal_callback()
+{
+  return !std::is_same<typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::callback_t, NamedParameters,
+                                                                        CGAL::internal_np::Param_not_found>::type,
+                       CGAL::internal_np::Param_not_found>::value;
+}
 } // namespace internal_np
 
 // CGAL's Named_function_parameters, with chaining members for this
@@ -38,7 +53,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
   CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
   CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
-  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
+  CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
   CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
   CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
   CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
@@ -74,7 +89,7 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
 /// `CGAL::Sequential_tag()` or `CGAL::Parallel_tag()` (with TBB).
 CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
 /// A `Simplicial_complex_d::Progress_callback`, for progress and cancellation.
-CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::callback_t, callback)
+CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
 /// An `Inconsistency_removal_strategy`.
 CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
 /// The relative amplitude omega_0 (in (0, 1/2)) of weights and moves: a squared weight at most

@@ -150,7 +150,9 @@ public:
     if(pca_neighbors_ < std::size_t(k))
       throw std::invalid_argument("number_of_neighbors_for_pca must be at least k = " + std::to_string(k));
     pca_neighbors_ = (std::min)(pca_neighbors_, n - 1);
-    callback_ = choose_parameter(get_parameter(np, CGAL::internal_np::callback), Simplicial_complex_d::Progress_callback());
+    static_assert(!internal_np::has_cgal_callback<NamedParameters>(),
+                  "CGAL::parameters::callback takes a bool(double): use Tangential_complex_reconstruction::parameters::callback");
+    callback_ = choose_parameter(get_parameter(np, internal_np::progress_callback), Simplicial_complex_d::Progress_callback());
     read_tangent_spaces(get_parameter(np, internal_np::tangent_space_map));
     input_size_ = n;
     reach_factor_ = choose_parameter(get_parameter(np, internal_np::star_reach), default_reach_factor);
@@ -294,6 +296,8 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     CGAL_precondition(computed_);
+    static_assert(!internal_np::has_cgal_callback<NamedParameters>(),
+                  "CGAL::parameters::callback takes a bool(double): use Tangential_complex_reconstruction::parameters::callback");
     internal::Removal_settings settings;
     settings.strategy = choose_parameter(get_parameter(np, internal_np::inconsistency_removal_strategy),
                                          Inconsistency_removal_strategy::automatic);
@@ -306,7 +310,7 @@ public:
     if(!(settings.omega > 0 && settings.omega < 0.5))
       throw std::invalid_argument("max_relative_weight must be in (0, 0.5), got " + std::to_string(settings.omega));
     const Simplicial_complex_d::Progress_callback callback =
-      choose_parameter(get_parameter(np, CGAL::internal_np::callback), callback_);
+      choose_parameter(get_parameter(np, internal_np::progress_callback), callback_);
     // Work on copies: cancellation leaves the object as it was. The original
     // positions are read only: those before the first moves are points_.
     Simplicial_complex_d::Point_cloud_d points = points_;
