@@ -274,8 +274,8 @@ TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
   std::vector<Kernel::Point_d> points;
   SC::Point_cloud_d sphere = SC::sample_sphere(1000, 2, 2., 11);
   for(std::size_t i = 0; i < sphere.size(); ++i) points.emplace_back(3, sphere.point(i), sphere.point(i) + 3);
-  SC::Abstract_simplicial_complex c = TC::reconstruct_with_tangential_complex(
-    points, 2, TC::parameters::concurrency_tag(CGAL::Parallel_tag()).number_of_neighbors_for_pca(20));
+  SC::Abstract_simplicial_complex c = TC::reconstruct_with_tangential_complex<CGAL::Parallel_tag>(
+    points, 2, TC::parameters::number_of_neighbors_for_pca(20));
   EXPECT_EQ(SC::betti_numbers(c), (Betti{1, 0, 1}));
   EXPECT_EQ(c.number_of_vertices(), 1000u);
 }

@@ -15,7 +15,6 @@ namespace Tangential_complex_reconstruction {
 namespace internal_np {
 enum number_of_neighbors_for_pca_t { number_of_neighbors_for_pca };
 enum tangent_space_map_t { tangent_space_map };
-enum concurrency_tag_t { concurrency_tag };
 enum inconsistency_removal_strategy_t { inconsistency_removal_strategy };
 enum max_relative_weight_t { max_relative_weight };
 enum sparsification_radius_t { sparsification_radius };
@@ -52,7 +51,6 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   }
   CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
   CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
   CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
   CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
   CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
@@ -70,7 +68,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 /*!
 \ingroup PkgTangentialComplexReconstructionRef
 Named parameters of the package, chainable as in %CGAL:
-`parameters::number_of_neighbors_for_pca(30).concurrency_tag(CGAL::Parallel_tag())`.
+`parameters::number_of_neighbors_for_pca(30).star_reach(4.)`. Concurrency is a template parameter, as in %CGAL.
 */
 namespace parameters {
 
@@ -86,8 +84,6 @@ using CGAL::parameters::default_values;
 CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
 /// A property map from point index to the tangent space at the point, given by `k` spanning vectors.
 CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
-/// `CGAL::Sequential_tag()` or `CGAL::Parallel_tag()` (with TBB).
-CGAL_TCR_NAMED_PARAMETER(internal_np::concurrency_tag_t, concurrency_tag)
 /// A `Simplicial_complex_d::Progress_callback`, for progress and cancellation.
 CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
 /// An `Inconsistency_removal_strategy`.
