@@ -1,5 +1,6 @@
 mr_add_gtest(test_tangential_complex_reconstruction Tangential_complex_reconstruction
-             test_tangential_complex.cpp test_inconsistency_removal.cpp test_manifolds_with_boundary.cpp)
+             test_tangential_complex.cpp test_inconsistency_removal.cpp test_removal_building_blocks.cpp
+             test_manifolds_with_boundary.cpp)
 
 # The command-line tool: results in its JSON report, outputs, errors.
 set(tc_tool $<TARGET_FILE:reconstruct_with_tangential_complex>)

@@ -1,0 +1,287 @@
+// Building blocks of the inconsistency removal on hand-made or raw input:
+// the skyline, flip weights, hole filling, local Delaunay faces, simplex
+// shapes, epsilon-nets, and the repair's parallel run against its
+// sequential one. (The removal itself: test_inconsistency_removal.cpp.)
+#include <CGAL/Tangential_complex_reconstruction.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
+#include <CGAL/Simplicial_complex_d/internal/Skyline.h>
+
+#include <CGAL/Simplicial_complex_d.h>
+#include <CGAL/Simplicial_complex_d/Simplex_quality.h>
+#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
+
+#include <gtest/gtest.h>
+
+#include "../common/test_data.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace SC = CGAL::Simplicial_complex_d;
+namespace TC = CGAL::Tangential_complex_reconstruction;
+using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
+
+TEST(Skyline, HandMadeIntervals)
+{
+  using CGAL::Simplicial_complex_d::internal::highest_point_of_skyline;
+  // Nothing forbidden: the middle of the range.
+  auto c = highest_point_of_skyline({}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.5);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  // A free gap between two intervals.
+  c = highest_point_of_skyline({{0., 0.4, 0.2}, {0.6, 1., 0.5}}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.5);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  // All covered: the highest stretch, (0, 0.5) at 0.3, joined from two pieces.
+  c = highest_point_of_skyline({{0., 0.5, 0.3}, {0.5, 1., 0.1}, {0.2, 0.7, 0.6}}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.25);
+  EXPECT_DOUBLE_EQ(c.height, 0.3);
+  // Intervals clipped to the range; the widest free stretch wins.
+  c = highest_point_of_skyline({{-1., 0.3, 0.2}, {0.9, 5., 0.2}, {0.35, 0.4, 0.9}}, 1.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.65);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  // A single point forbids nothing; an empty range leaves the weight at 0.
+  c = highest_point_of_skyline({{0.5, 0.5, 0.}}, 1.);
+  EXPECT_DOUBLE_EQ(c.height, 1.);
+  c = highest_point_of_skyline({{0., 1., 0.2}}, 0.);
+  EXPECT_DOUBLE_EQ(c.weight, 0.);
+}
+
+TEST(FlipWeight, FourPointsHaveEqualPowerAtTheReturnedWeight)
+{
+  // Four points of R^3 near the plane z = 0; the star of r = point 0 is in that plane.
+  SC::Point_cloud_d points(3);
+  for(auto p : {std::vector<double>{0, 0, 0.01}, {1, 0.1, -0.02}, {0.2, 1, 0.03}, {0.9, 1.2, 0.}}) points.push_back(p);
+  std::vector<double> weights{0.01, 0., 0.02, 0.};
+  Eigen::MatrixXd plane(3, 2);
+  plane << 1, 0, 0, 1, 0, 0;
+  const std::uint32_t tau[4] = {0, 1, 2, 3};
+  auto w = TC::internal::flip_weight(points, weights, tau, 2, 3, points.point(0), plane);
+  ASSERT_TRUE(bool(w));
+  weights[3] = *w;
+  const std::uint32_t abc[3] = {0, 1, 2};
+  TC::internal::Power_center c = TC::internal::power_center_on_plane(points, weights, abc, 2, points.point(0), plane);
+  const double power = (c.center - Eigen::Vector3d(points.point(3))).squaredNorm() - weights[3];
+  EXPECT_NEAR(power, c.squared_radius, 1e-12);
+  // Three collinear points and a fourth do not flip at a single weight.
+  SC::Point_cloud_d line(3);
+  for(auto p : {std::vector<double>{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0.5, 1, 0}}) line.push_back(p);
+  EXPECT_FALSE(bool(TC::internal::flip_weight(line, std::vector<double>(4, 0.), tau, 2, 3, line.point(0), plane)));
+}
+
+TEST(HoleFilling, OctahedronWithTwoTrianglesCutOut)
+{
+  // The octahedron: poles 0 and 1, equator 2 3 4 5; the triangles 0 2 3 and
+  // 0 3 4 are cut out, which leaves the open edges 0-2, 2-3, 3-4 and 4-0.
+  using Key = TC::internal::Simplex_key;
+  std::vector<Key> all;
+  const std::uint32_t equator[4] = {2, 3, 4, 5};
+  for(std::uint32_t pole : {0u, 1u})
+    for(int i = 0; i < 4; ++i) {
+      Key t{pole, equator[i], equator[(i + 1) % 4]};
+      std::sort(t.begin(), t.end());
+      all.push_back(t);
+    }
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {0, 2, 3, 4};
+  for(const Key& t : all)
+    if(t != Key{0, 2, 3} && t != Key{0, 3, 4}) hole.kept.push_back(t);
+  // 1 2 4 would put the kept edges 1-2 and 1-4 in three triangles; 2 3 4
+  // with 0 2 4 closes the hole across the other diagonal.
+  hole.candidates = {Key{1, 2, 4}, Key{2, 3, 4}, Key{0, 2, 4}, Key{0, 2, 3}, Key{0, 3, 4}};
+  hole.vertices.push_back(1);  // 1 2 4 needs vertex 1 in the hole
+  std::sort(hole.vertices.begin(), hole.vertices.end());
+  TC::internal::Hole_filler filler(hole, 100);
+  ASSERT_TRUE(filler.solve());
+  SC::Abstract_simplicial_complex c;
+  for(const Key& t : hole.kept) c.insert(t);
+  std::vector<Key> chosen;
+  for(std::size_t i : filler.chosen()) chosen.push_back(hole.candidates[i]);
+  for(const Key& t : chosen) c.insert(t);
+  EXPECT_EQ(chosen, (std::vector<Key>{Key{2, 3, 4}, Key{0, 2, 4}}));
+  SC::Manifold_report r = SC::manifold_report(c, 2);
+  EXPECT_TRUE(r.is_manifold());
+  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+
+  // Without the triangles of either diagonal the hole cannot be closed.
+  hole.candidates = {Key{1, 2, 4}, Key{0, 2, 3}};
+  TC::internal::Hole_filler stuck(hole, 100);
+  EXPECT_FALSE(stuck.solve());
+  // With the cut-out triangles as the only candidates, the filling puts them back.
+  hole.candidates = {Key{0, 2, 3}, Key{0, 3, 4}};
+  TC::internal::Hole_filler original(hole, 100);
+  ASSERT_TRUE(original.solve());
+  EXPECT_EQ(original.chosen(), (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(HoleFilling, PinchedLinkIsRefused)
+{
+  // Two triangles 0 1 2 and 0 3 4 meeting only at vertex 0, closed by the
+  // other sides of two tetrahedra: every edge is then in two triangles, but
+  // the link of 0 is two circles, so no filling is accepted.
+  using Key = TC::internal::Simplex_key;
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {0, 1, 2, 3, 4, 5, 6};
+  hole.kept = {Key{0, 1, 2}, Key{0, 3, 4}};
+  hole.candidates = {Key{0, 1, 5}, Key{0, 2, 5}, Key{1, 2, 5}, Key{0, 3, 6}, Key{0, 4, 6}, Key{3, 4, 6}};
+  TC::internal::Hole_filler filler(hole, 1000);
+  EXPECT_FALSE(filler.solve());
+  // Checking the links at each choice refuses it before every edge is closed.
+  TC::internal::Hole_filling_options options;
+  options.check_links_on_choice = true;
+  TC::internal::Hole_filler checked(hole, 1000, options);
+  EXPECT_FALSE(checked.solve());
+  EXPECT_LT(checked.nodes(), filler.nodes());
+}
+
+TEST(HoleFilling, LeftOutVertex)
+{
+  // The octahedron without its south pole 1: the equator square 2 3 4 5 is
+  // the hole's boundary, and its two triangles close it without vertex 1.
+  using Key = TC::internal::Simplex_key;
+  TC::internal::Hole hole;
+  hole.k = 2;
+  hole.vertices = {1, 2, 3, 4, 5};
+  hole.kept = {Key{0, 2, 3}, Key{0, 3, 4}, Key{0, 4, 5}, Key{0, 2, 5}};
+  hole.candidates = {Key{2, 3, 4}, Key{2, 4, 5}};
+  TC::internal::Hole_filler strict(hole, 100);
+  EXPECT_FALSE(strict.solve());
+  TC::internal::Hole_filling_options options;
+  options.allow_uncovered_vertices = true;
+  TC::internal::Hole_filler lenient(hole, 100, options);
+  ASSERT_TRUE(lenient.solve());
+  EXPECT_EQ(lenient.chosen(), (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(LocalDelaunayFaces, TetrahedronAndItsCenterInR5)
+{
+  // A tetrahedron and its center, in a 3-dimensional subspace of R^5: the
+  // Delaunay triangulation has 4 tetrahedra around the center, so 4 outer
+  // and 6 inner triangles; without the center allowed, only the outer 4.
+  const double corners[5][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0, 0, 0}};
+  SC::Point_cloud_d points(5);
+  for(const auto& c : corners)  // x, y, z on the orthonormal directions (e1 + e2) / sqrt 2, e3, e5
+    points.push_back(std::vector<double>{c[0] / std::sqrt(2.), c[0] / std::sqrt(2.), c[1], 0, c[2]});
+  using Key = TC::internal::Simplex_key;
+  std::vector<Key> faces = TC::internal::local_delaunay_faces(points, {0, 1, 2, 3, 4}, 2, {0, 1, 2, 3, 4});
+  EXPECT_EQ(faces.size(), 10u);
+  EXPECT_EQ(std::count_if(faces.begin(), faces.end(), [](const Key& f) { return f.back() == 4; }), 6);
+  std::vector<Key> outer = TC::internal::local_delaunay_faces(points, {0, 1, 2, 3, 4}, 2, {0, 1, 2, 3});
+  EXPECT_EQ(outer, (std::vector<Key>{Key{0, 1, 2}, Key{0, 1, 3}, Key{0, 2, 3}, Key{1, 2, 3}}));
+  // Too few points for a tetrahedron: no faces.
+  EXPECT_TRUE(TC::internal::local_delaunay_faces(points, {0, 1, 2}, 2, {0, 1, 2}).empty());
+}
+
+TEST(SimplexShape, RegularAndDegenerateSimplices)
+{
+  SC::Point_cloud_d triangle(3);
+  for(auto p : {std::vector<double>{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.) / 2, 0}}) triangle.push_back(p);
+  std::vector<std::uint32_t> ids{0, 1, 2};
+  SC::Simplex_shape s = SC::simplex_shape(triangle, ids.begin(), ids.end());
+  EXPECT_NEAR(s.thickness, 1., 1e-12);
+  EXPECT_NEAR(s.radius_edge_ratio, 1. / std::sqrt(3.), 1e-12);
+  // The regular 3-simplex, as four vertices of the standard simplex in R^5.
+  SC::Point_cloud_d tetrahedron(5);
+  for(int i = 0; i < 4; ++i) {
+    std::vector<double> p(5, 0.);
+    p[std::size_t(i)] = 1;
+    tetrahedron.push_back(p);
+  }
+  std::vector<std::uint32_t> four{0, 1, 2, 3};
+  EXPECT_NEAR(SC::simplex_shape(tetrahedron, four.begin(), four.end()).thickness, 1., 1e-12);
+  SC::Point_cloud_d flat(2);
+  for(auto p : {std::vector<double>{0, 0}, {1, 0}, {2, 0}}) flat.push_back(p);
+  s = SC::simplex_shape(flat, ids.begin(), ids.end());
+  EXPECT_EQ(s.thickness, 0.);
+  EXPECT_TRUE(std::isinf(s.radius_edge_ratio));
+}
+
+TEST(EpsilonNet, SparseAndCoveringByBruteForce)
+{
+  SC::Point_cloud_d points = SC::sample_sphere(1500, 2, 1., 5);
+  const double r = 0.1;
+  std::vector<std::uint32_t> net = SC::epsilon_net(points, r);
+  ASSERT_GT(net.size(), 100u);
+  ASSERT_LT(net.size(), 1500u);
+  EXPECT_TRUE(std::is_sorted(net.begin(), net.end()));
+  auto d2 = [&](std::size_t a, std::size_t b) {
+    double s = 0;
+    for(std::size_t c = 0; c < 3; ++c) s += std::pow(points.coordinate(a, c) - points.coordinate(b, c), 2);
+    return s;
+  };
+  for(std::size_t a = 0; a < net.size(); ++a)
+    for(std::size_t b = a + 1; b < net.size(); ++b) ASSERT_GT(d2(net[a], net[b]), r * r);
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    double nearest = 1e300;
+    for(std::uint32_t v : net) nearest = std::min(nearest, d2(i, v));
+    ASSERT_LE(nearest, r * r);
+  }
+  try {
+    SC::epsilon_net(points, -1);
+    FAIL();
+  } catch(const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the sparsification radius must be finite and non-negative, got -1.000000");
+  }
+}
+
+namespace {
+
+// The stars of tc as the removal holds them: flat, sorted simplices of k + 1 ids.
+std::vector<std::vector<std::uint32_t>> flat_stars(const TC::Tangential_complex<Kernel, CGAL::Parallel_tag>& tc)
+{
+  std::vector<std::vector<std::uint32_t>> stars(tc.number_of_points());
+  for(std::size_t i = 0; i < stars.size(); ++i)
+    for(const auto& s : tc.star(i))
+      for(auto v : s) stars[i].push_back(std::uint32_t(v));
+  return stars;
+}
+
+} // namespace
+
+TEST(StarRepair, ParallelRunIsTheSequentialOne)
+{
+  // The raw stars of the scanned bunny: many regions, some close enough
+  // that a region's repair reads stars that one before it rewrites. The
+  // parallel repair must give the sequential stars and counts.
+  const SC::Point_cloud_d points = mr_test::read_gudhi("bunny_5000.off");
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, 2);
+  tc.compute_tangential_complex();
+  const std::vector<std::vector<std::uint32_t>> stars = flat_stars(tc);
+  const std::vector<std::uint32_t> inconsistent = TC::internal::inconsistent_simplices<CGAL::Sequential_tag>(stars, 3);
+  ASSERT_GT(inconsistent.size(), 1000u);
+  for(bool closed : {false, true}) {
+    std::vector<std::vector<std::uint32_t>> sequential_stars = stars, parallel_stars = stars;
+    const TC::internal::Repair_settings settings{closed, nullptr};
+    TC::internal::Star_repair sequential(points, sequential_stars, 2, {}, {}, settings);
+    TC::internal::Star_repair parallel(points, parallel_stars, 2, {}, {}, settings);
+    const TC::internal::Repair_outcome a = sequential.run<CGAL::Sequential_tag>(inconsistent);
+    const TC::internal::Repair_outcome b = parallel.run<CGAL::Parallel_tag>(inconsistent);
+    EXPECT_TRUE(sequential_stars == parallel_stars) << "closed " << closed;
+    EXPECT_TRUE(sequential_stars != stars);  // the repair did something
+    EXPECT_EQ(a.regions, b.regions);
+    EXPECT_EQ(a.repaired_regions, b.repaired_regions);
+    EXPECT_EQ(a.added_simplices, b.added_simplices);
+    EXPECT_EQ(a.removed_simplices, b.removed_simplices);
+    EXPECT_EQ(a.boundary_regions, b.boundary_regions);
+    EXPECT_EQ(a.retriangulated_regions, b.retriangulated_regions);
+    EXPECT_EQ(a.reinserted_vertices, b.reinserted_vertices);
+    EXPECT_EQ(a.left_out_vertices, b.left_out_vertices);
+    EXPECT_EQ(a.refused_fillings, b.refused_fillings);
+    EXPECT_EQ(a.regions_ahead, 0u);
+    EXPECT_EQ(a.redone_regions, 0u);
+    EXPECT_GT(b.regions, 100u);
+    // Both paths ran: most regions kept what their tries ahead gave (110 of
+    // 137 and 134 here), a few were redone (2 and 3) because a region before
+    // them changed what they had read.
+    EXPECT_GT(2 * b.regions_ahead, b.regions);
+    EXPECT_GT(b.redone_regions, 0u);
+    EXPECT_LT(10 * b.redone_regions, b.regions);
+  }
+}
