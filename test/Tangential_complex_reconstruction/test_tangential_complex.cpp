@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace TC = CGAL::Tangential_complex_reconstruction;
@@ -324,6 +326,30 @@ TEST(TangentialComplex, StaticDimensionKernelModel)
   EXPECT_EQ(tc.number_of_inconsistent_simplices(), 0u);
   EXPECT_EQ(tc.points().coordinates(), torus.coordinates());
   EXPECT_EQ(SC::betti_numbers(tc.complex()), (Betti{1, 2, 1}));
+}
+
+TEST(TangentialComplex, PointsReadThroughAPointMap)
+{
+  // As CGAL's point-set functions: a range of (point, label) pairs, read
+  // through a point map, gives the complex of the points themselves.
+  using K3 = CGAL::Epick_d<CGAL::Dimension_tag<3>>;
+  using Labeled = std::pair<K3::Point_d, std::string>;
+  const SC::Point_cloud_d torus = mr_test::read_gudhi("tore3D_1307.off");
+  std::vector<K3::Point_d> points;
+  std::vector<Labeled> labeled;
+  for(std::size_t i = 0; i < torus.size(); ++i) {
+    points.emplace_back(torus.point(i), torus.point(i) + 3);
+    labeled.emplace_back(points.back(), "p" + std::to_string(i));
+  }
+  TC::Tangential_complex<K3> plain(points, 2), mapped(labeled, 2, TC::parameters::point_map(CGAL::First_of_pair_property_map<Labeled>()));
+  plain.compute_tangential_complex();
+  mapped.compute_tangential_complex();
+  EXPECT_EQ(mapped.points().coordinates(), torus.coordinates());
+  for(std::size_t i = 0; i < torus.size(); ++i) ASSERT_EQ(mapped.star(i), plain.star(i)) << "star " << i;
+  SC::Abstract_simplicial_complex c = TC::reconstruct_with_tangential_complex<CGAL::Sequential_tag, K3>(
+    labeled, 2, TC::parameters::point_map(CGAL::First_of_pair_property_map<Labeled>()));
+  EXPECT_EQ(SC::betti_numbers(c), (Betti{1, 2, 1}));
+  EXPECT_EQ(c.number_of_vertices(), torus.size());
 }
 
 TEST(TangentialComplex, CancellationLeavesTheObjectValid)

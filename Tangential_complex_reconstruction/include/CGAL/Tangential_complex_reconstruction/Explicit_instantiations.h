@@ -40,10 +40,10 @@ template void star_pass<CGAL::Parallel_tag>(const Star_pass_input&, const std::v
                                             Simplicial_complex_d::internal::Progress_reporter&);
 #endif
 template Removal_outcome remove_inconsistencies_of<CGAL::Sequential_tag>(
-  Star_state&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
+  Star_set&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
 #ifdef CGAL_LINKED_WITH_TBB
 template Removal_outcome remove_inconsistencies_of<CGAL::Parallel_tag>(
-  Star_state&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
+  Star_set&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
 #endif
 template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
     const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);

@@ -58,6 +58,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
   CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
   CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
+  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::point_t, point_map)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
   CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -103,6 +104,8 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
 /// Whether the manifold is known to have no boundary (a `bool`): the repair may then close holes
 /// that the sample does not cover, by retriangulating their region.
 CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
+/// The point of each element of the input range: a `ReadablePropertyMap` to the traits' `Point_d`.
+CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::point_t, point_map)
 /// Seed of the random weights and moves (an `unsigned int`).
 CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
 /// Time limit in seconds of the inconsistency removal (a `double`; 0: none).

@@ -9,12 +9,56 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_FLAT_SIMPLEX_LIST_H
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
+
+// A flat list seen as a range of simplices: each element is a pointer to
+// the first of its `width` vertex ids.
+class Flat_simplices
+{
+public:
+  class iterator
+  {
+  public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = const std::uint32_t*;
+    using difference_type = std::ptrdiff_t;
+    using pointer = void;
+    using reference = const std::uint32_t*;
+
+    iterator(const std::uint32_t* at, std::size_t width) : at_(at), width_(width) {}
+    const std::uint32_t* operator*() const { return at_; }
+    iterator& operator++() { at_ += width_; return *this; }
+    iterator operator++(int) { iterator old = *this; at_ += width_; return old; }
+    bool operator==(const iterator& o) const { return at_ == o.at_; }
+    bool operator!=(const iterator& o) const { return at_ != o.at_; }
+
+  private:
+    const std::uint32_t* at_;
+    std::size_t width_;
+  };
+
+  Flat_simplices(const std::vector<std::uint32_t>& flat, std::size_t width)
+    : begin_(flat.data()), size_(flat.size() / width), width_(width)
+  {}
+
+  iterator begin() const { return iterator(begin_, width_); }
+  iterator end() const { return iterator(begin_ + size_ * width_, width_); }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  std::size_t width() const { return width_; }
+  const std::uint32_t* operator[](std::size_t i) const { return begin_ + i * width_; }
+
+private:
+  const std::uint32_t* begin_;
+  std::size_t size_, width_;
+};
 
 inline void sort_flat_simplices(std::vector<std::uint32_t>& flat, std::size_t width)
 {

@@ -46,12 +46,10 @@ class Inconsistency_remover
   using Search = Simplicial_complex_d::Neighbor_search_d;
 
 public:
-  Inconsistency_remover(Star_state& state, const Removal_settings& settings,
+  Inconsistency_remover(Star_set& set, const Removal_settings& settings,
                         Simplicial_complex_d::internal::Progress_reporter& progress)
-    : s_(state), settings_(settings), progress_(progress), attempts_(state.points.size(), 0),
-      max_weight_(max_weight(state, settings.omega)),
-      touched_(state.points, state.bases, state.squared_weights, state.stars, state.max_squared_radius, state.truncated,
-               state.k, max_weight_)
+    : s_(set), settings_(settings), progress_(progress), attempts_(set.size(), 0),
+      max_weight_(max_weight(set, settings.omega)), touched_(set, max_weight_)
   {
     max_move_ = std::sqrt(max_weight_);  // moves are capped likewise
   }
@@ -64,7 +62,7 @@ private:
   // Weight ranges are capped at omega^2 times the 99th percentile of l_p^2:
   // the certificates hold against the largest weight, which one isolated
   // point would otherwise make large for all.
-  static double max_weight(const Star_state& s, double omega)
+  static double max_weight(const Star_set& s, double omega)
   {
     std::vector<double> l2(s.nearest_squared_distance);
     std::nth_element(l2.begin(), l2.begin() + std::ptrdiff_t(l2.size() * 99 / 100), l2.end());
@@ -181,7 +179,7 @@ private:
                             std::pow(random.uniform(), 1. / double(k)) / (std::sqrt(norm) + 1e-300);
       const double* basis = s_.bases.data() + std::size_t(p) * D * k;
       double* x = s_.points.point_data(p);
-      const double* x0 = s_.original.point(p);
+      const double* x0 = s_.original().point(p);
       for(std::size_t c = 0; c < D; ++c) {
         x[c] = x0[c];
         for(std::size_t j = 0; j < k; ++j) x[c] += radius * g[j] * basis[j * D + c];
@@ -193,8 +191,7 @@ private:
   // false, no star changed, when the rounds' deadline comes first.
   bool recompute(const std::vector<std::uint32_t>& subset)
   {
-    Star_pass_input in{s_.points, *search_, s_.k, 0, s_.initial_neighbors};
-    in.reach_factor = s_.reach_factor;
+    Star_pass_input in = star_pass_input(s_, *search_, 0);
     in.squared_weights = &s_.squared_weights;
     in.max_squared_weight = max_weight_;
     std::vector<Star_pass_output> out(subset.size());
@@ -220,19 +217,18 @@ private:
   // when the rounds' deadline comes first.
   bool skyline_round(const std::vector<std::uint32_t>& q, std::vector<std::uint32_t>& chosen)
   {
-    const Weighted_stars stars{s_.points, s_.bases, s_.squared_weights, s_.stars, s_.k};
-    std::vector<char> blocked(s_.points.size(), 0);
+    std::vector<char> blocked(s_.size(), 0);
     for(std::uint32_t p : q) {
       if(blocked[p]) continue;
       chosen.push_back(p);
-      for(std::uint32_t v : stars.link_of(p)) blocked[v] = 1;
+      for(std::uint32_t v : s_.link_of(p)) blocked[v] = 1;
     }
     std::vector<double> new_weight(chosen.size());
     std::atomic<bool> late{false};
     Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(chosen.size(), [&](std::size_t c) {
       if(late.load(std::memory_order_relaxed)) return;
       if(!before(rounds_deadline_)) { late = true; return; }
-      new_weight[c] = skyline_weight(stars, chosen[c], weight_range(chosen[c]));
+      new_weight[c] = skyline_weight(s_, chosen[c], weight_range(chosen[c]));
     }, 4);
     if(late) return false;
     // Where the skyline keeps the weight the point already has, its
@@ -296,7 +292,7 @@ private:
     return true;
   }
 
-  Star_state& s_;
+  Star_set& s_;
   Clock::time_point start_ = Clock::now();
   Removal_settings settings_;
   // The rounds stop at four fifths of the time limit: the last repair has the rest.
@@ -370,10 +366,10 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
 
 // Declared in internal/Removal_types.h.
 template <class ConcurrencyTag>
-Removal_outcome remove_inconsistencies_of(Star_state& state, const Removal_settings& settings,
+Removal_outcome remove_inconsistencies_of(Star_set& set, const Removal_settings& settings,
                                           Simplicial_complex_d::internal::Progress_reporter& progress)
 {
-  return Inconsistency_remover<ConcurrencyTag>(state, settings, progress).run();
+  return Inconsistency_remover<ConcurrencyTag>(set, settings, progress).run();
 }
 
 } // namespace internal

@@ -12,6 +12,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
@@ -24,22 +25,18 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 // The distinct inconsistent configurations (k + 2 sorted ids each, flat, sorted).
-inline std::vector<std::uint32_t> inconsistent_configurations(const Simplicial_complex_d::Point_cloud_d& points,
-                                                              const std::vector<double>& bases,
-                                                              const std::vector<double>& squared_weights,
-                                                              const std::vector<std::vector<std::uint32_t>>& stars,
-                                                              const std::vector<std::uint32_t>& inconsistent, int k)
+inline std::vector<std::uint32_t> inconsistent_configurations(const Star_set& set)
 {
-  const std::size_t D = points.dimension(), width = std::size_t(k) + 1;
+  const std::size_t D = set.dimension(), width = set.width();
+  const Simplicial_complex_d::Point_cloud_d& points = set.points;
+  const std::vector<double>& squared_weights = set.squared_weights;
+  const std::vector<std::vector<std::uint32_t>>& stars = set.stars;
   std::vector<std::uint32_t> found;
-  for(std::size_t s = 0; s < inconsistent.size(); s += width) {
-    const std::uint32_t* sigma = inconsistent.data() + s;
+  for(const std::uint32_t* sigma : set.inconsistent_simplices()) {
     for(std::size_t i = 0; i < width; ++i) {
       const std::uint32_t q = sigma[i];
       if(flat_contains(stars[q], sigma, width)) continue;
-      Eigen::Map<const Eigen::MatrixXd> basis(bases.data() + std::size_t(q) * D * std::size_t(k),
-                                              Eigen::Index(D), k);
-      const Power_center c = power_center_on_plane(points, squared_weights, sigma, k, points.point(q), basis);
+      const Power_center c = power_center_on_plane(points, squared_weights, sigma, set.k, points.point(q), set.basis(q));
       if(!std::isfinite(c.squared_radius)) continue;
       std::uint32_t best = std::uint32_t(-1);
       double best_power = c.squared_radius;

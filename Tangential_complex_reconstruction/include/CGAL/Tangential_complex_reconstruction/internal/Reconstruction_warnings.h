@@ -11,6 +11,7 @@
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
@@ -28,12 +29,11 @@ namespace internal {
 // `factor` times the largest local spacing of their vertices. Each is counted
 // once: from the star of its smallest vertex, or from `inconsistent` (flat)
 // when that star lacks it.
-inline std::size_t count_long_simplices(const Simplicial_complex_d::Point_cloud_d& points,
-                                        const std::vector<std::vector<std::uint32_t>>& stars,
-                                        const std::vector<std::uint32_t>& inconsistent,
-                                        const std::vector<double>& squared_spacing, int k, double factor)
+inline std::size_t count_long_simplices(const Star_set& set, double factor)
 {
-  const std::size_t w = std::size_t(k) + 1, D = points.dimension();
+  const std::size_t w = set.width(), D = set.dimension();
+  const Simplicial_complex_d::Point_cloud_d& points = set.points;
+  const std::vector<double>& squared_spacing = set.squared_spacing;
   auto is_long = [&](const std::uint32_t* s) {
     double spacing2 = 0, longest2 = 0;
     for(std::size_t a = 0; a < w; ++a) {
@@ -50,11 +50,11 @@ inline std::size_t count_long_simplices(const Simplicial_complex_d::Point_cloud_
     return longest2 > factor * factor * spacing2;
   };
   std::size_t count = 0;
-  for(std::uint32_t p = 0; p < stars.size(); ++p)
-    for(std::size_t i = 0; i < stars[p].size(); i += w)
-      if(stars[p][i] == p) count += is_long(stars[p].data() + i);
-  for(std::size_t i = 0; i < inconsistent.size(); i += w)
-    if(!flat_contains(stars[inconsistent[i]], inconsistent.data() + i, w)) count += is_long(inconsistent.data() + i);
+  for(std::uint32_t p = 0; p < set.size(); ++p)
+    for(const std::uint32_t* s : set.star(p))
+      if(s[0] == p) count += is_long(s);
+  for(const std::uint32_t* s : set.inconsistent_simplices())
+    if(!flat_contains(set.stars[s[0]], s, w)) count += is_long(s);
   return count;
 }
 

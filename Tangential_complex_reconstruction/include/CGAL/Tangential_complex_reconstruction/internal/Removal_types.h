@@ -2,16 +2,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The removal of inconsistencies as the tangential complex calls it: its
-// state, settings and outcome, and its declaration (the definition, with
+// settings and outcome, and its declaration (the definition, with
 // the local triangulations and the repair, is in Inconsistency_removal.h).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_REMOVAL_TYPES_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_REMOVAL_TYPES_H
 
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
+#include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Rim_inconsistencies.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
-#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
 
 #include <CGAL/tags.h>
@@ -59,23 +60,6 @@ struct Repair_outcome
   }
 };
 
-// The stars and what they depend on, owned by the tangential complex.
-struct Star_state
-{
-  Simplicial_complex_d::Point_cloud_d& points;     // current positions
-  const Simplicial_complex_d::Point_cloud_d& original;
-  std::vector<double>& bases;                       // D x k per point (not written: given to the star pass)
-  std::vector<std::vector<std::uint32_t>>& stars;
-  std::vector<double>& max_squared_radius;          // of each star's cells, or its reach (internal::reach_of_star())
-  std::vector<char>& truncated;                     // stars with cells left out beyond their reach
-  std::vector<double>& squared_weights;
-  const std::vector<double>& nearest_squared_distance;  // l_p^2
-  std::vector<std::uint32_t>& inconsistent;
-  int k;
-  std::size_t initial_neighbors;
-  double reach_factor;  // of the stars, in units of the local spacing
-};
-
 struct Removal_settings
 {
   Inconsistency_removal_strategy strategy = Inconsistency_removal_strategy::automatic;
@@ -99,18 +83,44 @@ struct Removal_outcome
   Repair_outcome repair;
 };
 
-// Removes the inconsistencies of `state`, round after round (Inconsistency_remover).
+// What the removal did, added to the statistics of the tangential complex.
+inline void add_to_statistics(const Removal_outcome& outcome, Statistics& statistics)
+{
+  statistics.removal_rounds += outcome.rounds;
+  statistics.removal_changed_points += outcome.changed_points;
+  statistics.removal_recomputed_stars += outcome.recomputed_stars;
+  statistics.removal_time_limit_reached = outcome.time_limit_reached;
+  statistics.removal_round_undone = outcome.round_undone;
+  statistics.removal_seconds += outcome.seconds;
+  statistics.inconsistent_simplices_before_repair = outcome.inconsistent_before_repair;
+  const Repair_outcome& r = outcome.repair;
+  statistics.repair_regions = r.regions;
+  statistics.repaired_regions = r.repaired_regions;
+  statistics.repair_added_simplices = r.added_simplices;
+  statistics.repair_removed_simplices = r.removed_simplices;
+  statistics.repair_boundary_regions = r.boundary_regions;
+  statistics.repair_retriangulated_regions = r.retriangulated_regions;
+  statistics.repair_reinserted_vertices = r.reinserted_vertices;
+  statistics.repair_left_out_vertices = r.left_out_vertices;
+  statistics.repair_refused_fillings = r.refused_fillings;
+  statistics.repair_untried_regions = r.untried_regions;
+  statistics.repair_seconds += outcome.repair_seconds;
+  statistics.trimmed_rim_simplices = outcome.rim.trimmed;
+  statistics.added_rim_simplices = outcome.rim.added;
+}
+
+// Removes the inconsistencies of the stars of `set`, round after round (Inconsistency_remover).
 template <class ConcurrencyTag>
-Removal_outcome remove_inconsistencies_of(Star_state& state, const Removal_settings& settings,
+Removal_outcome remove_inconsistencies_of(Star_set& set, const Removal_settings& settings,
                                           Simplicial_complex_d::internal::Progress_reporter& progress);
 
 // Compiled once by Explicit_instantiations.h (see internal/Star_pass.h).
 #ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
 extern template Removal_outcome remove_inconsistencies_of<CGAL::Sequential_tag>(
-  Star_state&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
+  Star_set&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
 #ifdef CGAL_LINKED_WITH_TBB
 extern template Removal_outcome remove_inconsistencies_of<CGAL::Parallel_tag>(
-  Star_state&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
+  Star_set&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
 #endif
 #endif
 

@@ -12,6 +12,7 @@
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 #include <CGAL/Simplicial_complex_d/internal/Skyline.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -25,25 +26,6 @@
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
-
-// The vertices of the stars, with their tangent spaces and weights.
-struct Weighted_stars
-{
-  const Simplicial_complex_d::Point_cloud_d& points;
-  const std::vector<double>& bases;  // D x k per point
-  const std::vector<double>& squared_weights;
-  const std::vector<std::vector<std::uint32_t>>& stars;
-  int k;
-
-  // The vertices of the star of q, q included, sorted.
-  std::vector<std::uint32_t> link_of(std::uint32_t q) const
-  {
-    std::vector<std::uint32_t> link(stars[q]);
-    std::sort(link.begin(), link.end());
-    link.erase(std::unique(link.begin(), link.end()), link.end());
-    return link;
-  }
-};
 
 // Writes the union of two sorted cells into tau when they share a facet
 // (their union has k + 2 vertices).
@@ -63,16 +45,16 @@ inline bool union_of_adjacent(const std::uint32_t* a, const std::uint32_t* b, st
 // p flip as p's weight varies: pairs of cells sharing a facet in the star
 // of p or of a vertex of its link (a facet of a star cell opposite its
 // point is shared in the stars of the facet's vertices). Sorted, flat.
-inline std::vector<std::uint32_t> configurations_around(const Weighted_stars& w, std::uint32_t p)
+inline std::vector<std::uint32_t> configurations_around(const Star_set& set, std::uint32_t p)
 {
-  const std::size_t width = std::size_t(w.k) + 1;
-  std::vector<std::uint32_t> taus, around = w.link_of(p), tau(width + 1);
+  const std::size_t width = set.width();
+  std::vector<std::uint32_t> taus, around = set.link_of(p), tau(width + 1);
   if(around.empty()) around.push_back(p);
   for(std::uint32_t r : around) {
-    const std::vector<std::uint32_t>& star = w.stars[r];
-    for(std::size_t a = 0; a < star.size(); a += width)
-      for(std::size_t b = a + width; b < star.size(); b += width) {
-        if(!union_of_adjacent(star.data() + a, star.data() + b, width, tau.data())) continue;
+    const Flat_simplices star = set.star(r);
+    for(std::size_t a = 0; a < star.size(); ++a)
+      for(std::size_t b = a + 1; b < star.size(); ++b) {
+        if(!union_of_adjacent(star[a], star[b], width, tau.data())) continue;
         if(std::binary_search(tau.begin(), tau.end(), p)) taus.insert(taus.end(), tau.begin(), tau.end());
       }
   }
@@ -82,24 +64,21 @@ inline std::vector<std::uint32_t> configurations_around(const Weighted_stars& w,
 }
 
 // The squared weight in [0, range] of p at the highest point of the skyline of its configurations.
-inline double skyline_weight(const Weighted_stars& w, std::uint32_t p, double range)
+inline double skyline_weight(const Star_set& set, std::uint32_t p, double range)
 {
-  const std::vector<std::uint32_t> taus = configurations_around(w, p);
-  const std::size_t D = w.points.dimension(), tau_width = std::size_t(w.k) + 2;
+  const std::vector<std::uint32_t> taus = configurations_around(set, p);
+  const std::size_t tau_width = set.width() + 1;
   std::vector<Simplicial_complex_d::internal::Weight_interval> intervals;
-  for(std::size_t t = 0; t < taus.size(); t += tau_width) {
-    const std::uint32_t* tau = taus.data() + t;
+  for(const std::uint32_t* tau : Flat_simplices(taus, tau_width)) {
     double low = std::numeric_limits<double>::infinity(), high = -low;
     for(std::size_t i = 0; i < tau_width; ++i) {
-      Eigen::Map<const Eigen::MatrixXd> basis(w.bases.data() + std::size_t(tau[i]) * D * std::size_t(w.k),
-                                              Eigen::Index(D), w.k);
-      auto flip = flip_weight(w.points, w.squared_weights, tau, w.k, p, w.points.point(tau[i]), basis);
+      auto flip = flip_weight(set.points, set.squared_weights, tau, set.k, p, set.points.point(tau[i]), set.basis(tau[i]));
       if(!flip) continue;
       low = (std::min)(low, *flip);
       high = (std::max)(high, *flip);
     }
     if(low < high)
-      intervals.push_back({low, high, Simplicial_complex_d::simplex_shape(w.points, tau, tau + tau_width).thickness});
+      intervals.push_back({low, high, Simplicial_complex_d::simplex_shape(set.points, tau, tau + tau_width).thickness});
   }
   return Simplicial_complex_d::internal::highest_point_of_skyline(intervals, range).weight;
 }

@@ -8,6 +8,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_PASS_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_star_result.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -43,6 +44,15 @@ struct Star_pass_input
 
   double squared_weight(std::uint32_t i) const { return squared_weights ? (*squared_weights)[i] : 0.; }
 };
+
+// The input of a pass over the stars of `set`, without weights; pca_neighbors 0: the tangent spaces are set's.
+inline Star_pass_input star_pass_input(const Star_set& set, const Simplicial_complex_d::Neighbor_search_d& search,
+                                       std::size_t pca_neighbors)
+{
+  Star_pass_input in{set.points, search, set.k, pca_neighbors, set.initial_neighbors};
+  in.reach_factor = set.reach_factor;
+  return in;
+}
 
 // What the pass found at one point.
 struct Star_pass_output

@@ -11,6 +11,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_TOUCHED_STARS_H
 
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -31,14 +32,9 @@ template <class ConcurrencyTag>
 class Touched_stars
 {
 public:
-  // max_squared_radius: of each star's cells; max_weight: a bound on all weights.
-  Touched_stars(const Simplicial_complex_d::Point_cloud_d& points, const std::vector<double>& bases,
-                const std::vector<double>& squared_weights, const std::vector<std::vector<std::uint32_t>>& stars,
-                const std::vector<double>& max_squared_radius, const std::vector<char>& truncated, int k,
-                double max_weight)
-    : points_(points), bases_(bases), weights_(squared_weights), stars_(stars), max_r2_(max_squared_radius),
-      truncated_(truncated), k_(k),
-      max_weight_(max_weight), centers_(points.size()), valid_(points.size(), 0)
+  // max_weight: a bound on all weights, present and future.
+  Touched_stars(const Star_set& set, double max_weight)
+    : set_(set), max_weight_(max_weight), centers_(set.size()), valid_(set.size(), 0)
   {}
 
   // Whether go_on stopped the last call.
@@ -78,7 +74,7 @@ public:
       const std::uint32_t q = changed[c];
       std::vector<std::uint32_t> kept{q};
       for(std::uint32_t p : candidates[c]) {
-        const std::vector<std::uint32_t>& star = stars_[p];
+        const std::vector<std::uint32_t>& star = set_.stars[p];
         if((vertices && std::find(star.begin(), star.end(), q) != star.end()) || (conflicts && breaks(q, p)))
           kept.push_back(p);
       }
@@ -100,11 +96,11 @@ private:
   std::vector<std::vector<std::uint32_t>> within_reach(const Simplicial_complex_d::Neighbor_search_d& search,
                                                        const std::vector<std::uint32_t>& changed, Late& late) const
   {
-    const std::size_t n = points_.size();
+    const std::size_t n = set_.size();
     std::vector<double> radius(n), finite;
     for(std::size_t p = 0; p < n; ++p) {
-      const double r2 = max_r2_[p];
-      radius[p] = std::sqrt((std::max)(0., r2 + weights_[p])) + std::sqrt((std::max)(0., r2 + max_weight_));
+      const double r2 = set_.max_squared_radius[p];
+      radius[p] = std::sqrt((std::max)(0., r2 + set_.squared_weights[p])) + std::sqrt((std::max)(0., r2 + max_weight_));
       if(std::isfinite(radius[p])) finite.push_back(radius[p]);
     }
     double cap = 0;
@@ -131,14 +127,14 @@ private:
   // A truncated star may gain a cell from any point within its reach.
   bool breaks(std::uint32_t q, std::uint32_t p) const
   {
-    if(truncated_[p]) return true;
-    const std::size_t D = points_.dimension();
-    Eigen::Map<const Eigen::VectorXd> xq(points_.point(q), Eigen::Index(D));
+    if(set_.truncated[p]) return true;
+    const std::size_t D = set_.dimension();
+    Eigen::Map<const Eigen::VectorXd> xq(set_.points.point(q), Eigen::Index(D));
     const std::vector<double>& cells = centers_[p];
     for(std::size_t i = 0; i < cells.size(); i += D + 1) {
       const double r2 = cells[i + D];
       if(!std::isfinite(r2)) return true;
-      const double power = (Eigen::Map<const Eigen::VectorXd>(cells.data() + i, Eigen::Index(D)) - xq).squaredNorm() - weights_[q];
+      const double power = (Eigen::Map<const Eigen::VectorXd>(cells.data() + i, Eigen::Index(D)) - xq).squaredNorm() - set_.squared_weights[q];
       if(power < r2 + 1e-9 * (std::abs(r2) + std::abs(power))) return true;  // ties count as breaking
     }
     return false;
@@ -147,26 +143,19 @@ private:
   // The power centers (D coordinates, then the squared radius) of the cells of the star of p.
   void compute_centers(std::uint32_t p)
   {
-    const std::size_t D = points_.dimension(), width = std::size_t(k_) + 1;
-    Eigen::Map<const Eigen::MatrixXd> basis(bases_.data() + std::size_t(p) * D * std::size_t(k_), Eigen::Index(D), k_);
+    const std::size_t D = set_.dimension();
+    const Eigen::Map<const Eigen::MatrixXd> basis = set_.basis(p);
     std::vector<double>& cells = centers_[p];
     cells.clear();
-    const std::vector<std::uint32_t>& star = stars_[p];
-    for(std::size_t i = 0; i < star.size(); i += width) {
-      Power_center c = power_center_on_plane(points_, weights_, star.data() + i, k_, points_.point(p), basis);
+    for(const std::uint32_t* cell : set_.star(p)) {
+      Power_center c = power_center_on_plane(set_.points, set_.squared_weights, cell, set_.k, set_.points.point(p), basis);
       if(c.center.size() == 0) c.center = Eigen::VectorXd::Zero(Eigen::Index(D));
       cells.insert(cells.end(), c.center.data(), c.center.data() + D);
       cells.push_back(c.squared_radius);
     }
   }
 
-  const Simplicial_complex_d::Point_cloud_d& points_;
-  const std::vector<double>& bases_;
-  const std::vector<double>& weights_;
-  const std::vector<std::vector<std::uint32_t>>& stars_;
-  const std::vector<double>& max_r2_;
-  const std::vector<char>& truncated_;
-  int k_;
+  const Star_set& set_;
   double max_weight_;
   std::vector<std::vector<double>> centers_;  // of the stars, computed when needed
   std::vector<char> valid_;
