@@ -45,6 +45,8 @@ public:
   void closure() override { delete dock_; dock_ = nullptr; }
 
 private:
+  using Reconstruction = WC::Multiscale_witness_reconstruction<WC::Euclidean_metric, CGAL::Parallel_tag>;
+
   static WC::Multiscale_options options_of(const Witness_settings& s)
   {
     WC::Multiscale_options o;
@@ -76,20 +78,23 @@ private:
       return;
     }
     WC::Multiscale_result r;
+    auto metric = std::make_unique<WC::Euclidean_metric>(*input);
+    std::unique_ptr<Reconstruction> reconstruction;
     std::optional<manifold_tools::Surface_choice> surface;
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
       WC::Multiscale_options o = options_of(s);
       o.callback = callback;
-      r = WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(WC::Euclidean_metric(*input), std::size_t(s.landmarks), s.k + 1, o);
-      if(r.stopped) throw SC::Cancelled("landmarks");
+      reconstruction = std::make_unique<Reconstruction>(*metric, s.k + 1, o);
+      reconstruction->insert_landmarks(std::size_t(s.landmarks));
+      if(reconstruction->stopped()) throw SC::Cancelled("landmarks");
+      r = reconstruction->result();
       if(s.k == 2 && manifold_tools::surface_possible(r.plateau)) {
-        const WC::Euclidean_metric metric(*input);
         std::vector<double> weights;
-        surface = manifold_tools::choose_surface(metric, r, false, [&](const std::vector<std::size_t>& at, double radius)
+        surface = manifold_tools::choose_surface(*metric, r, false, [&](const std::vector<std::size_t>& at, double radius)
                                                                        -> const std::vector<double>& {
-          weights = WC::weighted_witness_complex(metric, at, 2, manifold_tools::plateau_weighting(s.relaxation, radius, callback)).weights;
+          weights = WC::weighted_witness_complex(*metric, at, 2, manifold_tools::plateau_weighting(s.relaxation, radius, callback)).weights;
           return weights;
         });
       }
@@ -108,6 +113,8 @@ private:
     input_ = input;
     settings_ = s;
     result_ = std::move(r);
+    reconstruction_ = std::move(reconstruction);  // before its metric: it refers to it
+    metric_ = std::move(metric);
     name_ = item->name();
     item->set_visible(false);  // the landmarks and the complex show it
     scene_->item_changed(scene_->main_selection_index());
@@ -136,10 +143,7 @@ private:
   {
     const WC::Scale_step& st = result_.steps[step];
     const std::vector<std::size_t> landmarks(result_.landmarks.begin(), result_.landmarks.begin() + std::ptrdiff_t(st.landmarks));
-    if(complex.number_of_simplices() == 0 && st.landmarks > 0) {
-      const double value = std::isfinite(st.radius) ? settings_.relaxation * st.radius : 0.;
-      complex = WC::multiscale_complex_from_scratch(WC::Euclidean_metric(*input_), landmarks, settings_.k + 1, options_of(settings_), value);
-    }
+    if(complex.number_of_simplices() == 0 && st.landmarks > 0) complex = reconstruction_->complex_at(step);
     // Dimensions 0 to k: the (k+1)-simplices are there to fill k-cycles, and
     // nothing fills theirs, so b_(k+1) means nothing.
     std::vector<std::size_t> betti = SC::betti_numbers(complex);
@@ -221,6 +225,9 @@ private:
   Shared_points input_;
   Witness_settings settings_;
   WC::Multiscale_result result_;
+  // The run the steps come from (it finds the complex of any step); it refers to metric_.
+  std::unique_ptr<WC::Euclidean_metric> metric_;
+  std::unique_ptr<Reconstruction> reconstruction_;
   QString name_;
   // The complex and landmark items shown (the scene owns them).
   const Scene_item *shown_ = nullptr, *shown_landmarks_ = nullptr, *surface_ = nullptr;

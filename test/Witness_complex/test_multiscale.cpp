@@ -423,7 +423,7 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
         if(step.landmarks % 7 != 3) return;  // every 7th step keeps the test short
         const std::vector<std::size_t> prefix(order.begin(), order.begin() + std::ptrdiff_t(step.landmarks));
         const double value = std::isfinite(step.radius) ? relaxation * step.radius : 0.;
-        const SC::Abstract_simplicial_complex rebuilt = WC::multiscale_complex_from_scratch(metric, prefix, 3, o, value);
+        const SC::Abstract_simplicial_complex rebuilt = WC::internal::multiscale_complex_from_scratch(metric, prefix, 3, o, value);
         ASSERT_EQ(c.f_vector(), rebuilt.f_vector()) << WC::complex_name(kind) << ", " << relaxation << ", step " << step.landmarks;
         for(int d = 0; d <= c.dimension(); ++d)
           for(SC::Simplex_handle s : c.simplices(d)) ASSERT_TRUE(rebuilt.find(c.vertices(s)));
@@ -434,7 +434,7 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
       EXPECT_EQ(r.steps.size(), 120u);
       const std::vector<std::size_t> at_plateau(order.begin(), order.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
       const SC::Abstract_simplicial_complex rebuilt =
-          WC::multiscale_complex_from_scratch(metric, at_plateau, 3, o, relaxation * r.plateau.radius_to);
+          WC::internal::multiscale_complex_from_scratch(metric, at_plateau, 3, o, relaxation * r.plateau.radius_to);
       EXPECT_EQ(r.complex.f_vector(), rebuilt.f_vector()) << WC::complex_name(kind) << ", " << relaxation;
       EXPECT_GT(r.plateau.landmarks_to, r.plateau.landmarks_from);
     }
@@ -467,6 +467,47 @@ TEST(Multiscale, ParallelEqualsSequential)
   }
 }
 #endif
+
+// The class run step by step is the free function: the same steps, plateau
+// and complex, whether its landmarks come one at a time or all at once; a
+// step's complex is the one rebuilt from scratch; no landmark is left once
+// every point is one.
+TEST(Multiscale, StepByStepEqualsTheFreeFunction)
+{
+  const SC::Point_cloud_d sphere = SC::sample_sphere(3000, 2, 1., 5);
+  const WC::Euclidean_metric metric(sphere);
+  for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::lazy}) {
+    const WC::Multiscale_options o = settings(0, 0.1, kind);
+    const WC::Multiscale_result whole = WC::multiscale_witness_reconstruction(metric, 150, 3, o);
+    WC::Multiscale_witness_reconstruction<WC::Euclidean_metric> run(metric, 3, o);
+    std::size_t inserted = 0;
+    while(run.number_of_landmarks() < 150 && run.insert_next_landmark()) ++inserted;
+    EXPECT_EQ(inserted, 150u);
+    const WC::Multiscale_result r = run.result();
+    ASSERT_EQ(r.steps.size(), whole.steps.size()) << WC::complex_name(kind);
+    for(std::size_t i = 0; i < r.steps.size(); ++i) {
+      EXPECT_EQ(r.steps[i].radius, whole.steps[i].radius);
+      EXPECT_EQ(r.steps[i].simplices, whole.steps[i].simplices) << WC::complex_name(kind) << ", step " << i;
+      EXPECT_EQ(r.steps[i].betti_numbers, whole.steps[i].betti_numbers) << WC::complex_name(kind) << ", step " << i;
+    }
+    EXPECT_EQ(r.landmarks, whole.landmarks);
+    EXPECT_EQ(run.plateau().betti_numbers, Betti({1, 0, 1})) << WC::complex_name(kind);
+    EXPECT_EQ(r.plateau.last_step, whole.plateau.last_step);
+    EXPECT_EQ(r.complex.f_vector(), whole.complex.f_vector());
+    EXPECT_EQ(run.complex_at(r.plateau.last_step).f_vector(), whole.complex.f_vector());
+    const std::size_t step = r.plateau.first_step;
+    const std::vector<std::size_t> first(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.steps[step].landmarks));
+    EXPECT_EQ(run.complex_at(step).f_vector(),
+              WC::internal::multiscale_complex_from_scratch(metric, first, 3, run.options(), 0.1 * r.steps[step].radius).f_vector());
+  }
+  const SC::Point_cloud_d few = SC::sample_sphere(5, 2, 1., 5);
+  const WC::Euclidean_metric small(few);
+  WC::Multiscale_witness_reconstruction<WC::Euclidean_metric> run(small, 2);
+  EXPECT_EQ(run.insert_landmarks(10), 5u);
+  EXPECT_FALSE(run.insert_next_landmark());
+  EXPECT_EQ(run.steps().size(), 5u);
+  EXPECT_FALSE(run.stopped());
+}
 
 // The steps of few landmarks, found from scratch, are those the counts give:
 // the same steps, plateau and complex with none, the default (16) and the

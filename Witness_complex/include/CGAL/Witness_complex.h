@@ -10,7 +10,9 @@
 #include <CGAL/Witness_complex/Landmarks.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Metric_spaces.h>
+#include <CGAL/Witness_complex/Multiscale_options.h>
 #include <CGAL/Witness_complex/Multiscale_reconstruction.h>
+#include <CGAL/Witness_complex/Multiscale_witness_reconstruction.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Relaxed_witness_complex.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
