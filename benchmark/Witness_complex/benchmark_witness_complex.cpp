@@ -79,9 +79,7 @@ Measure ours_multiscale(const SC::Point_cloud_d& points, std::size_t L, int dime
 {
   Measure r;
   auto t = std::chrono::steady_clock::now();
-  WC::Multiscale_options o;
-  o.growth = growth;
-  o.relaxation = 0.1;
+  const auto o = WC::parameters::growth(growth).relaxation(0.1);
   const WC::Euclidean_metric metric(points);
   const WC::Multiscale_result m = parallel ? WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, L, dimension + 1, o)
                                            : WC::multiscale_witness_reconstruction(metric, L, dimension + 1, o);

@@ -47,15 +47,17 @@ public:
 private:
   using Reconstruction = WC::Multiscale_witness_reconstruction<WC::Euclidean_metric, CGAL::Parallel_tag>;
 
-  static WC::Multiscale_options options_of(const Witness_settings& s)
+  // The named parameters of the dialog's settings, with `callback`.
+  static auto parameters_of(const Witness_settings& s, const SC::Progress_callback& callback)
   {
-    WC::Multiscale_options o;
-    o.complex = s.complex == "strong" ? WC::Multiscale_complex::strong : s.complex == "lazy" ? WC::Multiscale_complex::lazy
-                                                                                            : WC::Multiscale_complex::weak;
-    o.relaxation = s.relaxation;
-    o.growth = s.growth;
-    o.closed_manifold = s.closed;
-    return o;
+    const WC::Multiscale_complex kind = s.complex == "strong" ? WC::Multiscale_complex::strong
+                                        : s.complex == "lazy" ? WC::Multiscale_complex::lazy
+                                                              : WC::Multiscale_complex::weak;
+    return WC::parameters::witness_complex_kind(kind)
+      .relaxation(s.relaxation)
+      .growth(s.growth)
+      .closed_manifold(s.closed)
+      .callback(callback);
   }
 
   void run()
@@ -84,9 +86,7 @@ private:
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
-      WC::Multiscale_options o = options_of(s);
-      o.callback = callback;
-      reconstruction = std::make_unique<Reconstruction>(*metric, s.k + 1, o);
+      reconstruction = std::make_unique<Reconstruction>(*metric, s.k + 1, parameters_of(s, callback));
       reconstruction->insert_landmarks(std::size_t(s.landmarks));
       if(reconstruction->stopped()) throw SC::Cancelled("landmarks");
       r = reconstruction->result();
@@ -94,7 +94,7 @@ private:
         std::vector<double> weights;
         surface = manifold_tools::choose_surface(*metric, r, false, [&](const std::vector<std::size_t>& at, double radius)
                                                                        -> const std::vector<double>& {
-          weights = WC::weighted_witness_complex(*metric, at, 2, manifold_tools::plateau_weighting(s.relaxation, radius, callback)).weights;
+          weights = WC::weighted_witness_complex(*metric, at, 2, manifold_tools::plateau_weighting(s.relaxation, radius, callback).parameters()).weights;
           return weights;
         });
       }
@@ -200,7 +200,7 @@ private:
   void show_plot()
   {
     std::vector<Betti_plot_step> steps;
-    const WC::Plateau_rule rule = WC::plateau_rule(options_of(settings_));
+    const WC::Plateau_rule& rule = reconstruction_->plateau_rule();
     for(const WC::Scale_step& s : result_.steps) steps.push_back({s.landmarks, s.radius, s.betti_numbers, WC::coarse_step(s, rule)});
     if(!dock_) {
       dock_ = new QDockWidget("Betti numbers against scale", main_window_);

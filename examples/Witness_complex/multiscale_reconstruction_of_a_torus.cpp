@@ -20,10 +20,10 @@ int main()
 
   // The defaults: the weak complex relaxed by a tenth of the scale (a surface
   // needs it), the coarse steps (complexes nearly a cone) on no plateau.
-  WC::Multiscale_options options;
-  options.growth = 0.02;  // Betti numbers each time the landmarks grow by 2%
-  // Complexes up to dimension 3, so that the Betti numbers of dimensions 0 to 2 are right.
-  const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(torus), 500, 3, options);
+  // Complexes up to dimension 3, so that the Betti numbers of dimensions 0 to 2 are right;
+  // Betti numbers each time the landmarks grow by 2%.
+  const WC::Multiscale_result r =
+    WC::multiscale_witness_reconstruction(WC::Euclidean_metric(torus), 500, 3, WC::parameters::growth(0.02));
 
   std::cout << r.steps.size() << " steps up to " << r.landmarks.size() << " landmarks\nplateau: Betti numbers";
   for(std::size_t b : r.plateau.betti_numbers) std::cout << ' ' << b;

@@ -118,13 +118,12 @@ int main(int argc, char** argv)
     }
     auto t = std::chrono::steady_clock::now();
     const WC::Euclidean_metric metric(points);
-    WC::Multiscale_options settings;
-    settings.complex = complex_kind == "strong" ? WC::Multiscale_complex::strong
-                       : complex_kind == "lazy" ? WC::Multiscale_complex::lazy : WC::Multiscale_complex::weak;
-    settings.growth = growth;
-    if(relaxation < 0) relaxation = WC::default_relaxation(settings.complex, k + 1);
-    settings.relaxation = relaxation;
-    settings.closed_manifold = closed;
+    const WC::Multiscale_complex kind = complex_kind == "strong" ? WC::Multiscale_complex::strong
+                                        : complex_kind == "lazy" ? WC::Multiscale_complex::lazy
+                                                                 : WC::Multiscale_complex::weak;
+    if(relaxation < 0) relaxation = WC::default_relaxation(kind, k + 1);
+    const int lazy_nu = 2;
+    const double coarse_cone_fraction = 0.5;  // the package's default, said in the report
     manifold_tools::Progress_bar bar(!quiet);
     // The bar, and the time limit: a phase stopped by it keeps what it did.
     bool time_limit_reached = false;
@@ -133,7 +132,13 @@ int main(int argc, char** argv)
       if(time_limit > 0 && since(start) > time_limit) time_limit_reached = true;
       return !time_limit_reached;
     };
-    settings.callback = limited;
+    const auto settings = WC::parameters::witness_complex_kind(kind)
+                            .growth(growth)
+                            .relaxation(relaxation)
+                            .closed_manifold(closed)
+                            .lazy_nu(lazy_nu)
+                            .coarse_cone_fraction(coarse_cone_fraction)
+                            .callback(limited);
     const manifold_tools::Thread_limit limit(threads);
     report["threads"] = limit.threads();
     WC::Multiscale_result r = [&] {
@@ -149,12 +154,12 @@ int main(int argc, char** argv)
     // The weighted complex at the plateau's end, relaxed on power distances
     // as much as the plateau's complex is on distances.
     WC::Weighted_witness_result w;
-    WC::Weighted_witness_options weighting;
+    manifold_tools::Plateau_weighting weighting;
     std::size_t weighted_landmarks = 0;
     const auto weights_at = [&](const std::vector<std::size_t>& landmarks, double radius) -> const std::vector<double>& {
       if(weighted_landmarks != landmarks.size()) {  // landmarks are a prefix: their number tells them
         weighting = manifold_tools::plateau_weighting(relaxation, radius, limited);
-        w = WC::weighted_witness_complex(metric, landmarks, k, weighting);
+        w = WC::weighted_witness_complex(metric, landmarks, k, weighting.parameters());
         weighted_landmarks = landmarks.size();
       }
       return w.weights;
@@ -191,7 +196,7 @@ int main(int argc, char** argv)
     std::vector<std::size_t> betti = checks.betti_numbers;
     if(betti.size() > std::size_t(k) + 1) betti.resize(std::size_t(k) + 1);
     report["complex"] = {{"kind", complex_kind}, {"relaxed", relaxation > 0}, {"relaxation", relaxation}, {"max_dimension", k + 1}, {"closed", closed}};
-    if(complex_kind == "lazy") report["complex"]["nu"] = settings.lazy_nu;
+    if(complex_kind == "lazy") report["complex"]["nu"] = lazy_nu;
     report["complex"]["weighted"] = weighted;
     const double witnesses_per_landmark = weighted_landmarks > 0 ? double(points.size()) / double(weighted_landmarks) : 0.;
     if(weighted_landmarks > 0)
@@ -215,7 +220,7 @@ int main(int argc, char** argv)
                             {"length", p.length}, {"length_log_scale", p.length}, {"closed_manifold_betti", p.closed_manifold_betti}};
     };
     report["plateau"] = plateau_json(r.plateau);
-    report["plateau"]["coarse_cone_fraction"] = settings.coarse_cone_fraction;
+    report["plateau"]["coarse_cone_fraction"] = coarse_cone_fraction;
     report["plateau"]["taken_by_surfaces"] = !runner_up_warning.empty();
     report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
     const std::size_t filling = complex.number_of_simplices(k + 1);

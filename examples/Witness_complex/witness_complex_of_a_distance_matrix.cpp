@@ -39,9 +39,9 @@ int main()
   for(std::size_t b : SC::betti_numbers(weak)) std::cout << ' ' << b;
 
   // Relaxed, the witness complex gets triangles; the weights remove them (k = 1: every triangle is a sliver).
-  WC::Weighted_witness_options options;
-  options.relaxation = 0.002;  // on squared distances, a tenth of the squared landmark spacing
-  const WC::Weighted_witness_result w = WC::weighted_witness_complex(metric, L.landmarks, 1, options);
+  // A relaxation on squared distances of a tenth of the squared landmark spacing.
+  const WC::Weighted_witness_result w =
+    WC::weighted_witness_complex(metric, L.landmarks, 1, WC::parameters::relaxation(0.002));
   std::cout << "\nweighted witness complex: slivers " << w.slivers_without_weights << " without weights, " << w.slivers
             << " with; Betti numbers";
   for(std::size_t b : SC::betti_numbers(w.complex)) std::cout << ' ' << b;

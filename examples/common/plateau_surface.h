@@ -36,17 +36,33 @@ struct Plateau_surface
   bool found = false;
 };
 
-// The settings of the sliver-removing weights at a plateau's landmarks: the
-// relaxation on power distances matching a relaxation `rho` on distances at
-// the scale `r` (d <= d_j + rho r, for d_j about r, is
-// d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2).
-inline CGAL::Witness_complex::Weighted_witness_options
-plateau_weighting(double rho, double r, const CGAL::Simplicial_complex_d::Progress_callback& callback)
+// The settings of the sliver-removing weights at a plateau's landmarks, all
+// given explicitly so that the report can say them: the relaxation on power
+// distances matching a relaxation `rho` on distances at the scale `r`
+// (d <= d_j + rho r, for d_j about r, is d^2 <= d_j^2 + ((1 + rho)^2 - 1) r^2),
+// and the package's defaults for the rest.
+struct Plateau_weighting
 {
-  CGAL::Witness_complex::Weighted_witness_options o;
-  o.relaxation = ((1 + rho) * (1 + rho) - 1) * r * r;
-  o.callback = callback;
-  return o;
+  double relaxation = 0, max_relative_weight = 0.4, sliver_bound = 0.1;
+  int passes = 3;
+  CGAL::Simplicial_complex_d::Progress_callback callback;
+
+  auto parameters() const
+  {
+    return CGAL::Witness_complex::parameters::relaxation(relaxation)
+      .max_relative_weight(max_relative_weight)
+      .sliver_bound(sliver_bound)
+      .number_of_passes(passes)
+      .callback(callback);
+  }
+};
+
+inline Plateau_weighting plateau_weighting(double rho, double r, const CGAL::Simplicial_complex_d::Progress_callback& callback)
+{
+  Plateau_weighting w;
+  w.relaxation = ((1 + rho) * (1 + rho) - 1) * r * r;
+  w.callback = callback;
+  return w;
 }
 
 // How far Betti numbers are from the plateau's: the sum of the differences.

@@ -24,14 +24,9 @@ using Betti = std::vector<std::size_t>;
 
 namespace {
 
-WC::Multiscale_options settings(double growth, double relaxation = 0,
-                                WC::Multiscale_complex complex = WC::Multiscale_complex::weak)
+auto settings(double growth, double relaxation = 0, WC::Multiscale_complex complex = WC::Multiscale_complex::weak)
 {
-  WC::Multiscale_options o;
-  o.growth = growth;
-  o.relaxation = relaxation;
-  o.complex = complex;
-  return o;
+  return WC::parameters::growth(growth).relaxation(relaxation).witness_complex_kind(complex);
 }
 
 } // namespace
@@ -204,8 +199,7 @@ TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
       {"annulus", [&] { return SC::sample_annulus(5000, 0.5, 1., s); }, 2, {1, 1, 0}},
       {"sphere with three holes", [&] { return SC::sample_sphere_with_three_holes(5000, 0.5, s); }, 2, {1, 2, 0}},
       {"half 3-sphere", [&] { return SC::sample_hemisphere(8000, 3, 1., s); }, 3, {1, 0, 0, 0}}};
-  WC::Multiscale_options o;
-  o.growth = 0.02;  // a step each 2% more landmarks: the same plateaus, fewer Betti numbers to find
+  const auto o = WC::parameters::growth(0.02);  // a step each 2% more landmarks: the same plateaus, fewer Betti numbers to find
   for(const Case& c : cases) {
     const SC::Point_cloud_d points = c.points();
     const WC::Euclidean_metric metric(points);
@@ -218,8 +212,7 @@ TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
     b.resize(std::size_t(c.k) + 1, 0);
     EXPECT_EQ(b, c.betti) << c.name << ": the complex of the plateau";
     if(std::string(c.name).find("torus") != std::string::npos && c.k == 2 && points.dimension() == 3) {
-      WC::Multiscale_options every_step = o;
-      every_step.coarse_cone_fraction = 2;
+      const auto every_step = WC::parameters::growth(0.02).coarse_cone_fraction(2.);
       const WC::Multiscale_result coarse = WC::multiscale_witness_reconstruction(metric, 1000, 3, every_step);
       EXPECT_EQ(coarse.plateau.betti_numbers, (Betti{1, 0, 0})) << c.name << ", every step";
     }
@@ -241,16 +234,15 @@ TEST(Multiscale, IncrementalComplexEqualsTheDefinition)
   for(const WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong})
     for(const double rho : {0., 0.1, 1.}) {
       if(kind == WC::Multiscale_complex::strong && rho == 0) continue;
-      WC::Multiscale_options o = settings(0., rho, kind);
-      o.few_landmarks = 0;
       std::vector<std::pair<WC::Scale_step, Simplices>> seen;
-      o.on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
+      auto on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
         Simplices all;
         for(int d = 0; d <= c.dimension(); ++d)
           for(SC::Simplex_handle h : c.simplices(d)) all.insert(std::vector<SC::Vertex_id>(c.vertices(h).begin(), c.vertices(h).end()));
         seen.push_back({step, all});
       };
-      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 12, max_dimension, o);
+      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(
+        metric, 12, max_dimension, settings(0., rho, kind).few_landmarks(0).step_callback(on_step));
       ASSERT_EQ(seen.size(), 12u);
       std::size_t missed = 0, total = 0;
       for(const auto& [step, got] : seen) {
@@ -413,9 +405,10 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
   for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong, WC::Multiscale_complex::lazy})
     for(double relaxation : {0., 0.1, 0.3}) {
       if(kind == WC::Multiscale_complex::strong && relaxation == 0) continue;
-      WC::Multiscale_options o = settings(0, relaxation, kind);
+      const auto o = settings(0, relaxation, kind);
+      const WC::internal::Multiscale_settings given = WC::internal::multiscale_settings(o);
       std::size_t checked = 0;
-      o.on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
+      auto on_step = [&](const WC::Scale_step& step, const SC::Abstract_simplicial_complex& c) {
         Betti b = SC::betti_numbers(c);
         b.resize(3, 0);
         ASSERT_EQ(step.betti_numbers, b) << WC::complex_name(kind) << ", " << relaxation << ", step " << step.landmarks;
@@ -423,18 +416,18 @@ TEST(Multiscale, IncrementalComplexEqualsARebuiltOne)
         if(step.landmarks % 7 != 3) return;  // every 7th step keeps the test short
         const std::vector<std::size_t> prefix(order.begin(), order.begin() + std::ptrdiff_t(step.landmarks));
         const double value = std::isfinite(step.radius) ? relaxation * step.radius : 0.;
-        const SC::Abstract_simplicial_complex rebuilt = WC::internal::multiscale_complex_from_scratch(metric, prefix, 3, o, value);
+        const SC::Abstract_simplicial_complex rebuilt = WC::internal::multiscale_complex_from_scratch(metric, prefix, 3, given, value);
         ASSERT_EQ(c.f_vector(), rebuilt.f_vector()) << WC::complex_name(kind) << ", " << relaxation << ", step " << step.landmarks;
         for(int d = 0; d <= c.dimension(); ++d)
           for(SC::Simplex_handle s : c.simplices(d)) ASSERT_TRUE(rebuilt.find(c.vertices(s)));
         ++checked;
       };
-      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 120, 3, o);
+      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(metric, 120, 3, o.step_callback(on_step));
       EXPECT_EQ(checked, 17u);
       EXPECT_EQ(r.steps.size(), 120u);
       const std::vector<std::size_t> at_plateau(order.begin(), order.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
       const SC::Abstract_simplicial_complex rebuilt =
-          WC::internal::multiscale_complex_from_scratch(metric, at_plateau, 3, o, relaxation * r.plateau.radius_to);
+          WC::internal::multiscale_complex_from_scratch(metric, at_plateau, 3, given, relaxation * r.plateau.radius_to);
       EXPECT_EQ(r.complex.f_vector(), rebuilt.f_vector()) << WC::complex_name(kind) << ", " << relaxation;
       EXPECT_GT(r.plateau.landmarks_to, r.plateau.landmarks_from);
     }
@@ -448,7 +441,7 @@ TEST(Multiscale, ParallelEqualsSequential)
   const SC::Point_cloud_d sphere = SC::sample_sphere(5000, 2, 1., 3);
   const WC::Euclidean_metric metric(sphere);
   for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::strong, WC::Multiscale_complex::lazy}) {
-    const WC::Multiscale_options o = settings(0.02, 0.1, kind);
+    const auto o = settings(0.02, 0.1, kind);
     const WC::Multiscale_result a = WC::multiscale_witness_reconstruction(metric, 300, 3, o);
     const WC::Multiscale_result b = WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, 300, 3, o);
     ASSERT_EQ(a.steps.size(), b.steps.size());
@@ -477,7 +470,7 @@ TEST(Multiscale, StepByStepEqualsTheFreeFunction)
   const SC::Point_cloud_d sphere = SC::sample_sphere(3000, 2, 1., 5);
   const WC::Euclidean_metric metric(sphere);
   for(WC::Multiscale_complex kind : {WC::Multiscale_complex::weak, WC::Multiscale_complex::lazy}) {
-    const WC::Multiscale_options o = settings(0, 0.1, kind);
+    const auto o = settings(0, 0.1, kind);
     const WC::Multiscale_result whole = WC::multiscale_witness_reconstruction(metric, 150, 3, o);
     WC::Multiscale_witness_reconstruction<WC::Euclidean_metric> run(metric, 3, o);
     std::size_t inserted = 0;
@@ -498,7 +491,8 @@ TEST(Multiscale, StepByStepEqualsTheFreeFunction)
     const std::size_t step = r.plateau.first_step;
     const std::vector<std::size_t> first(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.steps[step].landmarks));
     EXPECT_EQ(run.complex_at(step).f_vector(),
-              WC::internal::multiscale_complex_from_scratch(metric, first, 3, run.options(), 0.1 * r.steps[step].radius).f_vector());
+              WC::internal::multiscale_complex_from_scratch(metric, first, 3, WC::internal::multiscale_settings(o),
+                                                            run.relaxation() * r.steps[step].radius).f_vector());
   }
   const SC::Point_cloud_d few = SC::sample_sphere(5, 2, 1., 5);
   const WC::Euclidean_metric small(few);
@@ -518,8 +512,7 @@ TEST(Multiscale, FewLandmarksFromScratchEqualTheCounts)
   const SC::Point_cloud_d sphere = SC::sample_sphere(4000, 2, 1., 5);
   const WC::Euclidean_metric metric(sphere);
   auto run = [&](WC::Multiscale_complex kind, double growth, std::size_t few, bool parallel) {
-    WC::Multiscale_options o = settings(growth, 0.1, kind);
-    o.few_landmarks = few;
+    const auto o = settings(growth, 0.1, kind).few_landmarks(few);
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel) return WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, 150, 3, o);
 #endif
@@ -574,25 +567,71 @@ TEST(Multiscale, StrongAndLazyPlateauOnTheSphere)
   }
 }
 
+// Every named parameter reaches the settings, chained in any order, and
+// the package's callback has its own tag: CGAL's, a bool(double), is
+// refused at compile time (the readers' static_assert).
+TEST(Multiscale, NamedParametersReachTheSettings)
+{
+  std::size_t calls = 0, steps = 0;
+  const SC::Progress_callback ours = [&](const SC::Progress&) { ++calls; return true; };
+  const std::function<bool(double)> cgals = [](double) { return true; };
+  const std::function<void(const WC::Scale_step&, const SC::Abstract_simplicial_complex&)> on_step =
+    [&](const WC::Scale_step&, const SC::Abstract_simplicial_complex&) { ++steps; };
+  static_assert(!SC::internal::has_cgal_callback<decltype(WC::parameters::growth(0.1).callback(ours))>());
+  static_assert(SC::internal::has_cgal_callback<decltype(CGAL::parameters::callback(cgals))>());
+  const WC::internal::Multiscale_settings s = WC::internal::multiscale_settings(
+    WC::parameters::callback(ours).witness_complex_kind(WC::Multiscale_complex::lazy).growth(0.3).lazy_nu(1)
+      .few_landmarks(std::size_t(4)).closed_manifold(true).coarse_cone_fraction(0.7).relaxation(0.2).step_callback(on_step));
+  EXPECT_EQ(s.complex, WC::Multiscale_complex::lazy);
+  EXPECT_EQ(s.growth, 0.3);
+  EXPECT_EQ(s.lazy_nu, 1);
+  EXPECT_EQ(s.few_landmarks, 4u);
+  EXPECT_TRUE(s.closed_manifold);
+  EXPECT_EQ(s.coarse_cone_fraction, 0.7);
+  EXPECT_EQ(s.relaxation, 0.2);
+  ASSERT_TRUE(s.callback && s.on_step);
+  s.callback({"landmarks", 1, 2});
+  s.on_step(WC::Scale_step(), SC::Abstract_simplicial_complex());
+  EXPECT_EQ(calls, 1u);
+  EXPECT_EQ(steps, 1u);
+  const WC::internal::Multiscale_settings d = WC::internal::multiscale_settings(WC::parameters::default_values());
+  EXPECT_EQ(d.complex, WC::Multiscale_complex::weak);
+  EXPECT_EQ(d.relaxation, -1.);  // resolved by default_relaxation()
+  EXPECT_EQ(d.growth, 0.);
+  EXPECT_EQ(d.lazy_nu, 2);
+  EXPECT_EQ(d.few_landmarks, 16u);
+  EXPECT_FALSE(d.closed_manifold || d.callback || d.on_step);
+  const WC::Plateau_rule rule = WC::plateau_rule(WC::parameters::closed_manifold(true).coarse_cone_fraction(0.7));
+  EXPECT_TRUE(rule.closed_manifold);
+  EXPECT_EQ(rule.coarse_cone_fraction, 0.7);
+  const WC::internal::Weighted_witness_settings w = WC::internal::weighted_witness_settings(
+    WC::parameters::number_of_passes(5).sliver_bound(0.2).max_relative_weight(0.3).relaxation(0.01).callback(ours));
+  EXPECT_EQ(w.passes, 5);
+  EXPECT_EQ(w.sliver_bound, 0.2);
+  EXPECT_EQ(w.max_relative_weight, 0.3);
+  EXPECT_EQ(w.relaxation, 0.01);
+  EXPECT_TRUE(bool(w.callback));
+}
+
 // The callback hears about a hundred times of the insertions and can stop the reconstruction.
 TEST(Multiscale, CallbackStops)
 {
   const SC::Point_cloud_d circle = SC::sample_circle(1000, 1., 3);
-  WC::Multiscale_options o = settings(0);
   std::size_t calls = 0;
-  o.callback = [&](const SC::Progress& p) {
+  const SC::Progress_callback stop_at_50 = [&](const SC::Progress& p) {
     ++calls;
     EXPECT_STREQ(p.phase, "landmarks");
     EXPECT_EQ(p.total, 300u);
     return p.done < 50;
   };
-  const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, o);
+  const WC::Multiscale_result r =
+    WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, settings(0).callback(stop_at_50));
   EXPECT_EQ(calls, 17u);  // at 3, 6, ..., 51 landmarks
   EXPECT_TRUE(r.stopped);
   EXPECT_EQ(r.steps.size(), 51u);
   calls = 0;
-  o.callback = [&](const SC::Progress&) { ++calls; return true; };
-  EXPECT_FALSE(WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, o).stopped);
+  const SC::Progress_callback go_on = [&](const SC::Progress&) { ++calls; return true; };
+  EXPECT_FALSE(WC::multiscale_witness_reconstruction(WC::Euclidean_metric(circle), 300, 2, settings(0).callback(go_on)).stopped);
   EXPECT_EQ(calls, 100u);
 }
 

@@ -76,7 +76,7 @@ TEST(WeightedWitnessComplex, DefinitionByBruteForce)
       std::sort(s.begin(), s.end());
       expected.insert(s);
     }
-    const Simplices got = mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 1, weights, nu));
+    const Simplices got = mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 1, weights, WC::parameters::relaxation(nu)));
     EXPECT_EQ(got, expected) << "nu = " << nu;
     EXPECT_GT(expected.size(), 30u);
   }
@@ -91,7 +91,7 @@ TEST(WeightedWitnessComplex, ZeroWeightsGiveTheRelaxedWitnessComplex)
   const std::vector<std::size_t> L = WC::furthest_point_sampling(metric, 80).landmarks;
   for(double nu : {0., 0.004}) {
     const SC::Abstract_simplicial_complex weighted =
-        WC::weighted_witness_complex_of(metric, L, 2, std::vector<double>(L.size(), 0.), nu);
+        WC::weighted_witness_complex_of(metric, L, 2, std::vector<double>(L.size(), 0.), WC::parameters::relaxation(nu));
     const SC::Filtration f = WC::witness_filtration(metric, L, 3, nu, WC::Witness_condition::guibas_oudot,
                                                     WC::Relaxation_measure::squared_distance);
     EXPECT_EQ(mr_test::simplex_set(weighted), mr_test::simplex_set(f.sublevel_complex(nu))) << "nu = " << nu;
@@ -107,9 +107,8 @@ TEST(WeightedWitnessComplex, WeightsRemoveSlivers)
   const SC::Point_cloud_d sphere = SC::sample_sphere(10000, 2, 1., 1);
   const WC::Euclidean_metric metric(sphere);
   const std::vector<std::size_t> L = WC::furthest_point_sampling(metric, 300).landmarks;
-  WC::Weighted_witness_options o;
-  o.relaxation = 0.001;
-  const WC::Weighted_witness_result r = WC::weighted_witness_complex(metric, L, 2, o);
+  const double relaxation = 0.001, rho = 0.4;  // rho: the default max_relative_weight
+  const WC::Weighted_witness_result r = WC::weighted_witness_complex(metric, L, 2, WC::parameters::relaxation(relaxation));
   EXPECT_GE(r.slivers_without_weights, 50u);
   EXPECT_EQ(r.slivers, 0u);
   EXPECT_EQ(r.landmarks_left_with_slivers, 0u);
@@ -119,18 +118,18 @@ TEST(WeightedWitnessComplex, WeightsRemoveSlivers)
   ASSERT_EQ(r.weights.size(), L.size());
   std::size_t weighted = 0;
   for(std::size_t l = 0; l < L.size(); ++l) {
-    EXPECT_LE(r.weights[l], o.max_relative_weight * gap[l] * (1 + 1e-12));
+    EXPECT_LE(r.weights[l], rho * gap[l] * (1 + 1e-12));
     weighted += r.weights[l] > 0;
   }
   EXPECT_GT(weighted, L.size() / 2);
-  EXPECT_EQ(mr_test::simplex_set(r.complex), mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 2, r.weights, o.relaxation)));
+  EXPECT_EQ(mr_test::simplex_set(r.complex), mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 2, r.weights, WC::parameters::relaxation(relaxation))));
 
-  o.passes = 1;
-  const WC::Weighted_witness_result one = WC::weighted_witness_complex(metric, L, 2, o);
+  const auto one_pass = WC::parameters::relaxation(relaxation).number_of_passes(1);
+  const WC::Weighted_witness_result one = WC::weighted_witness_complex(metric, L, 2, one_pass);
   EXPECT_EQ(one.slivers_without_weights, r.slivers_without_weights);
   EXPECT_LT(one.slivers, one.slivers_without_weights / 4);
   // The same input gives the same weights.
-  EXPECT_EQ(WC::weighted_witness_complex(metric, L, 2, o).weights, one.weights);
+  EXPECT_EQ(WC::weighted_witness_complex(metric, L, 2, one_pass).weights, one.weights);
 }
 
 // Only distances are used: a distance matrix gives the same weights and complex.
@@ -142,8 +141,7 @@ TEST(WeightedWitnessComplex, DistanceMatrixGivesTheSameResult)
   for(std::size_t a = 0; a < sphere.size(); ++a)
     for(std::size_t b = 0; b < sphere.size(); ++b) matrix[a * sphere.size() + b] = metric.distance(a, b);
   const std::vector<std::size_t> L = WC::furthest_point_sampling(metric, 40).landmarks;
-  WC::Weighted_witness_options o;
-  o.relaxation = 0.01;
+  const auto o = WC::parameters::relaxation(0.01);
   const WC::Weighted_witness_result e = WC::weighted_witness_complex(metric, L, 2, o);
   const WC::Weighted_witness_result d = WC::weighted_witness_complex(WC::Distance_matrix_metric(matrix), L, 2, o);
   EXPECT_EQ(e.weights, d.weights);
@@ -156,28 +154,20 @@ TEST(WeightedWitnessComplex, BadSettingsAndCallback)
   const SC::Point_cloud_d circle = SC::sample_circle(500, 1., 2);
   const WC::Euclidean_metric metric(circle);
   const std::vector<std::size_t> L = WC::furthest_point_sampling(metric, 30).landmarks;
-  auto message = [&](WC::Weighted_witness_options o, int k, std::vector<std::size_t> landmarks) {
+  auto message = [&](const auto& np, int k, std::vector<std::size_t> landmarks) {
     try {
-      WC::weighted_witness_complex(metric, landmarks, k, o);
+      WC::weighted_witness_complex(metric, landmarks, k, np);
     } catch(const std::invalid_argument& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  WC::Weighted_witness_options o;
-  EXPECT_EQ(message(o, 0, L), "the intrinsic dimension must be at least 1, got 0");
-  o.max_relative_weight = 0.5;
-  EXPECT_EQ(message(o, 1, L), "the relative weight must be in [0, 1/2), got 0.500000");
-  o = WC::Weighted_witness_options();
-  o.sliver_bound = 1.5;
-  EXPECT_EQ(message(o, 1, L), "the sliver bound must be in [0, 1], got 1.500000");
-  o = WC::Weighted_witness_options();
-  o.passes = -1;
-  EXPECT_EQ(message(o, 1, L), "passes must be at least 0, got -1");
-  o = WC::Weighted_witness_options();
-  o.relaxation = -1;
-  EXPECT_EQ(message(o, 1, L), "the relaxation must be at least 0, got -1.000000");
-  EXPECT_EQ(message(WC::Weighted_witness_options(), 1, {3, 500}), "landmark 500 is not a point");
+  EXPECT_EQ(message(WC::parameters::default_values(), 0, L), "the intrinsic dimension must be at least 1, got 0");
+  EXPECT_EQ(message(WC::parameters::max_relative_weight(0.5), 1, L), "the relative weight must be in [0, 1/2), got 0.500000");
+  EXPECT_EQ(message(WC::parameters::sliver_bound(1.5), 1, L), "the sliver bound must be in [0, 1], got 1.500000");
+  EXPECT_EQ(message(WC::parameters::number_of_passes(-1), 1, L), "number_of_passes must be at least 0, got -1");
+  EXPECT_EQ(message(WC::parameters::relaxation(-1.), 1, L), "the relaxation must be at least 0, got -1.000000");
+  EXPECT_EQ(message(WC::parameters::default_values(), 1, {3, 500}), "landmark 500 is not a point");
   try {
     WC::weighted_witness_complex_of(metric, L, 1, {0.1});
     FAIL();
@@ -185,15 +175,14 @@ TEST(WeightedWitnessComplex, BadSettingsAndCallback)
     EXPECT_STREQ(e.what(), "there must be one weight per landmark: 1 weights for 30 landmarks");
   }
 
-  o = WC::Weighted_witness_options();
   std::size_t calls = 0;
-  o.callback = [&](const SC::Progress& p) {
+  const SC::Progress_callback callback = [&](const SC::Progress& p) {
     ++calls;
     EXPECT_STREQ(p.phase, "weights");
     EXPECT_EQ(p.total, 90u);  // 3 passes over 30 landmarks
     return p.done < 45;
   };
-  const WC::Weighted_witness_result r = WC::weighted_witness_complex(metric, L, 1, o);
+  const WC::Weighted_witness_result r = WC::weighted_witness_complex(metric, L, 1, WC::parameters::callback(callback));
   EXPECT_TRUE(r.stopped);
   EXPECT_EQ(calls, 45u);  // every landmark is a percent of 90 steps or more
   EXPECT_EQ(r.weights.size(), L.size());

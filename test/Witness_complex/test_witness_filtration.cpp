@@ -185,7 +185,7 @@ TEST(WeightedWitnessFiltration, EqualsTheDefinition)
   // Its Guibas-Oudot sublevel complexes are the weighted witness complexes.
   for(double nu : {0., 0.3}) {
     const SC::Filtration f = WC::weighted_witness_filtration(metric, L, omega, 3, nu, WC::Witness_condition::guibas_oudot);
-    EXPECT_EQ(mr_test::simplex_set(f.sublevel_complex(nu)), mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 2, omega, nu)))
+    EXPECT_EQ(mr_test::simplex_set(f.sublevel_complex(nu)), mr_test::simplex_set(WC::weighted_witness_complex_of(metric, L, 2, omega, WC::parameters::relaxation(nu))))
         << "sublevel at " << nu;
   }
 }

@@ -33,9 +33,7 @@ struct At_plateau
   std::vector<std::size_t> landmarks;
   explicit At_plateau(const SC::Point_cloud_d& points) : metric(points)
   {
-    WC::Multiscale_options o;
-    o.growth = 0.02;
-    r = WC::multiscale_reconstruction_of_manifold(metric, 2, 1000, o);
+    r = WC::multiscale_reconstruction_of_manifold(metric, 2, 1000, WC::parameters::growth(0.02));
     landmarks.assign(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
   }
   Betti plateau_betti() const { return r.plateau.betti_numbers; }
@@ -43,8 +41,7 @@ struct At_plateau
   {
     const double spacing = r.plateau.radius_to * r.plateau.radius_to;
     if(!weighted) return WC::witness_surface(metric, landmarks, 4 * spacing);
-    WC::Weighted_witness_options o;
-    o.relaxation = (1.1 * 1.1 - 1) * spacing;  // the tool's, from its relaxation 0.1
+    const auto o = WC::parameters::relaxation((1.1 * 1.1 - 1) * spacing);  // the tool's, from its relaxation 0.1
     return WC::weighted_witness_surface(metric, landmarks, WC::weighted_witness_complex(metric, landmarks, 2, o).weights, 4 * spacing);
   }
 };

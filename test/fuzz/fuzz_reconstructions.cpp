@@ -31,18 +31,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     if(algorithm < 3) {
-      WC::Multiscale_options o;
-      o.complex = algorithm == 0 ? WC::Multiscale_complex::weak : algorithm == 1 ? WC::Multiscale_complex::strong
-                                                                               : WC::Multiscale_complex::lazy;
-      o.relaxation = algorithm == 1 ? 0.2 : 0.1;
-      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(WC::Euclidean_metric(points), 20, k + 1, o);
+      const WC::Multiscale_complex kind = algorithm == 0   ? WC::Multiscale_complex::weak
+                                          : algorithm == 1 ? WC::Multiscale_complex::strong
+                                                           : WC::Multiscale_complex::lazy;
+      const WC::Multiscale_result r = WC::multiscale_witness_reconstruction(
+        WC::Euclidean_metric(points), 20, k + 1,
+        WC::parameters::witness_complex_kind(kind).relaxation(algorithm == 1 ? 0.2 : 0.1));
       (void)SC::betti_numbers(r.complex);
     } else if(algorithm == 3) {
       const WC::Euclidean_metric metric(points);
-      WC::Weighted_witness_options o;
-      o.relaxation = 0.01;
-      o.passes = 2;
-      (void)WC::weighted_witness_complex(metric, WC::furthest_point_sampling(metric, 12).landmarks, k, o);
+      (void)WC::weighted_witness_complex(metric, WC::furthest_point_sampling(metric, 12).landmarks, k,
+                                         WC::parameters::relaxation(0.01).number_of_passes(2));
     } else {
       TC::Tangential_complex<> tc(points, k);
       tc.compute_tangential_complex();

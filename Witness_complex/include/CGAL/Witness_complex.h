@@ -10,7 +10,8 @@
 #include <CGAL/Witness_complex/Landmarks.h>
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Metric_spaces.h>
-#include <CGAL/Witness_complex/Multiscale_options.h>
+#include <CGAL/Witness_complex/Multiscale_result.h>
+#include <CGAL/Witness_complex/Named_parameters.h>
 #include <CGAL/Witness_complex/Multiscale_reconstruction.h>
 #include <CGAL/Witness_complex/Multiscale_witness_reconstruction.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>

@@ -5,7 +5,8 @@
 #define CGAL_WITNESS_COMPLEX_MULTISCALE_WITNESS_RECONSTRUCTION_H
 
 #include <CGAL/Witness_complex/Betti_plateau.h>
-#include <CGAL/Witness_complex/Multiscale_options.h>
+#include <CGAL/Witness_complex/Multiscale_result.h>
+#include <CGAL/Witness_complex/Named_parameters.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/internal/Cone_fraction.h>
 #include <CGAL/Witness_complex/internal/Multiscale_witnessed.h>
@@ -36,10 +37,11 @@ namespace Witness_complex {
 
 The multi-scale reconstruction of Guibas and Oudot, step by step: landmarks
 are inserted one at a time by furthest-point sampling (from point 0), the
-witness complex (`Multiscale_options::complex`) of dimension `max_dimension`
-is kept up to date, and its Z/2 Betti numbers in dimensions 0 to
-`max_dimension - 1` are recorded at the steps of the schedule
-(`Multiscale_options::growth`). `multiscale_witness_reconstruction()` runs it
+witness complex (the named parameter `witness_complex_kind`) of dimension
+`max_dimension` is kept up to date, and its Z/2 Betti numbers in dimensions 0
+to `max_dimension - 1` are recorded at the steps of the schedule (the named
+parameter `growth`). The named parameters are those of
+`multiscale_witness_reconstruction()`. `multiscale_witness_reconstruction()` runs it
 to the end; this class lets a caller insert landmarks, look at the steps and
 the plateau so far, and get the complex of any recorded step.
 
@@ -58,10 +60,11 @@ public:
   \throws std::invalid_argument when `max_dimension` is not in [1, 28], a setting is out of range
   (`few_landmarks` goes up to 20), or there are no points.
   */
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   Multiscale_witness_reconstruction(const Metric& metric, int max_dimension,
-                                    const Multiscale_options& options = Multiscale_options())
-    : metric_(metric), max_dimension_(max_dimension), options_(internal::checked(options, max_dimension)),
-      rule_(plateau_rule(options_)), renumbered_(metric),
+                                    const NamedParameters& np = CGAL::parameters::default_values())
+    : metric_(metric), max_dimension_(max_dimension),
+      options_(internal::checked(internal::multiscale_settings(np), max_dimension)), rule_(internal::plateau_rule_of(options_)), renumbered_(metric),
       table_(renumbered_, internal::multiscale_list_size(max_dimension, options_)),
       contributions_(metric.number_of_points(), table_.list_size()),
       few_(options_.complex == Multiscale_complex::lazy ? 0 : options_.few_landmarks)
@@ -72,8 +75,10 @@ public:
   Multiscale_witness_reconstruction(const Multiscale_witness_reconstruction&) = delete;
   Multiscale_witness_reconstruction& operator=(const Multiscale_witness_reconstruction&) = delete;
 
-  /// The settings, the relaxation resolved (`default_relaxation()` when it was negative).
-  const Multiscale_options& options() const { return options_; }
+  /// The relaxation `rho`, resolved (`default_relaxation()` when the one given was negative).
+  double relaxation() const { return options_.relaxation; }
+  /// The rule the plateaus follow.
+  const Plateau_rule& plateau_rule() const { return rule_; }
   /// The dimension of the complexes.
   int max_dimension() const { return max_dimension_; }
 
@@ -94,7 +99,7 @@ public:
   /*!
   Inserts landmarks until there are `max_landmarks` (or no point is left
   that is not at distance 0 from a landmark), the last step recorded
-  whatever the schedule. `Multiscale_options::callback` is called about a
+  whatever the schedule. The named parameter `callback` is called about a
   hundred times with the phase `"landmarks"`; when it returns `false`, the
   insertions stop and `stopped()` is true. Returns the number of landmarks.
   */
@@ -262,7 +267,7 @@ private:
 
   const Metric& metric_;
   int max_dimension_;
-  Multiscale_options options_;
+  internal::Multiscale_settings options_;
   Plateau_rule rule_;
   // The witnesses in an order of memory locality; vertices keep the user's indices.
   const internal::Renumbered_metric<Metric> renumbered_;

@@ -6,7 +6,9 @@
 
 #include <CGAL/Witness_complex/Weighted_witness_filtration.h>
 #include <CGAL/Witness_complex/Witness_filtration.h>
+#include <CGAL/Witness_complex/Named_parameters.h>
 #include <CGAL/Witness_complex/internal/Power_witnesses.h>
+#include <CGAL/Witness_complex/internal/Weighted_witness_settings.h>
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
@@ -22,35 +24,6 @@
 
 namespace CGAL {
 namespace Witness_complex {
-
-/*!
-\ingroup PkgWitnessComplexRef
-The settings of `weighted_witness_complex()`.
-*/
-struct Weighted_witness_options
-{
-  /// `rho`: the weight of a landmark is at most `rho` times its distance to
-  /// the nearest other landmark; below 1/2, so that no landmark's weight
-  /// reaches another landmark.
-  double max_relative_weight = 0.4;
-  /// `sigma_0`: a simplex of dimension 2 to `k` whose thickness
-  /// (`Simplicial_complex_d::thickness_from_distances()`) is below this is
-  /// a sliver; so is every simplex of dimension `k + 1` (none is in the
-  /// restricted Delaunay complex of a `k`-manifold), whatever its thickness.
-  double sliver_bound = 0.1;
-  /// `nu`: the Guibas-Oudot relaxation, on power distances (squared units);
-  /// 0 is the weak condition.
-  double relaxation = 0;
-  /// Rounds over all landmarks: the first weights each landmark with its
-  /// neighbors' weights as far as they are assigned, later ones revise
-  /// each weight against all the others.
-  int passes = 3;
-  /// Called with the progress of the phase `"weights"` (landmarks weighted
-  /// over all passes, out of `passes` times their number) about a hundred
-  /// times; returning `false` stops the assignment, the weights so far kept
-  /// (0 for the landmarks not reached).
-  Simplicial_complex_d::Progress_callback callback;
-};
 
 /*!
 \ingroup PkgWitnessComplexRef
@@ -131,18 +104,18 @@ inline Simplicial_complex_d::Abstract_simplicial_complex weighted_complex_of(con
 The weighted witness complex of Boissonnat, Guibas and Oudot, with weights
 that remove slivers. A witness `w` ranks the landmarks by power distance
 `d(w, l)^2 - omega(l)^2` and witnesses the simplices of the Guibas-Oudot
-condition on those (at `options.relaxation = 0`, the weak condition: the
+condition on those (at `relaxation` 0, the weak condition: the
 `j` first landmarks); the complex is the largest one all of whose faces
 are witnessed, up to dimension `k + 1` for the intrinsic dimension
 `k = intrinsic_dimension`.
 
 The landmarks are weighted one after the other, in the order given (for
-furthest-point landmarks, each new landmark in turn), `options.passes`
+furthest-point landmarks, each new landmark in turn), `number_of_passes`
 times. For landmark `p`, over its range of squared weights `[0, (rho
 delta_p)^2]` (`delta_p` its distance to the nearest other landmark), the
 witnesses listing `p` are swept through every weight at which their
 ranking changes; each sliver they give at some weight (see
-`Weighted_witness_options::sliver_bound`), incident to `p` or not, is in
+`sliver_bound`), incident to `p` or not, is in
 the complex on a union of intervals, its forbidden intervals (a sliver in
 it at every weight is none of `p`'s choosing and left out). The weight
 chosen is the middle of the widest stretch outside all of them or, when
@@ -162,14 +135,50 @@ metric space will do; the guarantee that the result is the restricted
 weighted Delaunay complex is for samples of smooth `k`-manifolds in
 Euclidean space.
 \tparam Metric a model of `WitnessComplexTraits`.
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{max_relative_weight}
+    \cgalParamDescription{`rho`: the weight of a landmark is at most `rho` times its distance to the nearest
+      other landmark; below 1/2, so that no landmark's weight reaches another landmark}
+    \cgalParamType{`double` in `[0, 1/2)`}
+    \cgalParamDefault{0.4}
+  \cgalParamNEnd
+  \cgalParamNBegin{sliver_bound}
+    \cgalParamDescription{`sigma_0`: a simplex of dimension 2 to `k` whose thickness
+      (`Simplicial_complex_d::thickness_from_distances()`) is below this is a sliver; so is every simplex of
+      dimension `k + 1` (none is in the restricted Delaunay complex of a `k`-manifold), whatever its thickness}
+    \cgalParamType{`double` in `[0, 1]`}
+    \cgalParamDefault{0.1}
+  \cgalParamNEnd
+  \cgalParamNBegin{relaxation}
+    \cgalParamDescription{`nu`: the Guibas-Oudot relaxation, on power distances (squared units); 0 is the weak condition}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0}
+  \cgalParamNEnd
+  \cgalParamNBegin{number_of_passes}
+    \cgalParamDescription{rounds over all landmarks: the first weights each landmark with its neighbors' weights
+      as far as they are assigned, later ones revise each weight against all the others}
+    \cgalParamType{`int`}
+    \cgalParamDefault{3}
+  \cgalParamNEnd
+  \cgalParamNBegin{callback}
+    \cgalParamDescription{called with the progress of the phase `"weights"` (landmarks weighted over all passes,
+      out of `number_of_passes` times their number) about a hundred times; returning `false` stops the assignment,
+      the weights so far kept (0 for the landmarks not reached)}
+    \cgalParamType{`Simplicial_complex_d::Progress_callback`}
+    \cgalParamDefault{none}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
 \throws std::invalid_argument when `intrinsic_dimension < 1`, a landmark is not a point,
-`max_relative_weight` is not in `[0, 1/2)`, `sliver_bound` not in `[0, 1]`, `passes < 0`, or the relaxation is negative.
+`max_relative_weight` is not in `[0, 1/2)`, `sliver_bound` not in `[0, 1]`, `number_of_passes < 0`, or the relaxation is negative.
 */
-template <class Metric>
+template <class Metric, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Weighted_witness_result weighted_witness_complex(const Metric& metric, const std::vector<std::size_t>& landmarks,
                                                  int intrinsic_dimension,
-                                                 const Weighted_witness_options& options = Weighted_witness_options())
+                                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
+  const internal::Weighted_witness_settings options = internal::weighted_witness_settings(np);
   if(intrinsic_dimension < 1)
     throw std::invalid_argument("the intrinsic dimension must be at least 1, got " + std::to_string(intrinsic_dimension));
   if(!(options.max_relative_weight >= 0 && options.max_relative_weight < 0.5))
@@ -177,7 +186,7 @@ Weighted_witness_result weighted_witness_complex(const Metric& metric, const std
   if(!(options.sliver_bound >= 0 && options.sliver_bound <= 1))
     throw std::invalid_argument("the sliver bound must be in [0, 1], got " + std::to_string(options.sliver_bound));
   internal::check_relaxation(options.relaxation);
-  if(options.passes < 0) throw std::invalid_argument("passes must be at least 0, got " + std::to_string(options.passes));
+  if(options.passes < 0) throw std::invalid_argument("number_of_passes must be at least 0, got " + std::to_string(options.passes));
   for(std::size_t l : landmarks)
     if(l >= metric.number_of_points()) throw std::invalid_argument("landmark " + std::to_string(l) + " is not a point");
   const int top = intrinsic_dimension + 1;  // slivers go up to dimension k + 1
@@ -312,18 +321,19 @@ Weighted_witness_result weighted_witness_complex(const Metric& metric, const std
 
 The weighted witness complex of `landmarks` with the weights `weights`
 (one per landmark, in the same order), up to dimension
-`intrinsic_dimension + 1`, at the Guibas-Oudot relaxation `relaxation` on
-power distances: the complex `weighted_witness_complex()` returns, for
-weights chosen elsewhere.
+`intrinsic_dimension + 1`, at the Guibas-Oudot relaxation on power distances
+of the named parameter `relaxation` (0 by default): the complex
+`weighted_witness_complex()` returns, for weights chosen elsewhere.
 \tparam Metric a model of `WitnessComplexTraits`.
 \throws std::invalid_argument when `intrinsic_dimension < 1`, a landmark is not a point, the weights
 are not one per landmark or some is negative, or the relaxation is negative.
 */
-template <class Metric>
+template <class Metric, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Simplicial_complex_d::Abstract_simplicial_complex
 weighted_witness_complex_of(const Metric& metric, const std::vector<std::size_t>& landmarks, int intrinsic_dimension,
-                            const std::vector<double>& weights, double relaxation = 0)
+                            const std::vector<double>& weights, const NamedParameters& np = CGAL::parameters::default_values())
 {
+  const double relaxation = internal::weighted_witness_settings(np).relaxation;
   if(intrinsic_dimension < 1)
     throw std::invalid_argument("the intrinsic dimension must be at least 1, got " + std::to_string(intrinsic_dimension));
   const std::vector<double> squared = internal::squared_weights(weights, landmarks.size());

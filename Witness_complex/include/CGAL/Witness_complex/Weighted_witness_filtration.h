@@ -47,7 +47,7 @@ units) at which it and all its faces are witnessed under `condition`, up
 to dimension `max_dimension` and relaxation `max_value`. With zero weights
 it is `witness_filtration()` in squared units. With the Guibas-Oudot
 condition, the one of `weighted_witness_complex()`, its sublevel complex
-at `nu` is `weighted_witness_complex_of(metric, landmarks, k, weights, nu)`
+at `nu` is `weighted_witness_complex_of(metric, landmarks, k, weights, parameters::relaxation(nu))`
 for `max_dimension = k + 1`; the weak one (the default) orders the
 triangles of a surface the way `weighted_witness_surface()` needs. Vertices
 are the landmarks' point indices.

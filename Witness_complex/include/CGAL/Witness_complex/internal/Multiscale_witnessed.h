@@ -10,9 +10,9 @@
 #define CGAL_WITNESS_COMPLEX_INTERNAL_MULTISCALE_WITNESSED_H
 
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
-#include <CGAL/Witness_complex/Multiscale_options.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Multiscale_settings.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
 #include <CGAL/Witness_complex/internal/Witnessed_landmark_sets.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
@@ -35,7 +35,7 @@ inline bool growth_due(double g, std::size_t m, std::size_t recorded_at)
 }
 
 // `o` with its relaxation resolved (`default_relaxation()` when negative).
-inline Multiscale_options resolved(Multiscale_options o, int max_dimension)
+inline Multiscale_settings resolved(Multiscale_settings o, int max_dimension)
 {
   if(o.relaxation < 0) o.relaxation = default_relaxation(o.complex, max_dimension);
   return o;
@@ -44,7 +44,7 @@ inline Multiscale_options resolved(Multiscale_options o, int max_dimension)
 // The simplices (or, for the lazy complex, the edges) one witness gives at
 // relaxation `value`, as positions in its list: `out(size, increasing positions, value)`.
 template <class Output>
-void multiscale_witnessed(const std::vector<Landmark_distance>& list, int max_dimension, const Multiscale_options& o,
+void multiscale_witnessed(const std::vector<Landmark_distance>& list, int max_dimension, const Multiscale_settings& o,
                           double value, Output out)
 {
   if(o.complex == Multiscale_complex::lazy) {
@@ -61,7 +61,7 @@ void multiscale_witnessed(const std::vector<Landmark_distance>& list, int max_di
 // nearest for the strong complex, the `max_dimension + 1` nearest for the
 // weak one), a landmark farther than the reach is in nothing it gives.
 inline double multiscale_reach(const std::vector<Landmark_distance>& list, std::size_t list_size, int max_dimension,
-                               const Multiscale_options& o, double value)
+                               const Multiscale_settings& o, double value)
 {
   const double infinity = std::numeric_limits<double>::infinity();
   if(o.complex == Multiscale_complex::lazy)
@@ -74,7 +74,7 @@ inline double multiscale_reach(const std::vector<Landmark_distance>& list, std::
 // complex of the counted edges on all landmarks.
 inline Simplicial_complex_d::Abstract_simplicial_complex
 multiscale_complex_of(const Witness_counts& counts, const std::vector<Simplicial_complex_d::Vertex_id>& landmarks,
-                      int max_dimension, const Multiscale_options& o)
+                      int max_dimension, const Multiscale_settings& o)
 {
   if(o.complex != Multiscale_complex::lazy) return counts.complex();
   Witnessed_simplices edges;
@@ -85,7 +85,7 @@ multiscale_complex_of(const Witness_counts& counts, const std::vector<Simplicial
 // The list size each kind needs: d + 2 for the weak and strong conditions,
 // EXTRA more once relaxed (a relaxation of a fraction of the scale reaches
 // a few landmarks beyond the d + 1 nearest).
-inline std::size_t multiscale_list_size(int max_dimension, const Multiscale_options& o)
+inline std::size_t multiscale_list_size(int max_dimension, const Multiscale_settings& o)
 {
   const std::size_t d = std::size_t(max_dimension), extra = 2;
   if(o.complex == Multiscale_complex::lazy) return o.relaxation > 0 ? d + 2 + extra : std::size_t((std::max)(o.lazy_nu, 2));
@@ -94,9 +94,9 @@ inline std::size_t multiscale_list_size(int max_dimension, const Multiscale_opti
 
 
 // `o` resolved, after the checks of its settings against `max_dimension`.
-inline Multiscale_options checked(const Multiscale_options& given, int max_dimension)
+inline Multiscale_settings checked(const Multiscale_settings& given, int max_dimension)
 {
-  const Multiscale_options o = resolved(given, max_dimension);
+  const Multiscale_settings o = resolved(given, max_dimension);
   if(max_dimension < 1) throw std::invalid_argument("max_dimension must be at least 1, got " + std::to_string(max_dimension));
   if(!(o.growth >= 0)) throw std::invalid_argument("growth must be at least 0, got " + std::to_string(o.growth));
   check_relaxation(o.relaxation);
@@ -119,9 +119,9 @@ inline Multiscale_options checked(const Multiscale_options& given, int max_dimen
 template <class Metric>
 Simplicial_complex_d::Abstract_simplicial_complex
 multiscale_complex_from_scratch(const Metric& metric, const std::vector<std::size_t>& landmarks, int max_dimension,
-                                const Multiscale_options& given_options, double value)
+                                const Multiscale_settings& given_options, double value)
 {
-  const Multiscale_options o = resolved(given_options, max_dimension);
+  const Multiscale_settings o = resolved(given_options, max_dimension);
   Nearest_landmark_table<Metric> table(metric, multiscale_list_size(max_dimension, o));
   for(std::size_t l : landmarks) table.insert(l);
   Witness_counts counts;
