@@ -57,8 +57,8 @@ private:
     using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
     const TC::Smoothing_choice smoothing =
       s.smooth ? TC::smooth_if_noisy<Kernel, CGAL::Parallel_tag>(input, s.k) : TC::Smoothing_choice{input};
-    const SC::Point_cloud_d& points = smoothing.points;
-    const double radius = manifold_tools::sparsification_radius(s.sparsify.toStdString(), points);
+    const double radius = manifold_tools::sparsification_radius(s.sparsify.toStdString(), smoothing.points);
+    const SC::Point_cloud_d points = radius > 0 ? manifold_tools::sparsified(smoothing.points, radius, s.k) : smoothing.points;
     auto run = [&](const auto& np) {
       TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, s.k, np);
       tc.compute_tangential_complex();
@@ -73,7 +73,7 @@ private:
       TC::add_smoothing_warnings(smoothing, r.warnings, "untick 'denoise' to keep the input", "");
       r.smoothing_passes = smoothing.passes;
     };
-    const auto np = TC::parameters::callback(callback).sparsification_radius(radius);
+    const auto np = TC::parameters::callback(callback);
     if(s.neighbors > 0) run(np.number_of_neighbors_for_pca(std::size_t(s.neighbors)));
     else run(np);
     r.report = SC::manifold_report(r.complex, s.k);

@@ -82,11 +82,11 @@ nlohmann::json timings_to_json(const manifold_tools::Phase_clock& clock, const T
 
 template <class Concurrency>
 std::unique_ptr<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>
-compute(const Options& o, const SC::Point_cloud_d& points, int k, double radius, const SC::Progress_callback& callback,
+compute(const Options& o, const SC::Point_cloud_d& points, int k, const SC::Progress_callback& callback,
         std::size_t& before, manifold_tools::Phase_clock& clock)
 {
   auto tc = std::make_unique<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>(
-    points, k, TC::parameters::callback(callback).sparsification_radius(radius).star_reach(o.star_reach));
+    points, k, TC::parameters::callback(callback).star_reach(o.star_reach));
   tc->compute_tangential_complex();
   before = tc->number_of_inconsistent_simplices();
   clock.lap("reconstruction");
@@ -111,11 +111,14 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   report["smoothing_passes"] = smoothing.passes;
   const double radius = sparsification_radius(o.sparsify, smoothing.points);
   std::size_t before = 0;
-  auto tc = compute<Concurrency>(o, smoothing.points, k, radius, bar.callback(), before, clock);
-  smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
+  // Sparsified, the reconstruction takes the net, and its quality is measured against all the points.
+  auto tc = compute<Concurrency>(o, radius > 0 ? manifold_tools::sparsified(smoothing.points, radius, k) : smoothing.points,
+                                 k, bar.callback(), before, clock);
+  if(radius == 0) smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
   SC::Abstract_simplicial_complex complex = tc->complex();
   clock.lap("complex");
-  const TC::Reconstruction_quality quality = tc->quality();
+  const TC::Reconstruction_quality quality = radius > 0 ? tc->quality(smoothing.points) : tc->quality();
+  smoothing.points = SC::Point_cloud_d();
   clock.lap("quality");
   manifold_tools::throw_if_interrupted("reconstruction");
   // The kept points, as the removal left them.

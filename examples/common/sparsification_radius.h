@@ -1,5 +1,6 @@
 // The sparsification radius a user gives as text: empty (none), 'auto' (the
-// median distance to the nearest neighbor) or a positive radius.
+// median distance to the nearest neighbor) or a positive radius; and the
+// points thinned to an epsilon-net of that radius.
 #ifndef MANIFOLD_RECONSTRUCTION_EXAMPLES_SPARSIFICATION_RADIUS_H
 #define MANIFOLD_RECONSTRUCTION_EXAMPLES_SPARSIFICATION_RADIUS_H
 
@@ -7,7 +8,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace manifold_tools {
 
@@ -22,6 +25,19 @@ inline double sparsification_radius(const std::string& text, const CGAL::Simplic
   if(used != text.size() || !(r > 0) || !std::isfinite(r))
     throw std::invalid_argument("--sparsify must be a positive radius or 'auto', got '" + text + "'");
   return r;
+}
+
+// The points of an epsilon-net of `points` of radius `radius` > 0, which a
+// reconstruction of dimension k takes instead of all of them; refused when
+// it keeps fewer than k + 2 points.
+inline CGAL::Simplicial_complex_d::Point_cloud_d sparsified(const CGAL::Simplicial_complex_d::Point_cloud_d& points,
+                                                            double radius, int k)
+{
+  const std::vector<std::uint32_t> kept = CGAL::Simplicial_complex_d::epsilon_net(points, radius);
+  if(kept.size() < std::size_t(k) + 2)
+    throw std::invalid_argument("the sparsification radius " + std::to_string(radius) + " keeps " +
+                                std::to_string(kept.size()) + " points, fewer than k + 2");
+  return CGAL::Simplicial_complex_d::subset_of(points, kept);
 }
 
 } // namespace manifold_tools

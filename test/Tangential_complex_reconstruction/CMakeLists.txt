@@ -159,6 +159,21 @@ set_tests_properties(tangential_tool_noisy_sphere_smoothed tangential_tool_noisy
   tangential_tool_noisy_sphere_summary PROPERTIES LABELS fast)
 
 add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
+
+# The examples of one task each print the results the manual gives.
+add_test(NAME example_reconstruct_from_a_file
+  COMMAND reconstruct_from_a_file ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off 2 ${tc_out}/example_torus.off)
+set_tests_properties(example_reconstruct_from_a_file PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "^1307 points, 2614 simplices of dimension 2, Z/2 Betti numbers 1 2 1, manifold: yes\n$")
+add_test(NAME example_inspect_inconsistencies COMMAND inspect_inconsistencies ${PROJECT_SOURCE_DIR}/data/gudhi/Kl.off)
+set_tests_properties(example_inspect_inconsistencies PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "^stars computed: 3331 inconsistent triangles, 950 inconsistent configurations\nafter 3 rounds of weights and moves: [1-9][0-9]* inconsistent triangles in [1-9][0-9]* regions\n  for instance the triangle [0-9]+ [0-9]+ [0-9]+\nwith the repair: consistent, [1-9][0-9]* of [1-9][0-9]* regions repaired\nmanifold: yes, orientable: no\n$")
+add_test(NAME example_given_tangent_spaces COMMAND given_tangent_spaces)
+set_tests_properties(example_given_tangent_spaces PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "^1800 points, 0 inconsistent triangles left, Z/2 Betti numbers 1 2 1\n$")
+add_test(NAME example_sparsify_then_reconstruct COMMAND sparsify_then_reconstruct)
+set_tests_properties(example_sparsify_then_reconstruct PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "^[0-9]+ of 20000 points kept; Z/2 Betti numbers 1 0 1; every input point within 0\\.0[01][0-9]* of the complex \\(radius 0\\.02[0-9]*\\); smallest thickness 0\\.[0-9]+\n$")
 set_tests_properties(tangential_tool_klein_removal tangential_tool_sparsified_sphere tangential_tool_smoothed_sphere tangential_tool_sparsify_keeps_fewer_points
   PROPERTIES LABELS fast)
 set_tests_properties(tangential_complex_of_a_torus tangential_tool_torus_report tangential_tool_output_reads_back

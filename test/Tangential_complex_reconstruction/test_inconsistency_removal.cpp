@@ -344,16 +344,20 @@ TEST(Sparsification, KeepsANetAndMeasuresTheDistanceToTheInput)
 {
   const SC::Point_cloud_d sphere = mr_test::read_gudhi("sphere3D_2646.off");
   const double radius = 1.5 * SC::median_nearest_neighbor_distance(sphere);
-  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(sphere, 2, TC::parameters::sparsification_radius(radius));
-  EXPECT_EQ(tc.number_of_input_points(), sphere.size());
+  // Sparsification is a step of its own: the net's indices, then its points.
+  const std::vector<std::uint32_t> kept = SC::epsilon_net(sphere, radius);
+  TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(SC::subset_of(sphere, kept), 2);
   EXPECT_LT(tc.number_of_points(), sphere.size() * 3 / 4);
+  ASSERT_EQ(tc.number_of_points(), kept.size());
   for(std::size_t i = 0; i < tc.number_of_points(); i += 97)
     EXPECT_EQ(std::vector<double>(tc.points().point(i), tc.points().point(i) + 3),
-              std::vector<double>(sphere.point(tc.input_index(i)), sphere.point(tc.input_index(i)) + 3));
+              std::vector<double>(sphere.point(kept[i]), sphere.point(kept[i]) + 3));
   tc.compute_tangential_complex();
   tc.remove_inconsistencies();
   expect_manifold(tc, 2, Betti{1, 0, 1}, "sparsified sphere");
-  const TC::Reconstruction_quality q = tc.quality();
+  // Against the net alone every point is a vertex; against all the input, the points left out are off the complex.
+  EXPECT_EQ(tc.quality().max_distance_to_complex, 0.);
+  const TC::Reconstruction_quality q = tc.quality(sphere);
   EXPECT_GT(q.max_distance_to_complex, 0.);
   EXPECT_LE(q.max_distance_to_complex, radius);
   EXPECT_GT(q.min_thickness, 0.);

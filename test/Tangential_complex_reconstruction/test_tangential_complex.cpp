@@ -517,9 +517,9 @@ TEST(TangentialComplex, OwnCallbackTagNotCgals)
   // static_assert in its functions) instead of ignoring it.
   const SC::Progress_callback ours = [](const SC::Progress&) { return true; };
   const std::function<bool(double)> cgals = [](double) { return true; };
-  static_assert(!TC::internal_np::has_cgal_callback<decltype(TC::parameters::callback(ours))>());
-  static_assert(!TC::internal_np::has_cgal_callback<decltype(TC::parameters::star_reach(4.).callback(ours))>());
-  static_assert(TC::internal_np::has_cgal_callback<decltype(CGAL::parameters::callback(cgals))>());
+  static_assert(!SC::internal::has_cgal_callback<decltype(TC::parameters::callback(ours))>());
+  static_assert(!SC::internal::has_cgal_callback<decltype(TC::parameters::star_reach(4.).callback(ours))>());
+  static_assert(SC::internal::has_cgal_callback<decltype(CGAL::parameters::callback(cgals))>());
   // And the package's callback is the one its functions call (the
   // cancellation tests stop a computation through it).
   int calls = 0;

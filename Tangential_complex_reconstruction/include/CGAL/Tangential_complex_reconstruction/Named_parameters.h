@@ -6,8 +6,6 @@
 
 #include <CGAL/Named_function_parameters.h>
 
-#include <type_traits>
-
 namespace CGAL {
 namespace Tangential_complex_reconstruction {
 
@@ -17,7 +15,6 @@ enum number_of_neighbors_for_pca_t { number_of_neighbors_for_pca };
 enum tangent_space_map_t { tangent_space_map };
 enum inconsistency_removal_strategy_t { inconsistency_removal_strategy };
 enum max_relative_weight_t { max_relative_weight };
-enum sparsification_radius_t { sparsification_radius };
 enum repair_inconsistencies_t { repair_inconsistencies };
 enum star_reach_t { star_reach };
 enum closed_manifold_t { closed_manifold };
@@ -25,15 +22,6 @@ enum closed_manifold_t { closed_manifold };
 // whether to go on, not CGAL's `bool(double)`.
 enum progress_callback_t { progress_callback };
 
-// A named-parameter pack must not carry CGAL's `callback`, whose signature
-// differs: refused at compile time rather than silently ignored.
-template <class NamedParameters>
-constexpr bool has_cgal_callback()
-{
-  return !std::is_same<typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::callback_t, NamedParameters,
-                                                                        CGAL::internal_np::Param_not_found>::type,
-                       CGAL::internal_np::Param_not_found>::value;
-}
 } // namespace internal_np
 
 // CGAL's Named_function_parameters, with chaining members for this
@@ -54,7 +42,6 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
   CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
   CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
   CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
   CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
   CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
@@ -92,8 +79,6 @@ CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsis
 /// The relative amplitude omega_0 (in (0, 1/2)) of weights and moves: a squared weight at most
 /// `omega_0^2 l_p^2`, a move at most `omega_0 l_p`, `l_p` the distance from `p` to its nearest neighbor.
 CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
-/// The radius of the epsilon-net the points are first thinned to (0: keep all points).
-CGAL_TCR_NAMED_PARAMETER(internal_np::sparsification_radius_t, sparsification_radius)
 /// Whether the inconsistency removal repairs the regions that weights and moves leave inconsistent (a `bool`).
 CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
 /// The reach of a star (a `double`), in units of its point's local spacing (the distance to its

@@ -5,6 +5,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_TANGENTIAL_COMPLEX_H
 
 #include <CGAL/Tangential_complex_reconstruction/Named_parameters.h>
+#include <CGAL/Simplicial_complex_d/internal/Cgal_callback_check.h>
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>
@@ -19,7 +20,6 @@
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
-#include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/property_map.h>
@@ -98,13 +98,13 @@ public:
       \cgalParamType{`Simplicial_complex_d::Progress_callback`}
       \cgalParamDefault{none}
     \cgalParamNEnd
-    \cgalParamNBegin{sparsification_radius}
-      \cgalParamDescription{the points are first thinned to an epsilon-net of this radius
-        (`Simplicial_complex_d::epsilon_net()`): the theory wants a sparse sample; 0 keeps all points}
-      \cgalParamType{`double`}
-      \cgalParamDefault{0}
-    \cgalParamNEnd
   \cgalNamedParamsEnd
+
+  The theory wants a sparse sample: to thin the points first, give the
+  constructor `Simplicial_complex_d::subset_of(points,
+  Simplicial_complex_d::epsilon_net(points, radius))`, whose point `i` is
+  input point `epsilon_net(points, radius)[i]`, and measure the complex
+  against all of them with `quality(points)`.
 
   \throws std::invalid_argument when `k < 1`, `k >= D`, there are fewer than
   `k + 2` points, points have different dimensions, coordinates that are not
@@ -138,34 +138,17 @@ public:
     pca_neighbors_ = choose_parameter(get_parameter(np, internal_np::number_of_neighbors_for_pca), default_pca);
     if(pca_neighbors_ < std::size_t(k))
       throw std::invalid_argument("number_of_neighbors_for_pca must be at least k = " + std::to_string(k));
-    static_assert(!internal_np::has_cgal_callback<NamedParameters>(),
+    static_assert(!Simplicial_complex_d::internal::has_cgal_callback<NamedParameters>(),
                   "CGAL::parameters::callback takes a bool(double): use Tangential_complex_reconstruction::parameters::callback");
     callback_ = choose_parameter(get_parameter(np, internal_np::progress_callback), Simplicial_complex_d::Progress_callback());
     read_tangent_spaces(get_parameter(np, internal_np::tangent_space_map));
-    input_size_ = n;
     set_.reach_factor = choose_parameter(get_parameter(np, internal_np::star_reach), default_reach_factor);
     if(!(set_.reach_factor > 0))
       throw std::invalid_argument("star_reach must be positive, got " + std::to_string(set_.reach_factor));
-    const double radius = choose_parameter(get_parameter(np, internal_np::sparsification_radius), 0.);
-    if(radius != 0) {
-      if(tangent_spaces_given_)
-        throw std::invalid_argument("sparsification_radius and tangent_space_map cannot be combined");
-      kept_ = Simplicial_complex_d::epsilon_net(set_.points, radius);
-      if(kept_.size() < std::size_t(k) + 2)
-        throw std::invalid_argument("the sparsification radius " + std::to_string(radius) + " keeps " +
-                                    std::to_string(kept_.size()) + " points, fewer than k + 2");
-      input_points_ = std::move(set_.points);
-      set_.points = Simplicial_complex_d::subset_of(input_points_, kept_);
-    }
-    pca_neighbors_ = (std::min)(pca_neighbors_, set_.size() - 1);
+    pca_neighbors_ = (std::min)(pca_neighbors_, n - 1);
     // Neighbors a star starts from.
     set_.initial_neighbors = (std::min)(set_.size() - 1, std::size_t(k == 1 ? 6 : k == 2 ? 10 : k == 3 ? 36 : 12 * k));
   }
-
-  /// Number of input points (before sparsification).
-  std::size_t number_of_input_points() const { return input_size_; }
-  /// The index among the input points of point `i` (the same without sparsification).
-  std::size_t input_index(std::size_t i) const { return kept_.empty() ? i : kept_[i]; }
 
   /// Intrinsic dimension `k`.
   int intrinsic_dimension() const { return k_; }
@@ -263,7 +246,7 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     CGAL_precondition(computed_);
-    static_assert(!internal_np::has_cgal_callback<NamedParameters>(),
+    static_assert(!Simplicial_complex_d::internal::has_cgal_callback<NamedParameters>(),
                   "CGAL::parameters::callback takes a bool(double): use Tangential_complex_reconstruction::parameters::callback");
     internal::Removal_settings settings;
     settings.strategy = choose_parameter(get_parameter(np, internal_np::inconsistency_removal_strategy),
@@ -346,15 +329,21 @@ public:
   }
 
   /// Shape of the `k`-simplices of the complex and its distance to the
-  /// input points (all of them, also those sparsification left out, at
-  /// their input position). \pre `is_computed()`.
-  Reconstruction_quality quality() const
+  /// points given, at their input position (before any move). \pre `is_computed()`.
+  Reconstruction_quality quality() const { return quality(set_.original()); }
+
+  /// Shape of the `k`-simplices of the complex and its distance to the
+  /// points of `samples`, of the ambient dimension: for instance all the
+  /// points that sparsification left out. \pre `is_computed()`.
+  Reconstruction_quality quality(const Simplicial_complex_d::Point_cloud_d& samples) const
   {
     CGAL_precondition(computed_);
+    if(samples.size() > 0 && samples.dimension() != set_.dimension())
+      throw std::invalid_argument("the samples have dimension " + std::to_string(samples.dimension()) +
+                                  ", the complex " + std::to_string(set_.dimension()));
     const std::size_t w = set_.width();
     const std::vector<std::uint32_t> flat = internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false);
-    const Simplicial_complex_d::Point_cloud_d& input = !input_points_.empty() ? input_points_ : set_.original();
-    return internal::flat_reconstruction_quality<ConcurrencyTag>(set_.points, flat, w, input);
+    return internal::flat_reconstruction_quality<ConcurrencyTag>(set_.points, flat, w, samples);
   }
 
   /// Timings and counts of the last computation.
@@ -391,9 +380,6 @@ private:
   std::size_t pca_neighbors_ = 0;
   bool tangent_spaces_given_ = false;  // set_.bases are the given ones, not estimated
   Simplicial_complex_d::Progress_callback callback_;
-  Simplicial_complex_d::Point_cloud_d input_points_;  // all input points, when sparsified
-  std::vector<std::uint32_t> kept_;                   // their indices kept by sparsification
-  std::size_t input_size_ = 0;
   Statistics statistics_;
   bool computed_ = false;
 };

@@ -15,11 +15,9 @@ namespace Tangential_complex_reconstruction {
 Builds the tangential complex of `points` for the intrinsic dimension `k`,
 removes its inconsistencies, and returns it as a complex over the point
 indices; one call for `Tangential_complex::compute_tangential_complex()` and
-`Tangential_complex::remove_inconsistencies()`, with their named parameters
-(except `sparsification_radius`: the vertices would not be the input's
-indices).
+`Tangential_complex::remove_inconsistencies()`, with their named parameters.
 
-\throws std::invalid_argument as `Tangential_complex`, and when `sparsification_radius` is given.
+\throws std::invalid_argument as `Tangential_complex`.
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (with TBB), first as in %CGAL's
 point-set functions: `reconstruct_with_tangential_complex<CGAL::Parallel_tag>(points, k)`.
 \tparam Traits a model of `TangentialComplexTraits` whose `Point_d` is the value type of `PointRange`.
@@ -30,8 +28,6 @@ Simplicial_complex_d::Abstract_simplicial_complex
 reconstruct_with_tangential_complex(const PointRange& points, int k,
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
-  if(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::sparsification_radius), 0.) != 0)
-    throw std::invalid_argument("reconstruct_with_tangential_complex() does not sparsify: use Tangential_complex");
   Tangential_complex<Traits, ConcurrencyTag> tc(points, k, np);
   tc.compute_tangential_complex();
   tc.remove_inconsistencies(np);
