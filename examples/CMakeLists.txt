@@ -11,14 +11,17 @@ add_executable(reconstruct_with_tangential_complex Tangential_complex_reconstruc
 target_link_libraries(reconstruct_with_tangential_complex PRIVATE CGAL::Tangential_complex_reconstruction
                       Boost::program_options nlohmann_json::nlohmann_json)
 
-add_executable(tangential_complex_of_a_torus Tangential_complex_reconstruction/tangential_complex_of_a_torus.cpp)
-target_link_libraries(tangential_complex_of_a_torus PRIVATE CGAL::Tangential_complex_reconstruction)
+foreach(example tangential_complex_of_a_torus reconstruct_from_a_file inspect_inconsistencies given_tangent_spaces
+                sparsify_then_reconstruct)
+  add_executable(${example} Tangential_complex_reconstruction/${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL::Tangential_complex_reconstruction)
+endforeach()
 
 add_executable(reconstruct_with_witness_complex Witness_complex/reconstruct_with_witness_complex.cpp)
 target_link_libraries(reconstruct_with_witness_complex PRIVATE CGAL::Witness_complex
                       Boost::program_options nlohmann_json::nlohmann_json)
 
-foreach(example multiscale_reconstruction_of_a_torus witness_complex_of_a_distance_matrix)
+foreach(example multiscale_reconstruction_of_a_torus witness_complex_of_a_distance_matrix multiscale_step_by_step)
   add_executable(${example} Witness_complex/${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Witness_complex)
 endforeach()

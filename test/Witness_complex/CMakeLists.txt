@@ -212,6 +212,9 @@ wc_tool_error(bad_relaxation "--relaxation must be at least 0 (see --help)"
 add_test(NAME multiscale_reconstruction_of_a_torus COMMAND multiscale_reconstruction_of_a_torus)
 set_tests_properties(multiscale_reconstruction_of_a_torus PROPERTIES LABELS fast
   PASS_REGULAR_EXPRESSION "steps up to 500 landmarks\nplateau: Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks\ncomplex: 1 2 1\n")
+add_test(NAME example_multiscale_step_by_step COMMAND multiscale_step_by_step)
+set_tests_properties(example_multiscale_step_by_step PROPERTIES LABELS fast
+  PASS_REGULAR_EXPRESSION "^100 landmarks: plateau 1 0 1 from [0-9]+ to 100 landmarks\n200 landmarks: plateau 1 0 1 from [0-9]+ to [0-9]+ landmarks\n300 landmarks: plateau 1 0 1 from [0-9]+ to [0-9]+ landmarks\nthe plateau's first step: [0-9]+ landmarks, Betti numbers 1 0 1\n$")
 add_test(NAME witness_complex_of_a_distance_matrix COMMAND witness_complex_of_a_distance_matrix)
 set_tests_properties(witness_complex_of_a_distance_matrix PROPERTIES LABELS fast
   PASS_REGULAR_EXPRESSION "40 landmarks.*\nweak witness complex: 40 edges, Betti numbers 1 1\nweighted witness complex: slivers 28 without weights, 3 with; Betti numbers 1 1 0\n")
