@@ -7,6 +7,7 @@
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Witnessed_positions.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>

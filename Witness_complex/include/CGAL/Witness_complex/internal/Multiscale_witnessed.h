@@ -12,6 +12,7 @@
 #include <CGAL/Witness_complex/Lazy_witness_complex.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Witnessed_positions.h>
 #include <CGAL/Witness_complex/internal/Multiscale_settings.h>
 #include <CGAL/Witness_complex/internal/Witness_counts.h>
 #include <CGAL/Witness_complex/internal/Witnessed_landmark_sets.h>

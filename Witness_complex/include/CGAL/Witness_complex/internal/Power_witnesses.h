@@ -13,6 +13,7 @@
 
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Witness_relaxation.h>
+#include <CGAL/Witness_complex/internal/Witnessed_positions.h>
 #include <CGAL/Witness_complex/internal/Witnessed_simplices.h>
 
 #include <boost/container/small_vector.hpp>
