@@ -53,7 +53,7 @@ grows to all points; such stars are counted in `Statistics::incomplete_stars`.
 The tangential complex is the union of the stars; a simplex is inconsistent
 when it is in the star of some of its vertices but not of all.
 
-\tparam Traits a model of `TangentialComplexTraits`, such as
+\tparam Traits a model of `TangentialComplexInputTraits`, such as
 `CGAL::Epick_d<CGAL::Dynamic_dimension_tag>`; its points are the input.
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
 TBB); both give the same result.

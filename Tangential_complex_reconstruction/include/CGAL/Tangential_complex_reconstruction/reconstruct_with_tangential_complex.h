@@ -20,7 +20,7 @@ indices; one call for `Tangential_complex::compute_tangential_complex()` and
 \throws std::invalid_argument as `Tangential_complex`.
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (with TBB), first as in %CGAL's
 point-set functions: `reconstruct_with_tangential_complex<CGAL::Parallel_tag>(points, k)`.
-\tparam Traits a model of `TangentialComplexTraits` whose `Point_d` is the value type of `PointRange`.
+\tparam Traits a model of `TangentialComplexInputTraits` whose `Point_d` is the value type of `PointRange`.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>,
           class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -2,7 +2,8 @@
 \ingroup PkgTangentialComplexReconstructionConcepts
 \cgalConcept
 
-The concept `TangentialComplexTraits` describes what
+The concept `TangentialComplexInputTraits` (named for what it is: the traits
+of the input, not of the geometry) describes what
 `CGAL::Tangential_complex_reconstruction::Tangential_complex` and
 `CGAL::Tangential_complex_reconstruction::reconstruct_with_tangential_complex()`
 need from their `Traits` parameter: the type of the input points, the type of
@@ -12,7 +13,10 @@ and access to the Cartesian coordinates of both.
 The traits are used only to read the input: the points are copied once into a
 `CGAL::Simplicial_complex_d::Point_cloud_d` (rows of `double`), and all the
 geometry, in R<sup>D</sup> and in the `k`-dimensional tangent spaces, is
-computed by the package with kernels of its own choice. In particular the
+computed by the package with kernels of its own choice (the `k`-dimensional
+stars use `CGAL::Epick_d<CGAL::Dimension_tag<k>>` for `k` up to 4 and
+`CGAL::Epick_d<CGAL::Dynamic_dimension_tag>` above: the choice follows `k`,
+which is known only at run time, not the traits). In particular the
 dimension of the traits is the ambient dimension `D`, not the intrinsic
 dimension `k`.
 
@@ -23,7 +27,7 @@ The traits class must be default constructible.
 \cgalHasModels{`CGAL::Epick_d<CGAL::Dimension_tag<D>>`}
 \cgalHasModelsEnd
 */
-class TangentialComplexTraits
+class TangentialComplexInputTraits
 {
 public:
   /// \name Types
