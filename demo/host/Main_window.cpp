@@ -3,11 +3,7 @@
 
 #include "Main_window.h"
 
-#include <Lab/Scene_complex_item.h>
-#include <Lab/Scene_points_item.h>
 
-#include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
-#include <write_complex_file.h>
 
 #include <QColorDialog>
 #include <QDir>
@@ -15,12 +11,12 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QPluginLoader>
 
+#include <algorithm>
 #include <memory>
 
 namespace Lab {
@@ -62,13 +58,11 @@ void Main_window::create_menus()
 {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open points...", QKeySequence::Open, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open points", QString(),
-                                                      "Points (*.off *.ply *.txt *.csv *.xyz *.pts);;All files (*)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open points", QString(), io_plugins_.empty() ? "All files (*)" : io_plugins_.front()->load_filters());
     if(!path.isEmpty()) open_file(path);
   });
   file->addAction("&Save complex as...", QKeySequence::Save, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save complex", QString(),
-                                                      "OFF (*.off);;PLY (*.ply);;Text, any dimension (*.txt);;Simplicial complex (*.sc)");
+    const QString path = QFileDialog::getSaveFileName(this, "Save complex", QString(), io_plugins_.empty() ? "All files (*)" : io_plugins_.front()->save_filters());
     if(!path.isEmpty()) save_complex(path);
   });
   file->addAction("Save s&creenshot...", this, [this] {
@@ -121,6 +115,11 @@ int Main_window::load_plugins(const QString& directory)
   for(const QString& name : dir.entryList(QDir::Files)) {
     QPluginLoader loader(dir.absoluteFilePath(name));
     QObject* object = loader.instance();
+    if(auto* io = object ? qobject_cast<Io_plugin_interface*>(object) : nullptr) {
+      io_plugins_.push_back(io);
+      ++loaded;
+      continue;
+    }
     auto* plugin = object ? qobject_cast<Plugin_interface*>(object) : nullptr;
     if(!plugin) {
       if(QLibrary::isLibrary(name)) messages_->warning("not a lab plugin: " + name + " (" + loader.errorString() + ")");
@@ -151,17 +150,23 @@ void Main_window::update_operations()
 
 bool Main_window::open_file(const QString& path)
 {
-  namespace SC = CGAL::Simplicial_complex_d;
+  const auto io = std::find_if(io_plugins_.begin(), io_plugins_.end(), [&](Io_plugin_interface* p) { return p->can_load(path); });
+  if(io == io_plugins_.end()) {
+    messages_->error(path + ": no file plugin reads it (none loaded from the plugin directory?)");
+    return false;
+  }
   try {
-    SC::IO::Point_file_content content = SC::IO::read_point_file(path.toStdString());
-    for(const std::string& w : content.warnings) messages_->warning(path + ": " + QString::fromStdString(w));
-    auto points = std::make_shared<SC::Point_cloud_d>(std::move(content.points));
-    if(scene_->number_of_items() == 0 || viewer_->projection().dimension() != points->dimension())
-      viewer_->projection().fit(*points);
-    scene_->add_item(new Scene_points_item(QFileInfo(path).fileName(), points));
-    messages_->information(QString("%1: %2 points in R^%3 (%4), shown on %5")
-                             .arg(path).arg(points->size()).arg(points->dimension())
-                             .arg(QString::fromStdString(content.format)).arg(viewer_->projection().description()));
+    Io_plugin_interface::Loaded loaded = (*io)->load(path, *messages_);
+    for(std::unique_ptr<Scene_item>& item : loaded.items) {
+      const auto& points = item->points();
+      if(scene_->number_of_items() == 0 || viewer_->projection().dimension() != points.dimension())
+        viewer_->projection().fit(points);
+      const QString summary = QString("%1: %2 points in R^%3 (%4), shown on %5")
+                                .arg(path).arg(points.size()).arg(points.dimension()).arg(loaded.format)
+                                .arg(viewer_->projection().description());
+      scene_->add_item(item.release());
+      messages_->information(summary);
+    }
     viewer_->fit_to_scene();
     return true;
   } catch(const std::exception& e) {
@@ -174,12 +179,13 @@ bool Main_window::open_file(const QString& path)
 bool Main_window::save_complex(const QString& path)
 {
   const Scene_item* it = scene_->item(scene_->main_selection_index());
-  if(!it || it->kind() != Scene_item::Kind::complex) {
-    messages_->error("save: select a complex item first");
+  const auto io = std::find_if(io_plugins_.begin(), io_plugins_.end(), [&](Io_plugin_interface* p) { return it && p->can_save(*it); });
+  if(io == io_plugins_.end()) {
+    messages_->error(io_plugins_.empty() ? "save: no file plugin loaded" : "save: select a complex item first");
     return false;
   }
   try {
-    manifold_tools::write_complex_file(path.toStdString(), it->points(), static_cast<const Scene_complex_item*>(it)->complex());
+    (*io)->save(*it, path);
     messages_->information("wrote " + path);
     return true;
   } catch(const std::exception& e) {

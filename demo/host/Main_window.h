@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The host's window: the viewer, the item list, the messages panel, the
-// File, View and Operations menus; it loads the plugins.
+// File, View and Operations menus; it loads the plugins, and reads and
+// writes files through the file plugins.
 
 #ifndef MANIFOLD_LAB_MAIN_WINDOW_H
 #define MANIFOLD_LAB_MAIN_WINDOW_H
@@ -11,6 +12,7 @@
 #include "Scene.h"
 #include "Viewer.h"
 
+#include <Lab/Io_plugin_interface.h>
 #include <Lab/Plugin_interface.h>
 
 #include <QListView>
@@ -31,13 +33,13 @@ public:
   Scene& scene() { return *scene_; }
   Viewer& viewer() { return *viewer_; }
   Messages_panel& messages() { return *messages_; }
-  // Loads the plugins of `directory`; returns how many.
+  // Loads the plugins of `directory` (operations and file plugins); returns how many.
   int load_plugins(const QString& directory);
   // The plugin action named `name` (its "lab_name" property), or null.
   QAction* plugin_action(const QString& name) const;
-  // Reads a point file into a new item; false (and an error message) on failure.
+  // Reads a point file into a new item through a file plugin; false (and an error message) on failure.
   bool open_file(const QString& path);
-  // Writes the selected complex; false (and an error message) on failure.
+  // Writes the selected complex through a file plugin; false (and an error message) on failure.
   bool save_complex(const QString& path);
   bool save_screenshot(const QString& path);
 
@@ -56,6 +58,7 @@ private:
   QListView* items_;
   QMenu* operations_;
   std::vector<Plugin_interface*> plugins_;
+  std::vector<Io_plugin_interface*> io_plugins_;
 };
 
 } // namespace Lab

@@ -34,8 +34,6 @@ const char* fragment_shader = R"(
 varying vec4 shade;
 void main() { gl_FragColor = shade; })";
 
-void push(std::vector<float>& out, const QVector3D& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); }
-
 } // namespace
 
 Viewer::Viewer(Scene* scene, QWidget* parent) : QOpenGLWidget(parent), scene_(scene)
@@ -65,27 +63,9 @@ void Viewer::rebuild()
 
 void Viewer::add_item(const Scene_item& item)
 {
-  const auto& cloud = item.points();
-  const Item_drawing& d = item.drawing();
-  auto at = [&](std::uint32_t v) { return projection_(cloud.point(v), cloud.dimension()); };
-  auto add = [&](const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& edges, QColor color) {
-    Batch b;
-    b.color = color;
-    for(std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-      const QVector3D p = at(triangles[t]), q = at(triangles[t + 1]), r = at(triangles[t + 2]);
-      const QVector3D n = QVector3D::crossProduct(q - p, r - p).normalized();
-      for(const QVector3D& x : {p, q, r}) { push(b.triangles, x); push(b.triangle_normals, n); }
-    }
-    for(std::uint32_t v : edges) push(b.lines, at(v));
+  // The item draws itself; the viewer gives it the projection and renders what it gets.
+  for(Drawing_batch& b : item.draw([this](const double* p, std::size_t D) { return projection_(p, D); }))
     batches_.push_back(std::move(b));
-  };
-  add(d.triangles, d.edges, item.color());
-  Batch& main = batches_.back();
-  for(std::uint32_t v : d.points) push(main.points, at(v));
-  main.point_size = item.kind() == Scene_item::Kind::landmarks ? 7.f : item.kind() == Scene_item::Kind::points ? 3.f : 2.f;
-  if(!d.marked_triangles.empty() || !d.marked_edges.empty()) add(d.marked_triangles, d.marked_edges, QColor(220, 30, 30));
-  if(!d.boundary_triangles.empty() || !d.boundary_edges.empty())
-    add(d.boundary_triangles, d.boundary_edges, QColor(30, 90, 220));
 }
 
 void Viewer::fit_to_scene()
@@ -100,7 +80,7 @@ void Viewer::fit_to_scene()
       hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
     }
   };
-  for(const Batch& b : batches_) { extend(b.triangles); extend(b.lines); extend(b.points); }
+  for(const Drawing_batch& b : batches_) { extend(b.triangles); extend(b.lines); extend(b.points); }
   center_ = any ? (lo + hi) / 2 : QVector3D();
   radius_ = any ? std::max(1e-6f, (hi - lo).length() / 2) : 1.f;
   distance_ = 2.6f * radius_;
@@ -140,7 +120,7 @@ void Viewer::paintGL()
   program_.bind();
   program_.setUniformValue("mvp", projection * view);
   program_.setUniformValue("normal_matrix", view.normalMatrix());
-  for(const Batch& b : batches_) {
+  for(const Drawing_batch& b : batches_) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.f, 1.f);  // the edges drawn over their triangles
     draw(b.triangles, &b.triangle_normals, GL_TRIANGLES, b.color, 1);

@@ -39,14 +39,12 @@ protected:
   void wheelEvent(QWheelEvent* e) override;
 
 private:
-  // One item's geometry, projected: flat-shaded triangles, lines, points, each with its color.
-  struct Batch { std::vector<float> triangles, triangle_normals, lines, points; QColor color; float point_size = 3; };
   void add_item(const Scene_item& item);
   void draw(const std::vector<float>& positions, const std::vector<float>* normals, GLenum mode, QColor color, float size);
 
   Scene* scene_;
   Projection projection_;
-  std::vector<Batch> batches_;
+  std::vector<Drawing_batch> batches_;  // of the visible items, as they drew themselves
   QOpenGLShaderProgram program_;
   QVector3D center_;
   float radius_ = 1, distance_ = 3;

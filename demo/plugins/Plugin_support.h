@@ -8,6 +8,7 @@
 #define MANIFOLD_LAB_PLUGIN_SUPPORT_H
 
 #include <Lab/Plugin_interface.h>
+#include <Lab/Scene_points_item.h>
 
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
@@ -20,11 +21,11 @@
 
 namespace Lab {
 
-// The selected item when it is a whole point set, else null.
+// The selected item when it is a whole point set (not landmarks, not a complex), else null.
 inline Scene_item* selected_point_set(const Scene_interface& scene)
 {
-  Scene_item* item = scene.item(scene.main_selection_index());
-  return item && item->kind() == Scene_item::Kind::points ? item : nullptr;
+  auto* item = dynamic_cast<Scene_points_item*>(scene.item(scene.main_selection_index()));
+  return item && !item->is_subset() ? item : nullptr;
 }
 
 // A plugin with one action, which applies to the selected point set; the

@@ -6,7 +6,7 @@
 // whose inconsistent simplices are red, with a summary in the messages.
 
 #include "Plugin_support.h"
-#include "Reconstruction_dialogs.h"
+#include "Tangential_dialog.h"
 
 #include <Lab/Plugin_interface.h>
 #include <Lab/Run_in_worker.h>

@@ -8,7 +8,7 @@
 
 #include "Betti_plot_widget.h"
 #include "Plugin_support.h"
-#include "Reconstruction_dialogs.h"
+#include "Witness_dialog.h"
 #include "plateau_surface.h"
 
 #include <Lab/Plugin_interface.h>

@@ -11,7 +11,7 @@ set_target_properties(test_lab PROPERTIES AUTOMOC ON)
 target_link_libraries(test_lab PRIVATE lab_host lab_widgets Qt6::Test)
 target_compile_definitions(test_lab PRIVATE MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LAB_PLUGIN_DIR="$<TARGET_FILE_DIR:tangential_complex_plugin>")
-add_dependencies(test_lab tangential_complex_plugin witness_complex_plugin)
+add_dependencies(test_lab point_file_io_plugin tangential_complex_plugin witness_complex_plugin)
 add_test(NAME lab_qt_test COMMAND test_lab)
 set_tests_properties(lab_qt_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${lab_test_environment}" LABELS demo)
 

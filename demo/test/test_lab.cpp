@@ -12,7 +12,9 @@
 #include "Main_window.h"
 #include "Projection.h"
 #include <Lab/Scene_complex_item.h>
-#include "Reconstruction_dialogs.h"
+#include <Lab/Scene_points_item.h>
+#include "Tangential_dialog.h"
+#include "Witness_dialog.h"
 
 #include <Lab/Run_in_worker.h>
 
@@ -103,13 +105,19 @@ private Q_SLOTS:
     std::ofstream(empty.toStdString()).flush();
     std::ofstream(garbage.toStdString()) << "OFF\n3 0 0\n1 2 3\n4 five 6\n7 8 9\n";
     Lab::Main_window window;
+    QVERIFY(!window.save_complex(dir.filePath("out.off")));  // no file plugin yet
+    QVERIFY(window.messages().toPlainText().endsWith("error: save: no file plugin loaded"));
+    QVERIFY(!window.open_file(empty));
+    QVERIFY(window.messages().toPlainText().endsWith("error: " + empty + ": no file plugin reads it (none loaded from the plugin directory?)"));
+    QCOMPARE(window.messages().number_of_errors(), 2);
+    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 3);
     QVERIFY(!window.open_file(empty));
     QCOMPARE(window.scene().number_of_items(), 0);
-    QCOMPARE(window.messages().number_of_errors(), 1);
-    QCOMPARE(window.messages().toPlainText(), "error: " + empty + ": the file is empty or holds only comments");
+    QCOMPARE(window.messages().number_of_errors(), 3);
+    QVERIFY(window.messages().toPlainText().endsWith("\nerror: " + empty + ": the file is empty or holds only comments"));
     QVERIFY(!window.open_file(garbage));
     QCOMPARE(window.scene().number_of_items(), 0);
-    QCOMPARE(window.messages().number_of_errors(), 2);
+    QCOMPARE(window.messages().number_of_errors(), 4);
     QVERIFY(!window.save_complex(dir.filePath("out.off")));
     QVERIFY(window.messages().toPlainText().endsWith("error: save: select a complex item first"));
   }
@@ -134,6 +142,23 @@ private Q_SLOTS:
     Lab::Scene_complex_item triangle("triangle", points, t, {}, {{0, 1}, {1, 2}, {0, 2}});
     QCOMPARE(triangle.drawing().boundary_edges, (std::vector<std::uint32_t>{0, 1, 1, 2, 0, 2}));
     QVERIFY(triangle.drawing().boundary_triangles.empty());
+    // Items draw themselves: the complex in its color, then its marked simplices in red.
+    const Lab::Projector first_three = [](const double* p, std::size_t) { return QVector3D(float(p[0]), float(p[1]), float(p[2])); };
+    const std::vector<Lab::Drawing_batch> batches = item.draw(first_three);
+    QCOMPARE(batches.size(), std::size_t(2));
+    QCOMPARE(batches[0].triangles.size(), std::size_t(4 * 3 * 3));
+    QCOMPARE(batches[0].lines.size(), std::size_t(6 * 2 * 3));
+    QCOMPARE(batches[0].points.size(), std::size_t(4 * 3));
+    QCOMPARE(batches[0].point_size, 2.f);
+    QCOMPARE(batches[1].color, QColor(220, 30, 30));
+    QCOMPARE(batches[1].triangles.size(), std::size_t(3 * 3));
+    QCOMPARE(batches[1].lines.size(), std::size_t(3 * 2 * 3));
+    QCOMPARE(triangle.draw(first_three).back().color, QColor(30, 90, 220));  // its boundary, in blue
+    const Lab::Scene_points_item all("points", points), landmarks("landmarks", points, {1, 3});
+    QVERIFY(!all.is_subset() && landmarks.is_subset());
+    QCOMPARE(all.draw(first_three).front().point_size, 3.f);
+    QCOMPARE(landmarks.draw(first_three).front().points, (std::vector<float>{1, 0, 0, 0, 0, 1}));
+    QCOMPARE(landmarks.draw(first_three).front().point_size, 7.f);
   }
 
   void projection_onto_principal_axes()
@@ -156,7 +181,7 @@ private Q_SLOTS:
   void dropped_file_opens_and_tangential_complex_saves_in_every_format()
   {
     Lab::Main_window window;
-    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 2);
+    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 3);  // the file plugin and the two reconstructions
     QMimeData mime;
     mime.setUrls({QUrl::fromLocalFile(MR_SOURCE_DIR "/data/gudhi/tore3D_1307.off")});
     QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
@@ -191,7 +216,7 @@ private Q_SLOTS:
   {
     Lab::Main_window window;
     window.resize(1000, 800);
-    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 2);
+    QCOMPARE(window.load_plugins(LAB_PLUGIN_DIR), 3);  // the file plugin and the two reconstructions
     QVERIFY(window.open_file(MR_SOURCE_DIR "/data/gudhi/sphere3D_2646.off"));
     qApp->setProperty("lab_scripted", true);
     window.plugin_action("witness")->trigger();

@@ -24,7 +24,7 @@ public:
 
   Scene_complex_item(QString name, Shared_points points, Complex complex, const std::vector<Simplex>& marked = {},
                      const std::vector<Simplex>& boundary = {})
-    : Scene_item(Kind::complex, std::move(name), std::move(points), QColor(120, 190, 120)), complex_(std::move(complex)),
+    : Scene_item(std::move(name), std::move(points), QColor(120, 190, 120)), complex_(std::move(complex)),
       marked_(marked.size())
   {
     for(int d = 0; d <= (std::min)(2, complex_.dimension()); ++d)
@@ -49,6 +49,7 @@ public:
     return QString("complex of dimension %1, f-vector %2, %3 marked simplices").arg(complex_.dimension()).arg(f).arg(marked_);
   }
   const Item_drawing& drawing() const override { return drawing_; }
+  std::vector<Drawing_batch> draw(const Projector& at) const override { return batches_of(drawing_, 2.f, at); }
 
 private:
   // The edges and triangles of `s` (all of it when it is one of them).

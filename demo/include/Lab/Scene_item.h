@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// An item of the scene: points of R^D (shared with other items), what of
-// them is drawn (points, edges, triangles, and the marked ones, drawn in
-// red), a name, a color and a visibility.
+// An item of the scene: points of R^D (shared with other items), a name, a
+// color and a visibility; it draws itself, as CGAL Lab's items do, into
+// batches of projected geometry that the viewer only renders.
 
 #ifndef MANIFOLD_LAB_SCENE_ITEM_H
 #define MANIFOLD_LAB_SCENE_ITEM_H
@@ -12,8 +12,10 @@
 
 #include <QColor>
 #include <QString>
+#include <QVector3D>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -29,16 +31,25 @@ struct Item_drawing
   std::vector<std::uint32_t> boundary_edges, boundary_triangles;  // of the boundary facets, in a color of their own
 };
 
+// Projected geometry in one color: flat-shaded triangles (three corners
+// each, with their normal), lines (two ends each) and points.
+struct Drawing_batch
+{
+  std::vector<float> triangles, triangle_normals, lines, points;
+  QColor color;
+  float point_size = 3;
+};
+
+// Where a point of R^D is drawn (the viewer's projection).
+using Projector = std::function<QVector3D(const double* point, std::size_t dimension)>;
+
 class Scene_item
 {
 public:
-  enum class Kind { points, landmarks, complex };
-
-  Scene_item(Kind kind, QString name, Shared_points points, QColor color)
-    : kind_(kind), name_(std::move(name)), points_(std::move(points)), color_(color) {}
+  Scene_item(QString name, Shared_points points, QColor color)
+    : name_(std::move(name)), points_(std::move(points)), color_(color) {}
   virtual ~Scene_item() = default;
 
-  Kind kind() const { return kind_; }
   const QString& name() const { return name_; }
   void set_name(const QString& name) { name_ = name; }
   QColor color() const { return color_; }
@@ -50,9 +61,38 @@ public:
   // A line for the item list's tool tip.
   virtual QString description() const = 0;
   virtual const Item_drawing& drawing() const = 0;
+  // Its batches, projected by `at`.
+  virtual std::vector<Drawing_batch> draw(const Projector& at) const = 0;
+
+protected:
+  // The batches of `d`: the item's color (points of size `point_size`), then
+  // the marked simplices in red and the boundary facets in blue.
+  std::vector<Drawing_batch> batches_of(const Item_drawing& d, float point_size, const Projector& project) const
+  {
+    auto at = [&](std::uint32_t v) { return project(points_->point(v), points_->dimension()); };
+    auto push = [](std::vector<float>& out, const QVector3D& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); };
+    std::vector<Drawing_batch> out;
+    auto add = [&](const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& edges, QColor color) {
+      Drawing_batch b;
+      b.color = color;
+      for(std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        const QVector3D p = at(triangles[t]), q = at(triangles[t + 1]), r = at(triangles[t + 2]);
+        const QVector3D n = QVector3D::crossProduct(q - p, r - p).normalized();
+        for(const QVector3D& x : {p, q, r}) { push(b.triangles, x); push(b.triangle_normals, n); }
+      }
+      for(std::uint32_t v : edges) push(b.lines, at(v));
+      out.push_back(std::move(b));
+    };
+    add(d.triangles, d.edges, color_);
+    for(std::uint32_t v : d.points) push(out.back().points, at(v));
+    out.back().point_size = point_size;
+    if(!d.marked_triangles.empty() || !d.marked_edges.empty()) add(d.marked_triangles, d.marked_edges, QColor(220, 30, 30));
+    if(!d.boundary_triangles.empty() || !d.boundary_edges.empty())
+      add(d.boundary_triangles, d.boundary_edges, QColor(30, 90, 220));
+    return out;
+  }
 
 private:
-  Kind kind_;
   QString name_;
   Shared_points points_;
   QColor color_;

@@ -17,17 +17,20 @@ class Scene_points_item : public Scene_item
 public:
   // All the points.
   Scene_points_item(QString name, Shared_points points)
-    : Scene_item(Kind::points, std::move(name), points, QColor(40, 90, 200))
+    : Scene_item(std::move(name), points, QColor(40, 90, 200))
   {
     drawing_.points.resize(points->size());
     std::iota(drawing_.points.begin(), drawing_.points.end(), std::uint32_t(0));
   }
   // The points of indices `subset` (landmarks), drawn larger.
   Scene_points_item(QString name, Shared_points points, const std::vector<std::size_t>& subset)
-    : Scene_item(Kind::landmarks, std::move(name), std::move(points), QColor(230, 140, 0))
+    : Scene_item(std::move(name), std::move(points), QColor(230, 140, 0)), subset_(true)
   {
     drawing_.points.assign(subset.begin(), subset.end());
   }
+
+  // Whether it holds some of its points only (landmarks), not a whole point set.
+  bool is_subset() const { return subset_; }
 
   std::size_t size() const { return drawing_.points.size(); }
   QString description() const override
@@ -35,9 +38,11 @@ public:
     return QString("%1 points in R^%2").arg(size()).arg(points().dimension());
   }
   const Item_drawing& drawing() const override { return drawing_; }
+  std::vector<Drawing_batch> draw(const Projector& at) const override { return batches_of(drawing_, subset_ ? 7.f : 3.f, at); }
 
 private:
   Item_drawing drawing_;
+  bool subset_ = false;
 };
 
 } // namespace Lab
