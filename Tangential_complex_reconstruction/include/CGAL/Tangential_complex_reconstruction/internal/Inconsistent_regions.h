@@ -8,6 +8,8 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENT_REGIONS_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENT_REGIONS_H
 
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+
 #include <CGAL/Simplicial_complex_d/internal/Union_find.h>
 
 #include <algorithm>
@@ -27,8 +29,8 @@ inline std::vector<std::vector<std::uint32_t>> inconsistent_regions(const std::v
 {
   if(inconsistent.empty()) return {};
   Simplicial_complex_d::internal::Union_find<std::uint32_t> sets(points);
-  for(std::size_t i = 0; i < inconsistent.size(); i += width)
-    for(std::size_t j = 1; j < width; ++j) sets.unite(inconsistent[i], inconsistent[i + j]);
+  for(const std::uint32_t* s : Flat_simplices(inconsistent, width))
+    for(std::size_t j = 1; j < width; ++j) sets.unite(s[0], s[j]);
   std::vector<std::uint32_t> vertices(inconsistent);
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());

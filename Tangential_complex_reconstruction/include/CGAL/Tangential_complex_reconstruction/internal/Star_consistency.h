@@ -32,9 +32,7 @@ std::vector<std::uint32_t> simplices_of_stars(const std::vector<std::vector<std:
   std::vector<std::vector<std::uint32_t>> found((stars.size() + block - 1) / block);
   Simplicial_complex_d::internal::parallel_for<ConcurrencyTag>(found.size(), [&](std::size_t b) {
     for(std::uint32_t p = std::uint32_t(b * block); p < (std::min)(stars.size(), (b + 1) * block); ++p) {
-      const std::vector<std::uint32_t>& star = stars[p];
-      for(std::size_t s = 0; s < star.size(); s += width) {
-        const std::uint32_t* simplex = star.data() + s;
+      for(const std::uint32_t* simplex : Flat_simplices(stars[p], width)) {
         bool seen_before = false, consistent = true;
         for(std::size_t i = 0; i < width && !seen_before; ++i) {
           std::uint32_t q = simplex[i];

@@ -190,9 +190,11 @@ private:
   // search's nodes cost more with the links checked, so larger holes are not tried.
   static constexpr std::size_t max_retriangulated_vertices = 1000;
 
-  Simplex_key simplex_at(const std::vector<std::uint32_t>& flat, std::size_t i) const
+  // The simplices of the star of v, each as a Simplex_key.
+  template <class F>
+  void for_each_key_of_star(std::uint32_t v, F&& f) const
   {
-    return Simplex_key(flat.begin() + std::ptrdiff_t(i), flat.begin() + std::ptrdiff_t(i + width_));
+    for(const std::uint32_t* s : Flat_simplices(star(v), width_)) f(Simplex_key(s, s + width_));
   }
 
   // Stars (of its vertices) that have s.
@@ -292,12 +294,10 @@ private:
     for(int r = 0; r < rings; ++r) {
       std::vector<std::uint32_t> ring(vertices.begin(), vertices.end());
       for(std::uint32_t v : ring) {
-        const std::vector<std::uint32_t>& flat = star(v);
-        for(std::size_t i = 0; i < flat.size(); i += width_) {
-          Simplex_key s = simplex_at(flat, i);
+        for_each_key_of_star(v, [&](const Simplex_key& s) {
           removed.insert(s);
           vertices.insert(s.begin(), s.end());
-        }
+        });
       }
     }
     std::set<Simplex_key> kept;
@@ -306,17 +306,15 @@ private:
       if(vertices.size() > (drop_pinched ? max_retriangulated_vertices : max_hole_vertices)) return false;
       kept.clear();
       for(std::uint32_t v : vertices) {
-        const std::vector<std::uint32_t>& flat = star(v);
-        for(std::size_t i = 0; i < flat.size(); i += width_) {
-          Simplex_key s = simplex_at(flat, i);
-          if(removed.count(s)) continue;
+        for_each_key_of_star(v, [&](const Simplex_key& s) {
+          if(removed.count(s)) return;
           if(votes(s) == width_) {
             kept.insert(s);
-            continue;
+            return;
           }
           removed.insert(s);
           for(std::uint32_t w : s) grew |= vertices.insert(w).second;
-        }
+        });
       }
       if(drop_pinched) {  // before the open faces, which it changes
         const std::vector<Simplex_key> pinched = kept_at_pinched_vertices(kept, vertices);
