@@ -271,6 +271,30 @@ TEST(TangentialComplex, GivenTangentSpaces)
   }
 }
 
+TEST(TangentialComplex, TangentSpacesWrittenAndReadBackThroughPropertyMaps)
+{
+  // The tangent spaces one complex estimated, written to a property map and
+  // given to another, give the same stars; the vectors are orthonormal.
+  const SC::Point_cloud_d torus = mr_test::read_gudhi("tore3D_1307.off");
+  TC::Tangential_complex<> estimated(torus, 2);
+  estimated.compute_tangential_complex();
+  std::vector<std::vector<Kernel::Vector_d>> tangents(torus.size());
+  estimated.write_tangent_spaces(CGAL::make_property_map(tangents));
+  ASSERT_EQ(tangents[17].size(), 2u);
+  double dot = 0, norm = 0;
+  for(int c = 0; c < 3; ++c) {
+    dot += tangents[17][0][c] * tangents[17][1][c];
+    norm += tangents[17][0][c] * tangents[17][0][c];
+  }
+  EXPECT_NEAR(dot, 0., 1e-12);
+  EXPECT_NEAR(norm, 1., 1e-12);
+  TC::Tangential_complex<> given(torus, 2, TC::parameters::tangent_space_map(CGAL::make_property_map(tangents)));
+  given.compute_tangential_complex();
+  EXPECT_EQ(given.statistics().tangent_spaces_seconds, 0.);
+  for(std::size_t i = 0; i < torus.size(); ++i) ASSERT_EQ(given.star(i), estimated.star(i)) << "star " << i;
+  EXPECT_EQ(given.number_of_inconsistent_simplices(), estimated.number_of_inconsistent_simplices());
+}
+
 TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
 {
   std::vector<Kernel::Point_d> points;

@@ -60,6 +60,13 @@ public:
   */
   typedef unspecified_type Construct_cartesian_const_iterator_d;
 
+  /*!
+  A functor that makes a `Vector_d` from a range of `double`:
+  `Construct_vector_d::operator()(const double* first, const double* last)`.
+  It is needed only by `Tangential_complex::write_tangent_spaces()`.
+  */
+  typedef unspecified_type Construct_vector_d;
+
   /// @}
 
   /// \name Operations
@@ -67,6 +74,9 @@ public:
 
   /// Returns the coordinate iterator functor.
   Construct_cartesian_const_iterator_d construct_cartesian_const_iterator_d_object() const;
+
+  /// Returns the vector construction functor.
+  Construct_vector_d construct_vector_d_object() const;
 
   /// @}
 };

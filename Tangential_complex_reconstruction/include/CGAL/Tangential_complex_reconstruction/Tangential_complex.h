@@ -307,6 +307,28 @@ public:
     return set_.basis(i);
   }
 
+  /*!
+  Writes the tangent space of every point `i` into `map`, as `put(map, i, vectors)` with `vectors` a
+  `std::vector<Traits::Vector_d>` of the `k` orthonormal vectors that span it: what the named parameter
+  `tangent_space_map` reads back (to give them to another tangential complex, or to save them).
+  \tparam WritablePropertyMap a model of `WritablePropertyMap` from `std::size_t` to `std::vector<Traits::Vector_d>`.
+  \pre `is_computed()`.
+  */
+  template <class WritablePropertyMap>
+  void write_tangent_spaces(WritablePropertyMap map) const
+  {
+    CGAL_precondition(computed_);
+    const Traits traits;
+    auto vector = traits.construct_vector_d_object();
+    std::vector<typename Traits::Vector_d> vectors;
+    for(std::size_t i = 0; i < set_.size(); ++i) {
+      vectors.clear();
+      const Eigen::Map<const Eigen::MatrixXd> basis = set_.basis(i);
+      for(int c = 0; c < k_; ++c) vectors.push_back(vector(basis.col(c).data(), basis.col(c).data() + basis.rows()));
+      put(map, i, vectors);
+    }
+  }
+
   /// The tangential complex: the union of the stars, over the point indices. \pre `is_computed()`.
   Simplicial_complex_d::Abstract_simplicial_complex complex() const
   {
