@@ -4,6 +4,8 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_NAMED_PARAMETERS_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_NAMED_PARAMETERS_H
 
+#include <CGAL/Simplicial_complex_d/internal/Named_parameter_macros.h>
+
 #include <CGAL/Named_function_parameters.h>
 
 namespace CGAL {
@@ -31,25 +33,18 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
   using CGAL::Named_function_parameters<T, Tag, Base>::Named_function_parameters;
 
-#define CGAL_TCR_NAMED_PARAMETER(TAG, NAME)                                      \
-  template <typename K>                                                          \
-  Named_parameters<K, TAG, Named_parameters> NAME(const K& k) const              \
-  {                                                                              \
-    return Named_parameters<K, TAG, Named_parameters>(k, *this);                 \
-  }
-  CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
-  CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
-  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::point_t, point_map)
-  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
-  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
-  CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
-#undef CGAL_TCR_NAMED_PARAMETER
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::progress_callback_t, callback)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::star_reach_t, star_reach)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
+  CGAL_SCD_CHAINED_PARAMETER(CGAL::internal_np::point_t, point_map)
+  CGAL_SCD_CHAINED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
+  CGAL_SCD_CHAINED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
+  CGAL_SCD_CHAINED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 };
 /// \endcond
 
@@ -62,42 +57,35 @@ namespace parameters {
 
 using CGAL::parameters::default_values;
 
-#define CGAL_TCR_NAMED_PARAMETER(TAG, NAME)                                      \
-  template <typename K>                                                          \
-  Named_parameters<K, TAG> NAME(const K& k)                                      \
-  {                                                                              \
-    return Named_parameters<K, TAG>(k);                                          \
-  }
 /// Number of nearest neighbors whose principal component analysis gives a tangent space.
-CGAL_TCR_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
+CGAL_SCD_NAMED_PARAMETER(internal_np::number_of_neighbors_for_pca_t, number_of_neighbors_for_pca)
 /// A property map from point index to the tangent space at the point, given by `k` spanning vectors.
-CGAL_TCR_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
+CGAL_SCD_NAMED_PARAMETER(internal_np::tangent_space_map_t, tangent_space_map)
 /// A `Simplicial_complex_d::Progress_callback`, for progress and cancellation.
-CGAL_TCR_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
+CGAL_SCD_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
 /// An `Inconsistency_removal_strategy`.
-CGAL_TCR_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
+CGAL_SCD_NAMED_PARAMETER(internal_np::inconsistency_removal_strategy_t, inconsistency_removal_strategy)
 /// The relative amplitude omega_0 (in (0, 1/2)) of weights and moves: a squared weight at most
 /// `omega_0^2 l_p^2`, a move at most `omega_0 l_p`, `l_p` the distance from `p` to its nearest neighbor.
-CGAL_TCR_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
+CGAL_SCD_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
 /// Whether the inconsistency removal repairs the regions that weights and moves leave inconsistent (a `bool`).
-CGAL_TCR_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
+CGAL_SCD_NAMED_PARAMETER(internal_np::repair_inconsistencies_t, repair_inconsistencies)
 /// The reach of a star (a `double`), in units of its point's local spacing (the distance to its
 /// `max(2k, 6)`-th nearest neighbor): the cells of a star whose power center is farther from its point are
 /// left out, so that the stars at the boundary of the sample are partial (half-balls) and stay local.
 /// Infinity keeps whole stars; default 5.
-CGAL_TCR_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
+CGAL_SCD_NAMED_PARAMETER(internal_np::star_reach_t, star_reach)
 /// Whether the manifold is known to have no boundary (a `bool`): the repair may then close holes
 /// that the sample does not cover, by retriangulating their region.
-CGAL_TCR_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
+CGAL_SCD_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
 /// The point of each element of the input range: a `ReadablePropertyMap` to the traits' `Point_d`.
-CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::point_t, point_map)
+CGAL_SCD_NAMED_PARAMETER(CGAL::internal_np::point_t, point_map)
 /// Seed of the random weights and moves (an `unsigned int`).
-CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
+CGAL_SCD_NAMED_PARAMETER(CGAL::internal_np::random_seed_t, random_seed)
 /// Time limit in seconds of the inconsistency removal (a `double`; 0: none).
-CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
+CGAL_SCD_NAMED_PARAMETER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 /// Largest number of rounds of the inconsistency removal (a `std::size_t`).
-CGAL_TCR_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
-#undef CGAL_TCR_NAMED_PARAMETER
+CGAL_SCD_NAMED_PARAMETER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 
 } // namespace parameters
 } // namespace Tangential_complex_reconstruction

@@ -4,6 +4,8 @@
 #ifndef CGAL_WITNESS_COMPLEX_NAMED_PARAMETERS_H
 #define CGAL_WITNESS_COMPLEX_NAMED_PARAMETERS_H
 
+#include <CGAL/Simplicial_complex_d/internal/Named_parameter_macros.h>
+
 #include <CGAL/Named_function_parameters.h>
 
 namespace CGAL {
@@ -34,25 +36,18 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
   using CGAL::Named_function_parameters<T, Tag, Base>::Named_function_parameters;
 
-#define CGAL_WC_NAMED_PARAMETER(TAG, NAME)                                       \
-  template <typename K>                                                          \
-  Named_parameters<K, TAG, Named_parameters> NAME(const K& k) const              \
-  {                                                                              \
-    return Named_parameters<K, TAG, Named_parameters>(k, *this);                 \
-  }
-  CGAL_WC_NAMED_PARAMETER(internal_np::witness_complex_kind_t, witness_complex_kind)
-  CGAL_WC_NAMED_PARAMETER(internal_np::relaxation_t, relaxation)
-  CGAL_WC_NAMED_PARAMETER(internal_np::growth_t, growth)
-  CGAL_WC_NAMED_PARAMETER(internal_np::lazy_nu_t, lazy_nu)
-  CGAL_WC_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
-  CGAL_WC_NAMED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
-  CGAL_WC_NAMED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
-  CGAL_WC_NAMED_PARAMETER(internal_np::step_callback_t, step_callback)
-  CGAL_WC_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
-  CGAL_WC_NAMED_PARAMETER(internal_np::sliver_bound_t, sliver_bound)
-  CGAL_WC_NAMED_PARAMETER(internal_np::number_of_passes_t, number_of_passes)
-  CGAL_WC_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
-#undef CGAL_WC_NAMED_PARAMETER
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::witness_complex_kind_t, witness_complex_kind)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::relaxation_t, relaxation)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::growth_t, growth)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::lazy_nu_t, lazy_nu)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::step_callback_t, step_callback)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::sliver_bound_t, sliver_bound)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::number_of_passes_t, number_of_passes)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::progress_callback_t, callback)
 };
 /// \endcond
 
@@ -66,46 +61,39 @@ namespace parameters {
 
 using CGAL::parameters::default_values;
 
-#define CGAL_WC_NAMED_PARAMETER(TAG, NAME)                                       \
-  template <typename K>                                                          \
-  Named_parameters<K, TAG> NAME(const K& k)                                      \
-  {                                                                              \
-    return Named_parameters<K, TAG>(k);                                          \
-  }
 /// The complex the multi-scale reconstruction follows: a `Multiscale_complex`.
-CGAL_WC_NAMED_PARAMETER(internal_np::witness_complex_kind_t, witness_complex_kind)
+CGAL_SCD_NAMED_PARAMETER(internal_np::witness_complex_kind_t, witness_complex_kind)
 /// A `double`. Of the multi-scale reconstruction: `rho`, at a step of insertion radius `r` the relaxation
 /// on distances is `rho r` (negative: `default_relaxation()`). Of `weighted_witness_complex()`: `nu`, the
 /// Guibas-Oudot relaxation on power distances (squared units; 0 is the weak condition).
-CGAL_WC_NAMED_PARAMETER(internal_np::relaxation_t, relaxation)
+CGAL_SCD_NAMED_PARAMETER(internal_np::relaxation_t, relaxation)
 /// A `double`: 0 records the Betti numbers after every insertion, `g > 0` each time the number of
 /// landmarks has grown by the factor `1 + g`.
-CGAL_WC_NAMED_PARAMETER(internal_np::growth_t, growth)
+CGAL_SCD_NAMED_PARAMETER(internal_np::growth_t, growth)
 /// An `int`: `nu` of the lazy witness complex (0, 1 or 2).
-CGAL_WC_NAMED_PARAMETER(internal_np::lazy_nu_t, lazy_nu)
+CGAL_SCD_NAMED_PARAMETER(internal_np::lazy_nu_t, lazy_nu)
 /// A `bool`: the manifold is closed (compact, without boundary), and the plateau is the longest run whose
 /// Betti numbers can be those of a closed `(max_dimension - 1)`-manifold (see `longest_plateau()`).
-CGAL_WC_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
+CGAL_SCD_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
 /// A `double`: steps whose complex is at least this much a cone (`Scale_step::cone_fraction`) are coarse,
 /// on no plateau (see `Plateau_rule`).
-CGAL_WC_NAMED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
+CGAL_SCD_NAMED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
 /// A `std::size_t` up to 20: up to this many landmarks, each recorded step's weak or strong complex is found
 /// from scratch, in one pass over the witnesses; the results do not depend on it.
-CGAL_WC_NAMED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
+CGAL_SCD_NAMED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
 /// Called at each recorded step with the step and its complex: a
 /// `std::function<void(const Scale_step&, const Simplicial_complex_d::Abstract_simplicial_complex&)>`.
-CGAL_WC_NAMED_PARAMETER(internal_np::step_callback_t, step_callback)
+CGAL_SCD_NAMED_PARAMETER(internal_np::step_callback_t, step_callback)
 /// A `double` in `[0, 1/2)`: `rho` of `weighted_witness_complex()`, the weight of a landmark is at most
 /// `rho` times its distance to the nearest other landmark.
-CGAL_WC_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
+CGAL_SCD_NAMED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
 /// A `double` in `[0, 1]`: `sigma_0` of `weighted_witness_complex()`, a simplex of dimension 2 to `k`
 /// whose thickness is below it is a sliver.
-CGAL_WC_NAMED_PARAMETER(internal_np::sliver_bound_t, sliver_bound)
+CGAL_SCD_NAMED_PARAMETER(internal_np::sliver_bound_t, sliver_bound)
 /// An `int`: the rounds of `weighted_witness_complex()` over all landmarks.
-CGAL_WC_NAMED_PARAMETER(internal_np::number_of_passes_t, number_of_passes)
+CGAL_SCD_NAMED_PARAMETER(internal_np::number_of_passes_t, number_of_passes)
 /// A `Simplicial_complex_d::Progress_callback`, for progress and cancellation.
-CGAL_WC_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
-#undef CGAL_WC_NAMED_PARAMETER
+CGAL_SCD_NAMED_PARAMETER(internal_np::progress_callback_t, callback)
 
 } // namespace parameters
 } // namespace Witness_complex
