@@ -171,12 +171,24 @@ public:
   {
     internal::Star_set set;
     set.k = k_;
-    set.points = set_.original();  // the stars start again from the input positions
-    set.bases = tangent_spaces_given_ ? set_.bases : std::vector<double>(set.size() * set.dimension() * std::size_t(k_), 0.);
     set.initial_neighbors = set_.initial_neighbors;
     set.reach_factor = set_.reach_factor;
+    // The stars start again from the input positions, and from the given
+    // tangent spaces: both lent to the new set, given back on cancellation.
+    Simplicial_complex_d::Point_cloud_d& input = set_.original_points.empty() ? set_.points : set_.original_points;
+    auto lend = [&] {
+      std::swap(set.points, input);
+      if(tangent_spaces_given_) std::swap(set.bases, set_.bases);
+    };
+    lend();
+    if(!tangent_spaces_given_) set.bases.assign(set.size() * set.dimension() * std::size_t(k_), 0.);
     Statistics statistics;
-    internal::compute_stars<ConcurrencyTag>(set, tangent_spaces_given_ ? 0 : pca_neighbors_, callback_, statistics);
+    try {
+      internal::compute_stars<ConcurrencyTag>(set, tangent_spaces_given_ ? 0 : pca_neighbors_, callback_, statistics);
+    } catch(...) {
+      lend();  // gives back
+      throw;
+    }
     set_ = std::move(set);
     statistics_ = statistics;
     computed_ = true;

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace CGAL {
 namespace Witness_complex {
@@ -124,7 +125,7 @@ Multiscale_result multiscale_witness_reconstruction(const Metric& metric, std::s
 {
   Multiscale_witness_reconstruction<Metric, ConcurrencyTag> reconstruction(metric, max_dimension, np);
   reconstruction.insert_landmarks(max_landmarks);
-  return reconstruction.result();
+  return std::move(reconstruction).result();
 }
 
 /*!

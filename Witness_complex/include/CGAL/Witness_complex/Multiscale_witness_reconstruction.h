@@ -149,7 +149,24 @@ public:
 
   /// Everything `multiscale_witness_reconstruction()` returns: the steps, the
   /// plateau and runner-up, their warnings, the plateau's complex and the landmarks.
-  Multiscale_result result() const
+  Multiscale_result result() const&
+  {
+    Multiscale_result r = result_without_complex();
+    r.complex = plateau_complex(r.plateau);
+    return r;
+  }
+
+  /// The same, from an object about to go: its kept complex is moved, not copied.
+  Multiscale_result result() &&
+  {
+    Multiscale_result r = result_without_complex();
+    if(kept_step_ == r.plateau.last_step && !steps_.empty() && kept_as_complex_) r.complex = std::move(kept_complex_);
+    else r.complex = plateau_complex(r.plateau);
+    return r;
+  }
+
+private:
+  Multiscale_result result_without_complex() const
   {
     Multiscale_result r;
     r.steps = steps_;
@@ -158,14 +175,16 @@ public:
     r.warnings = plateau_warnings(steps_, r.plateau, r.runner_up, max_dimension_, metric_.number_of_points(), rule_);
     r.landmarks = landmarks();
     r.stopped = stopped_;
-    if(kept_step_ == r.plateau.last_step && !steps_.empty())
-      r.complex = kept_as_complex_ ? kept_complex_ : counts_.complex(kept_members_);
-    else
-      r.complex = complex_from_scratch(r.plateau.landmarks_to, r.plateau.radius_to);
     return r;
   }
 
-private:
+  // The complex at the plateau's last step: kept if it was, else computed from scratch.
+  Complex plateau_complex(const Betti_plateau& p) const
+  {
+    if(kept_step_ == p.last_step && !steps_.empty()) return kept_as_complex_ ? kept_complex_ : counts_.complex(kept_members_);
+    return complex_from_scratch(p.landmarks_to, p.radius_to);
+  }
+
   Complex complex_from_scratch(std::size_t m, double radius) const
   {
     const std::vector<std::size_t> all = landmarks();
