@@ -8,7 +8,6 @@
 #define MANIFOLD_LAB_PLUGIN_SUPPORT_H
 
 #include <Lab/Plugin_interface.h>
-#include <Lab/Scene_points_item.h>
 
 #include <CGAL/Simplicial_complex_d/Intrinsic_dimension.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
@@ -24,8 +23,8 @@ namespace Lab {
 // The selected item when it is a whole point set (not landmarks, not a complex), else null.
 inline Scene_item* selected_point_set(const Scene_interface& scene)
 {
-  auto* item = dynamic_cast<Scene_points_item*>(scene.item(scene.main_selection_index()));
-  return item && !item->is_subset() ? item : nullptr;
+  Scene_item* item = scene.item(scene.main_selection_index());
+  return item && item->is_point_set() ? item : nullptr;
 }
 
 // A plugin with one action, which applies to the selected point set; the

@@ -6,7 +6,6 @@
 // (dimension 2 at most) or text (any dimension).
 
 #include <Lab/Io_plugin_interface.h>
-#include <Lab/Scene_complex_item.h>
 #include <Lab/Scene_points_item.h>
 
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
@@ -41,12 +40,11 @@ public:
     return loaded;
   }
 
-  bool can_save(const Scene_item& item) const override { return dynamic_cast<const Scene_complex_item*>(&item) != nullptr; }
+  bool can_save(const Scene_item& item) const override { return item.as_complex() != nullptr; }
 
   void save(const Scene_item& item, const QString& path) const override
   {
-    manifold_tools::write_complex_file(path.toStdString(), item.points(),
-                                       dynamic_cast<const Scene_complex_item&>(item).complex());
+    manifold_tools::write_complex_file(path.toStdString(), item.points(), *item.as_complex());
   }
 };
 

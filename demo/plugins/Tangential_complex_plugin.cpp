@@ -58,7 +58,9 @@ private:
     const TC::Smoothing_choice smoothing =
       s.smooth ? TC::smooth_if_noisy<Kernel, CGAL::Parallel_tag>(input, s.k) : TC::Smoothing_choice{input};
     const double radius = manifold_tools::sparsification_radius(s.sparsify.toStdString(), smoothing.points);
-    const SC::Point_cloud_d points = radius > 0 ? manifold_tools::sparsified(smoothing.points, radius, s.k) : smoothing.points;
+    SC::Point_cloud_d net;
+    if(radius > 0) net = manifold_tools::sparsified(smoothing.points, radius, s.k);
+    const SC::Point_cloud_d& points = radius > 0 ? net : smoothing.points;
     auto run = [&](const auto& np) {
       TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, s.k, np);
       tc.compute_tangential_complex();

@@ -112,8 +112,10 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   const double radius = sparsification_radius(o.sparsify, smoothing.points);
   std::size_t before = 0;
   // Sparsified, the reconstruction takes the net, and its quality is measured against all the points.
-  auto tc = compute<Concurrency>(o, radius > 0 ? manifold_tools::sparsified(smoothing.points, radius, k) : smoothing.points,
-                                 k, bar.callback(), before, clock);
+  SC::Point_cloud_d net;
+  if(radius > 0) net = manifold_tools::sparsified(smoothing.points, radius, k);
+  auto tc = compute<Concurrency>(o, radius > 0 ? net : smoothing.points, k, bar.callback(), before, clock);
+  net = SC::Point_cloud_d();  // the reconstruction has its copy
   if(radius == 0) smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
   SC::Abstract_simplicial_complex complex = tc->complex();
   clock.lap("complex");

@@ -311,6 +311,42 @@ TEST(InconsistencyRemoval, CancellationLeavesTheObjectAsItWas)
   EXPECT_EQ(tc.number_of_inconsistent_simplices(), before);
   EXPECT_EQ(tc.star(17), star);
   EXPECT_EQ(tc.squared_weight(17), 0.);
+  // Cancelled at the very last report, once the removal is done: still as it was.
+  SC::Progress_callback stop_at_the_end = [](const SC::Progress& p) { return p.done < p.total; };
+  try {
+    tc.remove_inconsistencies(TC::parameters::callback(stop_at_the_end));
+    FAIL() << "not cancelled";
+  } catch(const SC::Cancelled&) {
+  }
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), before);
+  EXPECT_EQ(tc.star(17), star);
+  for(std::size_t i = 0; i < tc.number_of_points(); ++i) ASSERT_EQ(tc.squared_weight(i), 0.) << i;
+  EXPECT_EQ(tc.statistics().removal_rounds, 0u);
+}
+
+// After moves, computing the stars again starts from the input positions:
+// the same stars, weights and points as a new object's.
+TEST(InconsistencyRemoval, ComputingAgainAfterMovesStartsFromTheInput)
+{
+  const SC::Point_cloud_d klein = mr_test::read_gudhi("Kl.off");
+  TC::Tangential_complex<> tc(klein, 2), fresh(klein, 2);
+  tc.compute_tangential_complex();
+  fresh.compute_tangential_complex();
+  tc.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::Inconsistency_removal_strategy::perturb_positions)
+                              .number_of_iterations(2)
+                              .repair_inconsistencies(false));
+  EXPECT_NE(tc.points().coordinates(), klein.coordinates());  // moved
+  tc.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::Inconsistency_removal_strategy::perturb_positions)
+                              .number_of_iterations(1)
+                              .repair_inconsistencies(false));  // moves again from the input positions
+  tc.compute_tangential_complex();
+  EXPECT_EQ(tc.points().coordinates(), klein.coordinates());
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), fresh.number_of_inconsistent_simplices());
+  for(std::size_t i = 0; i < klein.size(); ++i) {
+    ASSERT_EQ(tc.star(i), fresh.star(i)) << "star " << i;
+    ASSERT_EQ(tc.squared_weight(i), 0.);
+  }
+  EXPECT_EQ(tc.quality().max_distance_to_complex, 0.);
 }
 
 TEST(InconsistencyRemoval, BadArguments)

@@ -501,6 +501,15 @@ TEST(Multiscale, StepByStepEqualsTheFreeFunction)
   EXPECT_FALSE(run.insert_next_landmark());
   EXPECT_EQ(run.steps().size(), 5u);
   EXPECT_FALSE(run.stopped());
+  // stopped() tells of the last insert_landmarks() only.
+  bool allow = false;
+  const SC::Progress_callback gate = [&](const SC::Progress&) { return allow; };
+  WC::Multiscale_witness_reconstruction<WC::Euclidean_metric> gated(metric, 3, WC::parameters::callback(gate));
+  EXPECT_EQ(gated.insert_landmarks(50), 1u);
+  EXPECT_TRUE(gated.stopped());
+  allow = true;
+  EXPECT_EQ(gated.insert_landmarks(50), 50u);
+  EXPECT_FALSE(gated.stopped());
 }
 
 // The steps of few landmarks, found from scratch, are those the counts give:

@@ -37,6 +37,7 @@ public:
   }
 
   const Complex& complex() const { return complex_; }
+  const Complex* as_complex() const override { return &complex_; }
   std::size_t number_of_marked_simplices() const { return marked_; }
   // A summary to show with it, such as its Betti numbers.
   const QString& summary() const { return summary_; }

@@ -8,6 +8,7 @@
 #ifndef MANIFOLD_LAB_SCENE_ITEM_H
 #define MANIFOLD_LAB_SCENE_ITEM_H
 
+#include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
 #include <QColor>
@@ -63,6 +64,13 @@ public:
   virtual const Item_drawing& drawing() const = 0;
   // Its batches, projected by `at`.
   virtual std::vector<Drawing_batch> draw(const Projector& at) const = 0;
+  // What it is, asked of the item itself: an item made in one plugin is
+  // read in another, where a dynamic_cast can fail (each plugin has its own
+  // copy of the header-only item classes' type information).
+  // A whole point set (not a subset, such as landmarks)?
+  virtual bool is_point_set() const { return false; }
+  // Its complex, if it is one.
+  virtual const CGAL::Simplicial_complex_d::Abstract_simplicial_complex* as_complex() const { return nullptr; }
 
 protected:
   // The batches of `d`: the item's color (points of size `point_size`), then

@@ -31,6 +31,7 @@ public:
 
   // Whether it holds some of its points only (landmarks), not a whole point set.
   bool is_subset() const { return subset_; }
+  bool is_point_set() const override { return !subset_; }
 
   std::size_t size() const { return drawing_.points.size(); }
   QString description() const override

@@ -181,9 +181,9 @@ public:
       if(tangent_spaces_given_) std::swap(set.bases, set_.bases);
     };
     lend();
-    if(!tangent_spaces_given_) set.bases.assign(set.size() * set.dimension() * std::size_t(k_), 0.);
     Statistics statistics;
     try {
+      if(!tangent_spaces_given_) set.bases.assign(set.size() * set.dimension() * std::size_t(k_), 0.);
       internal::compute_stars<ConcurrencyTag>(set, tangent_spaces_given_ ? 0 : pca_neighbors_, callback_, statistics);
     } catch(...) {
       lend();  // gives back
@@ -276,10 +276,12 @@ public:
     // Progress: the inconsistent simplices removed (the fewest left so far).
     Simplicial_complex_d::internal::Progress_reporter progress(callback, "inconsistencies",
                                                                set_.number_of_inconsistent_simplices());
+    // The last report, which may still cancel, comes before the copy replaces the set.
     const internal::Removal_outcome outcome = internal::on_copy_for_removal(set_, [&](internal::Star_set& work) {
-      return internal::remove_inconsistencies_of<ConcurrencyTag>(work, settings, progress);
+      internal::Removal_outcome o = internal::remove_inconsistencies_of<ConcurrencyTag>(work, settings, progress);
+      progress.finish();
+      return o;
     });
-    progress.finish();
     internal::add_to_statistics(outcome, statistics_);
     update_warnings();
     return set_.inconsistent.empty();

@@ -64,13 +64,12 @@ public:
   Multiscale_witness_reconstruction(const Metric& metric, int max_dimension,
                                     const NamedParameters& np = CGAL::parameters::default_values())
     : metric_(metric), max_dimension_(max_dimension),
-      options_(internal::checked(internal::multiscale_settings(np), max_dimension)), rule_(internal::plateau_rule_of(options_)), renumbered_(metric),
+      options_(internal::checked(internal::multiscale_settings(np), max_dimension, metric.number_of_points())),
+      rule_(internal::plateau_rule_of(options_)), renumbered_(metric),
       table_(renumbered_, internal::multiscale_list_size(max_dimension, options_)),
       contributions_(metric.number_of_points(), table_.list_size()),
       few_(options_.complex == Multiscale_complex::lazy ? 0 : options_.few_landmarks)
-  {
-    if(metric.number_of_points() == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
-  }
+  {}
 
   Multiscale_witness_reconstruction(const Multiscale_witness_reconstruction&) = delete;
   Multiscale_witness_reconstruction& operator=(const Multiscale_witness_reconstruction&) = delete;
@@ -105,6 +104,7 @@ public:
   */
   std::size_t insert_landmarks(std::size_t max_landmarks)
   {
+    stopped_ = false;
     max_landmarks = (std::min)(max_landmarks, metric_.number_of_points());
     while(number_of_landmarks() < max_landmarks && insert(max_landmarks)) {
       const std::size_t m = number_of_landmarks();

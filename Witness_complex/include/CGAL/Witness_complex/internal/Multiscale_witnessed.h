@@ -94,8 +94,9 @@ inline std::size_t multiscale_list_size(int max_dimension, const Multiscale_sett
 }
 
 
-// `o` resolved, after the checks of its settings against `max_dimension`.
-inline Multiscale_settings checked(const Multiscale_settings& given, int max_dimension)
+// `o` resolved, after the checks of its settings against `max_dimension`
+// and of the number of points `n`.
+inline Multiscale_settings checked(const Multiscale_settings& given, int max_dimension, std::size_t n)
 {
   const Multiscale_settings o = resolved(given, max_dimension);
   if(max_dimension < 1) throw std::invalid_argument("max_dimension must be at least 1, got " + std::to_string(max_dimension));
@@ -108,6 +109,7 @@ inline Multiscale_settings checked(const Multiscale_settings& given, int max_dim
   if(o.few_landmarks > Witnessed_landmark_sets::max_landmarks)
     throw std::invalid_argument("few_landmarks goes up to " + std::to_string(Witnessed_landmark_sets::max_landmarks) +
                                 ", got " + std::to_string(o.few_landmarks));
+  if(n == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
   if(multiscale_list_size(max_dimension, o) > 32)
     throw std::invalid_argument("multi-scale reconstruction goes up to max_dimension 28, got " + std::to_string(max_dimension));
   return o;
