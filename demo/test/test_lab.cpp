@@ -155,7 +155,6 @@ private Q_SLOTS:
     QCOMPARE(batches[1].lines.size(), std::size_t(3 * 2 * 3));
     QCOMPARE(triangle.draw(first_three).back().color, QColor(30, 90, 220));  // its boundary, in blue
     const Lab::Scene_points_item all("points", points), landmarks("landmarks", points, {1, 3});
-    QVERIFY(!all.is_subset() && landmarks.is_subset());
     QVERIFY(all.is_point_set() && !landmarks.is_point_set() && !item.is_point_set());
     QVERIFY(item.as_complex() == &item.complex() && all.as_complex() == nullptr);
     QCOMPARE(all.draw(first_three).front().point_size, 3.f);

@@ -1,4 +1,5 @@
-mr_add_gtest(test_witness_complex Witness_complex test_landmarks.cpp test_weak_witness_complex.cpp test_multiscale.cpp test_witness_filtration.cpp
+mr_add_gtest(test_witness_complex Witness_complex test_landmarks.cpp test_weak_witness_complex.cpp test_multiscale.cpp test_plateau.cpp
+             test_witness_filtration.cpp
              test_weighted_witness_complex.cpp test_witness_surface.cpp)
 
 # The command-line tool: its JSON report, diagram files and errors.

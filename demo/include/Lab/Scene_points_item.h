@@ -29,8 +29,7 @@ public:
     drawing_.points.assign(subset.begin(), subset.end());
   }
 
-  // Whether it holds some of its points only (landmarks), not a whole point set.
-  bool is_subset() const { return subset_; }
+  // A whole point set, not some of its points only (landmarks).
   bool is_point_set() const override { return !subset_; }
 
   std::size_t size() const { return drawing_.points.size(); }
