@@ -67,7 +67,7 @@ inline Estimated_dimension default_intrinsic_dimension(const CGAL::Simplicial_co
   Estimated_dimension e;
   if(points.size() > 21) {
     const CGAL::Simplicial_complex_d::Neighbor_search_d search(points);
-    const auto across = CGAL::Simplicial_complex_d::estimate_intrinsic_dimension_across_scales(points, search);
+    const auto across = CGAL::Simplicial_complex_d::estimate_intrinsic_dimension_across_scales(points, search, std::max(1, max));
     e.k = across.estimate.dimension;
     e.warning = across.warning;
   }

@@ -12,12 +12,14 @@
 
 namespace manifold_tools {
 
-// Estimates k, writes report["intrinsic_dimension"] and returns k.
-inline int estimate_dimension_into(const CGAL::Simplicial_complex_d::Point_cloud_d& points, nlohmann::json& report)
+// Estimates k (at most max_dimension when it is positive), writes
+// report["intrinsic_dimension"] and returns k.
+inline int estimate_dimension_into(const CGAL::Simplicial_complex_d::Point_cloud_d& points, nlohmann::json& report,
+                                   int max_dimension = 0)
 {
   namespace SC = CGAL::Simplicial_complex_d;
   const SC::Neighbor_search_d search(points);
-  const SC::Intrinsic_dimension_across_scales e = SC::estimate_intrinsic_dimension_across_scales(points, search);
+  const SC::Intrinsic_dimension_across_scales e = SC::estimate_intrinsic_dimension_across_scales(points, search, max_dimension);
   nlohmann::json by_scale = nlohmann::json::object();
   for(const SC::Intrinsic_dimension_estimate& s : e.by_scale) by_scale[std::to_string(s.neighbors)] = s.dimension;
   report["intrinsic_dimension"] = {{"value", e.estimate.dimension},
@@ -26,6 +28,7 @@ inline int estimate_dimension_into(const CGAL::Simplicial_complex_d::Point_cloud
                                    {"agreement", e.estimate.agreement},
                                    {"by_neighbors", by_scale},
                                    {"method", "local PCA, 90% of the variance of 20 neighbors, majority vote"}};
+  if(e.uncapped_dimension != e.estimate.dimension) report["intrinsic_dimension"]["uncapped_value"] = e.uncapped_dimension;
   if(!e.warning.empty()) report["intrinsic_dimension"]["warning"] = e.warning;
   return e.estimate.dimension;
 }

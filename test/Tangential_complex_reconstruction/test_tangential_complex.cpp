@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "../common/invalid_argument_message.h"
 #include "../common/sanitizers.h"
 #include "../common/test_data.h"
@@ -532,6 +534,32 @@ TEST(IntrinsicDimension, ScalesThatDisagreeAreReported)
   const SC::Neighbor_search_d ten_search(ten);
   EXPECT_EQ(message([&] { SC::estimate_intrinsic_dimension_across_scales(ten, ten_search); }),
             "estimating the intrinsic dimension needs at least 11 points, there are 10");
+}
+
+// A slab whose thickness the sample resolves looks 3-dimensional at every
+// scale; the tangential complex needs k < D, so its estimate is capped, and says so.
+TEST(IntrinsicDimension, CappedBelowTheAmbientDimension)
+{
+  SC::Point_cloud_d slab(3);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  for(int i = 0; i < 3000; ++i) {
+    const double p[3] = {unit(random), unit(random), 0.4 * unit(random)};
+    slab.push_back(p);
+  }
+  const SC::Neighbor_search_d search(slab);
+  const SC::Intrinsic_dimension_across_scales free = SC::estimate_intrinsic_dimension_across_scales(slab, search);
+  EXPECT_EQ(free.estimate.dimension, 3);
+  EXPECT_EQ(free.uncapped_dimension, 3);
+  const SC::Intrinsic_dimension_across_scales capped = SC::estimate_intrinsic_dimension_across_scales(slab, search, 2);
+  EXPECT_EQ(capped.estimate.dimension, 2);
+  EXPECT_EQ(capped.uncapped_dimension, 3);
+  EXPECT_EQ(capped.warning, "the estimated dimension is 3, at most 2 is possible here: k = 2 is used (a part whose "
+                            "thickness the sample resolves looks full-dimensional)");
+  // Below the cap nothing changes.
+  const SC::Point_cloud_d sphere = SC::sample_sphere(2000, 2, 1., 7);
+  const SC::Neighbor_search_d sphere_search(sphere);
+  EXPECT_EQ(SC::estimate_intrinsic_dimension_across_scales(sphere, sphere_search, 2).warning, "");
 }
 
 TEST(TangentialComplex, OwnCallbackTagNotCgals)

@@ -71,8 +71,11 @@ struct Intrinsic_dimension_across_scales
   /// Empty when every scale gives `estimate.dimension`; otherwise a
   /// sentence for the user ("the estimated dimension differs between
   /// scales: 2 with 10 neighbors, 1 with 20, 1 with 40 (k = 1, the estimate
-  /// at 20 neighbors, is used)").
+  /// at 20 neighbors, is used)"), and the sentence that says `max_dimension`
+  /// capped the estimate.
   std::string warning;
+  /// The estimate before `max_dimension` capped it (equal to `estimate.dimension` when it did not).
+  int uncapped_dimension = 0;
 };
 
 /*!
@@ -85,10 +88,17 @@ scale (a thin band that is a surface at 10 neighbors and a curve at 40, or
 noise of the size of the sampling step) gets a warning, since no single
 `k` describes it.
 
+With `max_dimension > 0` the estimate is at most `max_dimension`: the
+tangential complex needs `k < D`, and a thin part whose thickness the
+sample resolves (a blade, a shell) looks `D`-dimensional at every scale
+though the user's manifold is its surface. A capped estimate says so in
+`warning`.
+
 \throws std::invalid_argument when there are fewer than 11 points.
 */
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_across_scales estimate_intrinsic_dimension_across_scales(const Point_cloud_d& points,
-                                                                                                              const Neighbor_search_d& search);
+                                                                                                              const Neighbor_search_d& search,
+                                                                                                              int max_dimension = 0);
 
 } // namespace Simplicial_complex_d
 } // namespace CGAL

@@ -46,7 +46,8 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_estimate estimate_intrinsic
 }
 
 CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_across_scales estimate_intrinsic_dimension_across_scales(const Point_cloud_d& points,
-                                                                                                              const Neighbor_search_d& search)
+                                                                                                              const Neighbor_search_d& search,
+                                                                                                              int max_dimension)
 {
   std::vector<std::size_t> sizes;
   for(std::size_t n : {10, 20, 40})
@@ -63,6 +64,14 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Intrinsic_dimension_across_scales estimate_intr
                    std::to_string(r.by_scale[i].neighbors) + (i == 0 ? " neighbors" : "");
     r.warning += " (k = " + std::to_string(r.estimate.dimension) + ", the estimate at " +
                  std::to_string(r.estimate.neighbors) + " neighbors, is used)";
+  }
+  r.uncapped_dimension = r.estimate.dimension;
+  if(max_dimension > 0 && r.estimate.dimension > max_dimension) {
+    r.estimate.dimension = max_dimension;
+    r.warning += std::string(r.warning.empty() ? "" : "; ") + "the estimated dimension is " +
+                 std::to_string(r.uncapped_dimension) + ", at most " + std::to_string(max_dimension) +
+                 " is possible here: k = " + std::to_string(max_dimension) +
+                 " is used (a part whose thickness the sample resolves looks full-dimensional)";
   }
   return r;
 }
