@@ -13,6 +13,7 @@
 
 #include "../common/estimated_dimension.h"
 #include "../common/intrinsic_dimension_option.h"
+#include "../common/cut_out_json.h"
 #include "../common/manifold_report_json.h"
 #include "../common/peak_memory.h"
 #include "../common/progress_bar.h"
@@ -117,7 +118,9 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   auto tc = compute<Concurrency>(o, radius > 0 ? net : smoothing.points, k, bar.callback(), before, clock);
   net = SC::Point_cloud_d();  // the reconstruction has its copy
   if(radius == 0) smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
-  SC::Abstract_simplicial_complex complex = tc->complex();
+  // Where inconsistencies are left, the part the stars agree on, said partial.
+  TC::Consistent_part part = tc->consistent_part();
+  SC::Abstract_simplicial_complex complex = std::move(part.complex);
   clock.lap("complex");
   const TC::Reconstruction_quality quality = radius > 0 ? tc->quality(smoothing.points) : tc->quality();
   smoothing.points = SC::Point_cloud_d();
@@ -152,6 +155,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
                        {"recomputed_stars", s.removal_recomputed_stars},
                        {"time_limit_reached", s.removal_time_limit_reached},
                        {"round_undone", s.removal_round_undone},
+                       {"moves_stalled", s.removal_moves_stalled},
                        {"seconds", s.removal_seconds}};
   report["repair"] = {{"enabled", !o.no_repair},
                       {"inconsistent_simplices_before", s.inconsistent_simplices_before_repair},
@@ -175,6 +179,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
                        {"max_radius_edge_ratio", quality.max_radius_edge_ratio},
                        {"mean_radius_edge_ratio", quality.mean_radius_edge_ratio},
                        {"max_distance_to_complex", quality.max_distance_to_complex}};
+  report["complete"] = part.complete;
+  report["cut_out"] = manifold_tools::cut_out_to_json(part);
   report["f_vector"] = m.f_vector;
   report["euler_characteristic"] = m.euler_characteristic;
   report["betti_numbers_z2"] = m.betti_numbers;
@@ -195,6 +201,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   std::vector<std::string> warnings = s.warnings;
   manifold_tools::add_smoothing_warnings(smoothing, warnings);
   manifold_tools::add_dimension_warning(report, warnings);
+  if(!part.complete) warnings.insert(warnings.begin(), manifold_tools::partial_warning(part));
   report["warnings"] = warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
   clock.lap("report");
@@ -218,7 +225,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
               << "inconsistent simplices: " << before << " before removal, " << left
               << " after (" << o.strategy << ", " << s.removal_rounds << " rounds"
               << (s.removal_time_limit_reached ? ", time limit reached" : "")
-              << (s.removal_round_undone ? ", the round it cut short undone" : "") << ")\n";
+              << (s.removal_round_undone ? ", the round it cut short undone" : "")
+              << (s.removal_moves_stalled ? ", stopped as moves no longer helped" : "") << ")\n";
     if(s.repair_regions > 0)
       std::cout << "repair: " << s.repaired_regions << " of " << s.repair_regions << " inconsistent regions filled ("
                 << s.inconsistent_simplices_before_repair << " inconsistent simplices before, "
@@ -228,7 +236,9 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
                 << " inconsistent rim simplices taken out, " << s.added_rim_simplices << " put in\n";
     manifold_tools::print_report(std::cout, m);
     std::cout << "manifold: " << (m.is_manifold() ? (m.has_boundary() ? "yes, with boundary" : "yes, closed") : "no")
-              << "\n";
+              << "\n"
+              << "complete: " << (part.complete ? "yes" : "no, " + std::to_string(part.regions.size()) +
+                                                      " regions cut out where the stars disagree") << "\n";
     for(const std::string& w : warnings) std::cout << "warning: " << w << "\n";
     std::cout
               << "time: " << report["timings_seconds"]["total"].get<double>() << " s (stars "
@@ -299,7 +309,7 @@ int main(int argc, char** argv)
                        {"ambient_dimension", points.dimension()}};
     report["seed"] = o.seed;
     if(k == 0) {
-      k = manifold_tools::estimate_dimension_into(points, report);
+      k = manifold_tools::estimate_dimension_into(points, report, int(points.dimension()) - 1);  // k < D
       if(!o.output.empty()) manifold_tools::check_output_extension(o.output, k);
     } else {
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};

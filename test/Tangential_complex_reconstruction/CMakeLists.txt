@@ -30,7 +30,7 @@ tc_tool_report(so3_repair
   "")
 tc_tool_report(so3_without_repair
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/SO3_10000.off;-k;3;--no-repair;--max-rounds;1"
-  "inconsistent_simplices_before=3190;inconsistent_simplices=1358;is_manifold=OFF;repair/enabled=OFF;repair/regions=0;removal/rounds=1"
+  "inconsistent_simplices_before=3190;inconsistent_simplices=1358;complete=OFF;is_manifold=ON;repair/enabled=OFF;repair/regions=0;removal/rounds=1"
   "")
 tc_tool_report(sparsified_sphere
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off;-k;2;--sparsify;auto;--strategy;skyline-weights"
@@ -135,7 +135,7 @@ set_tests_properties(tangential_tool_timings_cover_the_run PROPERTIES LABELS fas
 # the warnings say that a denser sample, not more time, is what helps.
 tc_tool_report(sparse_3_torus_warns
   "--input;${CMAKE_CURRENT_SOURCE_DIR}/data/sparse_flat_3_torus_2000.txt;-k;3;--max-rounds;2;--time-limit;0;--no-repair"
-  "is_manifold=OFF;inconsistent_simplices=5987;inconsistent_regions/left=1;inconsistent_regions/largest_vertices=1832;warnings/1=oneinconsistentregionspans1832ofthe2000points,toowidetorepair:thesampleisprobablytoosparseforitsintrinsicdimension(moretimefortheremovalrarelyhelps,adensersampledoes)"
+  "complete=OFF;cut_out/regions=1;inconsistent_simplices=5987;inconsistent_regions/left=1;inconsistent_regions/largest_vertices=1832;warnings/2=oneinconsistentregionspans1832ofthe2000points,toowidetorepair:thesampleisprobablytoosparseforitsintrinsicdimension(moretimefortheremovalrarelyhelps,adensersampledoes)"
   "")
 set_tests_properties(tangential_tool_sparse_3_torus_warns PROPERTIES LABELS fast)
 
@@ -151,7 +151,7 @@ tc_tool_report(noisy_sphere_smoothed "--input;${tc_noisy};-k;auto"
   "smoothing/mode=auto;smoothing/passes=1;smoothing_passes=1;intrinsic_dimension/value=2;betti_numbers_z2=[1,0,1];is_manifold=ON;inconsistent_simplices=0;has_boundary=OFF;f_vector/0=3000"
   "")
 tc_tool_report(noisy_sphere_not_smoothed "--input;${tc_noisy};-k;2;--smooth;0;--no-repair;--max-rounds;2"
-  "smoothing/mode=given;smoothing_passes=0;smoothing/normal_spreads=[];is_manifold=OFF" "")
+  "smoothing/mode=given;smoothing_passes=0;smoothing/normal_spreads=[];complete=OFF;is_manifold=ON" "")
 add_test(NAME tangential_tool_noisy_sphere_summary COMMAND reconstruct_with_tangential_complex --input ${tc_noisy} -k 2)
 set_tests_properties(tangential_tool_noisy_sphere_summary PROPERTIES
   PASS_REGULAR_EXPRESSION "smoothing: 1 pass \\(auto, normal spread 0\\.1[0-9]*\\)\n.*manifold: yes, closed\nwarning: the sample looked noisy \\(its points spread across the manifold by 0\\.1[0-9]+ times the local spacing\\): it was denoised by 1 pass of projection onto local PCA planes, which took the inconsistent simplices from [0-9]+ to [0-9]+ \\(spread 0\\.0[0-2][0-9]\\); the complex's vertices are the denoised points \\(--smooth 0 keeps the input\\)\ntime:")

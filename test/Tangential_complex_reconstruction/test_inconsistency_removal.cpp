@@ -7,6 +7,7 @@
 #include <CGAL/Simplicial_complex_d/Local_pca_smoothing.h>
 #include <CGAL/Simplicial_complex_d/Simplex_quality.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
+#include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
 #include <gtest/gtest.h>
 
@@ -347,6 +348,36 @@ TEST(InconsistencyRemoval, ComputingAgainAfterMovesStartsFromTheInput)
     ASSERT_EQ(tc.squared_weight(i), 0.);
   }
   EXPECT_EQ(tc.quality().max_distance_to_complex, 0.);
+}
+
+// A cube's surface, sampled uniformly (seeded): its creases make the stars
+// disagree along the edges. Whatever the removal leaves, the answer says what
+// it is: right (a sphere, complete) or a manifold with boundary marked
+// partial, and the moves stop once they no longer help, long before the limit.
+TEST(InconsistencyRemoval, ACreasedCubeIsRightOrSaysItIsPartial)
+{
+  SC::Point_cloud_d cube(3);
+  SC::internal::Random_source random(2026);
+  for(int i = 0; i < 4000; ++i) {
+    const int face = int(random.uniform() * 6) % 6, axis = face / 2;
+    double p[3];
+    p[axis] = face % 2;
+    p[(axis + 1) % 3] = random.uniform();
+    p[(axis + 2) % 3] = random.uniform();
+    cube.push_back(p);
+  }
+  auto tc = removed(cube, 2, TC::parameters::maximum_running_time(60.));
+  const TC::Statistics& s = tc.statistics();
+  EXPECT_FALSE(s.removal_time_limit_reached);
+  const TC::Consistent_part part = tc.consistent_part();
+  const SC::Manifold_report r = SC::manifold_report(part.complex, 2);
+  EXPECT_TRUE(r.is_manifold()) << r.pseudomanifold.reason << r.combinatorial_manifold.reason;
+  EXPECT_EQ(part.complete, tc.number_of_inconsistent_simplices() == 0);
+  if(part.complete) EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+  else {
+    EXPECT_TRUE(r.has_boundary());
+    EXPECT_TRUE(s.removal_moves_stalled || s.removal_rounds < 1000);
+  }
 }
 
 TEST(InconsistencyRemoval, BadArguments)

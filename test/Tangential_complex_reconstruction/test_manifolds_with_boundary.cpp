@@ -160,16 +160,40 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
   // By default the region over the ears is left inconsistent, and the report says so.
   auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(10.));
   EXPECT_GT(open->number_of_inconsistent_simplices(), 0u);
-  EXPECT_EQ(open->statistics().repair_retriangulated_regions, 0u);
   EXPECT_GT(open->statistics().repair_boundary_regions, 0u);  // regions that reach the truncated stars, left open
   const std::vector<std::string>& w = open->statistics().warnings;
   ASSERT_FALSE(w.empty());
   EXPECT_NE(std::find_if(w.begin(), w.end(), [](const std::string& s) {
               return s.find("inconsistent simplices are left") != std::string::npos;
             }), w.end());
+  // The moves stop once they no longer help, long before the time limit.
+  EXPECT_TRUE(open->statistics().removal_moves_stalled);
+  EXPECT_FALSE(open->statistics().removal_time_limit_reached);
+  // The part the stars agree on: a manifold with boundary, said partial, and where it was cut.
+  const TC::Consistent_part part = open->consistent_part();
+  EXPECT_FALSE(part.complete);
+  const SC::Manifold_report p = SC::manifold_report(part.complex, 2);
+  EXPECT_TRUE(p.is_manifold()) << p.pseudomanifold.reason << p.combinatorial_manifold.reason;
+  EXPECT_TRUE(p.has_boundary());
+  ASSERT_FALSE(part.regions.empty());
+  std::size_t cut = 0;
+  for(const TC::Cut_region& region : part.regions) {
+    cut += region.simplices;
+    EXPECT_EQ(region.center.size(), 3u);
+    EXPECT_GT(region.radius, 0.);
+  }
+  EXPECT_EQ(cut, part.cut_simplices);
+  EXPECT_GE(part.regions.front().simplices, part.regions.back().simplices);
+  EXPECT_EQ(part.complex.number_of_simplices(2) + part.cut_simplices, open->complex().number_of_simplices(2));
+  for(const auto& s : open->inconsistent_simplices())  // nothing the stars disagree on is kept
+    EXPECT_FALSE(part.complex.find(s).has_value());
   // With closed_manifold the region is retriangulated: a sphere, every point in it.
   auto closed = reconstructed(bunny, 2, TC::parameters::closed_manifold(true));
   EXPECT_EQ(closed->number_of_inconsistent_simplices(), 0u);
+  const TC::Consistent_part whole = closed->consistent_part();  // nothing to cut: the whole complex
+  EXPECT_TRUE(whole.complete);
+  EXPECT_TRUE(whole.regions.empty());
+  EXPECT_EQ(whole.complex.f_vector(), closed->complex().f_vector());
   const SC::Manifold_report r = SC::manifold_report(closed->complex(), 2);
   EXPECT_TRUE(r.is_manifold());
   EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));

@@ -7,6 +7,7 @@
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_H
 
 #include <CGAL/Tangential_complex_reconstruction/Automatic_smoothing.h>
+#include <CGAL/Tangential_complex_reconstruction/Consistent_part.h>
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/Named_parameters.h>
 #include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>

@@ -58,6 +58,9 @@ struct Statistics
   /// The time limit cut a round of the removal short: that round's weights
   /// and moves were undone (its work is lost, the state is the previous round's).
   bool removal_round_undone = false;
+  /// The rounds of the automatic strategy stopped before the time limit: the last 20 rounds of moves
+  /// lowered the fewest inconsistencies by less than a tenth (more rounds would only spend the time limit).
+  bool removal_moves_stalled = false;
   /// Wall time of the removal.
   double removal_seconds = 0;
   /// Inconsistent simplices the weights and moves left to the repair (0 when it did not run).
@@ -73,7 +76,8 @@ struct Statistics
   /// Inconsistent regions at the boundary of the sample that the repair left as they are
   /// (without the named parameter `closed_manifold`, it does not close the sample's boundary).
   std::size_t repair_boundary_regions = 0;
-  /// Regions the repair retriangulated (only with `closed_manifold`).
+  /// Regions the repair retriangulated: by the last repair, for `k = 2`, regions inside the sample
+  /// into disks or bands of short simplices; with `closed_manifold`, any region.
   std::size_t repair_retriangulated_regions = 0;
   /// Vertices a retriangulation left out and put back by subdividing a simplex they project into.
   std::size_t repair_reinserted_vertices = 0;
@@ -81,8 +85,8 @@ struct Statistics
   std::size_t repair_left_out_vertices = 0;
   /// Fillings the repair refused because they would change the topology (`k = 2`: not planar).
   std::size_t repair_refused_fillings = 0;
-  /// Inconsistent regions the repair did not try: it stopped at the time limit (a quarter of it after
-  /// it starts, when the rounds before it took the whole limit).
+  /// Inconsistent regions the repair did not try: it stopped at its share of the time limit (the last
+  /// repair a sixth of it, at least a second, and never past the limit itself).
   std::size_t repair_untried_regions = 0;
   /// Seconds the repair took, every try of it (part of `removal_seconds`).
   double repair_seconds = 0;

@@ -10,6 +10,7 @@
 #include <CGAL/Tangential_complex_reconstruction/Inconsistency_removal_strategy.h>
 #include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_configurations.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Consistent_part_extraction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Reconstruction_warnings.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
@@ -353,6 +354,17 @@ public:
     c.reserve(k_, flat.size() / w);
     for(const std::uint32_t* s : internal::Flat_simplices(flat, w)) c.insert(Simplicial_complex_d::Vertex_range(s, s + w));
     return c;
+  }
+
+  /// The part of the complex the stars agree on: the whole complex when no inconsistency is left;
+  /// otherwise, marked not `complete`, a manifold with boundary without the simplices at the vertices of
+  /// the inconsistent simplices and at the pinches that leaves, and the regions cut out. \pre `is_computed()`.
+  Consistent_part consistent_part() const
+  {
+    CGAL_precondition(computed_);
+    const std::size_t w = set_.width();
+    return internal::consistent_part_of<ConcurrencyTag>(
+      internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false), set_.inconsistent, w, set_.original());
   }
 
   /// Number of inconsistent configurations: the (k+1)-simplices, each an

@@ -63,8 +63,11 @@ struct Hole_filling_options
 
 // For k = 2: whether the chosen triangles form planar surfaces (Euler
 // characteristic 2 - b for each part with b boundary cycles): a filling
-// with a handle or a cross-cap changes the topology and is refused.
-inline bool is_planar_filling(const std::vector<Simplex_key>& chosen, int k)
+// with a handle or a cross-cap changes the topology and is refused. With
+// `disks_only`, every part must be a disk (one boundary cycle): an annulus
+// would join two rims, which may be two sheets the region spans (a handle
+// made) as well as the two sides of a band around a tube.
+inline bool is_planar_filling(const std::vector<Simplex_key>& chosen, int k, bool disks_only = false)
 {
   if(k != 2 || chosen.empty()) return true;
   std::map<Simplex_key, int> edges;
@@ -92,7 +95,8 @@ inline bool is_planar_filling(const std::vector<Simplex_key>& chosen, int k)
   // Cycles of the rim graph: a pinched rim (a vertex on two cycles) counts them all.
   const long cycles = long(rim_edges) - long(on_rim.size()) + long(rim_roots.size());
   const long euler = long(ids.size()) - long(edges.size()) + long(chosen.size());
-  return euler == 2 * long(part_roots.size()) - cycles;
+  const long components = long(part_roots.size());
+  return euler == 2 * components - cycles && (!disks_only || cycles == components);
 }
 
 class Hole_filler

@@ -6,7 +6,8 @@
 // internal/Skyline_weights.h, or random) or positions, the stars they touch
 // are recomputed (internal/Touched_stars.h), the inconsistencies are counted
 // again. With a time limit, the rounds stop at four fifths of it (a round
-// the deadline catches is undone), and the last repair stops at the limit.
+// the deadline catches is undone); the repairs have their share of it (see
+// repair_deadline()), and the moves stop once they no longer help.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_INCONSISTENCY_REMOVAL_H
@@ -86,6 +87,7 @@ private:
     if(settings_.strategy != Inconsistency_removal_strategy::automatic) return settings_.strategy;
     if(!moving_ && stalled()) {
       moving_ = true;
+      moves_started_ = counts_.size();
       best_ = snapshot(false);
     }
     return moving_ ? Inconsistency_removal_strategy::perturb_positions : Inconsistency_removal_strategy::skyline_weights;
@@ -113,7 +115,8 @@ private:
                                  : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
     // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     Star_repair repairer(s_.points, stars, s_.k, [this, in_time] { return progress_.poll() && in_time(); }, in_time,
-                         Repair_settings{settings_.closed_manifold, &s_.truncated});
+                         Repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing,
+                                         Statistics::long_simplex_factor});
     Repair_outcome result = repairer.run<ConcurrencyTag>(inconsistent);
     outcome.repair_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");
@@ -129,6 +132,21 @@ private:
     return s_.inconsistent.empty();
   }
 
+  // The moves of the automatic strategy stop when the last `moves_window`
+  // rounds brought the fewest inconsistencies so far down by less than a
+  // tenth: moves are random, and where they keep failing (creases, details
+  // finer than the sample) more rounds only spend the time limit.
+  static constexpr std::size_t moves_window = 20;
+  bool moves_stalled() const
+  {
+    if(!moving_ || settings_.strategy != Inconsistency_removal_strategy::automatic) return false;
+    const std::size_t r = counts_.size();
+    if(r < moves_started_ + moves_window) return false;
+    const auto best_before = *std::min_element(counts_.begin(), counts_.end() - std::ptrdiff_t(moves_window));
+    const auto best_now = *std::min_element(counts_.begin(), counts_.end());
+    return best_now * 10 > best_before * 9;
+  }
+
   // Once the automatic strategy moves points, its best state so far is kept:
   // moves can make things worse where weights had done well.
   std::unique_ptr<Snapshot> snapshot(bool moved) const
@@ -140,6 +158,17 @@ private:
   void keep_if_best()
   {
     if(moving_ && s_.inconsistent.size() < best_->inconsistent.size()) best_ = snapshot(true);
+  }
+
+  // A repair that leaves anything is a failure (its work is dropped unless
+  // it is the last): a try within the rounds gets a thirtieth of the time
+  // limit, the last one a sixth, so that where regions cannot be repaired
+  // the removal ends soon (a partial answer in seconds, not at the limit).
+  static constexpr double try_repair_share = 1. / 30, last_repair_share = 1. / 6;
+  double repair_deadline(double share) const
+  {
+    const double now = std::chrono::duration<double>(Clock::now() - start_).count();
+    return (std::min)(settings_.time_limit_seconds, now + (std::max)(1., share * settings_.time_limit_seconds));
   }
 
   // Whether `deadline` seconds since the start have not passed yet (always true without a time limit).
@@ -304,6 +333,7 @@ private:
   Touched_stars<ConcurrencyTag> touched_;
   std::vector<std::size_t> counts_;                // inconsistent simplices after each round
   bool moving_ = false;                            // the automatic strategy moves points
+  std::size_t moves_started_ = 0;                  // counts_.size() when it began to
   std::size_t repair_tried_at_ = std::size_t(-1);  // inconsistent simplices at the last repair that failed
   std::size_t reported_ = 0;                       // progress: inconsistent simplices removed
   std::unique_ptr<Snapshot> best_;  // the best state since the automatic strategy began to move points
@@ -330,7 +360,7 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
     const std::size_t now = s_.inconsistent.size() / width;
     if(settings_.repair && outcome.rounds > 0 && 2 * now <= repair_tried_at_) {
       repair_tried_at_ = now;
-      if(repair(outcome, false, settings_.time_limit_seconds)) break;
+      if(repair(outcome, false, repair_deadline(try_repair_share))) break;
     }
     // Stop when another round as long as the last one would pass the rounds' deadline.
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -346,6 +376,10 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
     const std::size_t removed = counts_.front() - (std::min)(counts_.front(), *std::min_element(counts_.begin(), counts_.end()));
     if(removed > reported_) { progress_.advance(removed - reported_); reported_ = removed; }
     last_round_seconds = std::chrono::duration<double>(Clock::now() - round_start).count();
+    if(moves_stalled()) {
+      outcome.moves_stalled = true;
+      break;
+    }
   }
   if(best_ && best_->inconsistent.size() < s_.inconsistent.size()) {  // moves made it worse: back to the best
     s_.points = best_->points;
@@ -357,7 +391,7 @@ Removal_outcome Inconsistency_remover<ConcurrencyTag>::run()
     moving_ = best_->moving;
   }
   // The last repair keeps what it could fill; it stops at the time limit.
-  if(settings_.repair && !s_.inconsistent.empty()) repair(outcome, true, settings_.time_limit_seconds);
+  if(settings_.repair && !s_.inconsistent.empty()) repair(outcome, true, repair_deadline(last_repair_share));
   if(outcome.repair.untried_regions > 0) outcome.time_limit_reached = true;
   outcome.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   outcome.moved_points = moving_ || settings_.strategy == Inconsistency_removal_strategy::perturb_positions;

@@ -11,6 +11,7 @@
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -31,24 +32,8 @@ namespace internal {
 // when that star lacks it.
 inline std::size_t count_long_simplices(const Star_set& set, double factor)
 {
-  const std::size_t w = set.width(), D = set.dimension();
-  const Simplicial_complex_d::Point_cloud_d& points = set.points;
-  const std::vector<double>& squared_spacing = set.squared_spacing;
-  auto is_long = [&](const std::uint32_t* s) {
-    double spacing2 = 0, longest2 = 0;
-    for(std::size_t a = 0; a < w; ++a) {
-      spacing2 = (std::max)(spacing2, squared_spacing[s[a]]);
-      for(std::size_t b = a + 1; b < w; ++b) {
-        double d2 = 0;
-        for(std::size_t c = 0; c < D; ++c) {
-          const double x = points.coordinate(s[a], c) - points.coordinate(s[b], c);
-          d2 += x * x;
-        }
-        longest2 = (std::max)(longest2, d2);
-      }
-    }
-    return longest2 > factor * factor * spacing2;
-  };
+  const std::size_t w = set.width();
+  auto is_long = [&](const std::uint32_t* s) { return is_long_simplex(set.points, set.squared_spacing, s, w, factor); };
   std::size_t count = 0;
   for(std::uint32_t p = 0; p < set.size(); ++p)
     for(const std::uint32_t* s : set.star(p))
@@ -96,7 +81,7 @@ inline std::vector<std::string> reconstruction_warnings(const Statistics& s, std
                 "are; if the manifold has no boundary, say so (closed_manifold, the tool's --closed)");
   if(s.repair_retriangulated_regions > 0)
     w.push_back(n(s.repair_retriangulated_regions) + " regions were retriangulated from local Delaunay faces "
-                "(closed_manifold): there the complex is not the tangential complex (vertices put back by "
+                "(inside the sample, or anywhere with closed_manifold): there the complex is not the tangential complex (vertices put back by "
                 "subdivision: " + n(s.repair_reinserted_vertices) + ", left out: " + n(s.repair_left_out_vertices) + ")");
   if(s.long_simplices > 0)
     w.push_back(n(s.long_simplices) + " simplices have an edge longer than " +

@@ -76,6 +76,7 @@ struct Removal_outcome
   std::size_t rounds = 0, changed_points = 0, recomputed_stars = 0;
   bool time_limit_reached = false, moved_points = false;
   bool round_undone = false;  // the time limit cut a round short, and it was undone
+  bool moves_stalled = false; // the rounds stopped: moves no longer lowered the inconsistencies
   double seconds = 0;
   double repair_seconds = 0;                   // of every repair tried, within `seconds`
   std::size_t inconsistent_before_repair = 0;  // 0 when the repair did not run
@@ -91,6 +92,7 @@ inline void add_to_statistics(const Removal_outcome& outcome, Statistics& statis
   statistics.removal_recomputed_stars += outcome.recomputed_stars;
   statistics.removal_time_limit_reached = outcome.time_limit_reached;
   statistics.removal_round_undone = outcome.round_undone;
+  statistics.removal_moves_stalled = outcome.moves_stalled;
   statistics.removal_seconds += outcome.seconds;
   statistics.inconsistent_simplices_before_repair = outcome.inconsistent_before_repair;
   const Repair_outcome& r = outcome.repair;

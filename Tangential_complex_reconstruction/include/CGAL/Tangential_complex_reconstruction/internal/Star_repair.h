@@ -29,6 +29,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_candidates.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -53,6 +54,16 @@ struct Repair_settings
   // truncated star) are repaired too, and regions may be retriangulated.
   bool closed_manifold = false;
   const std::vector<char>* truncated = nullptr;  // stars with cells left out (nullptr: none)
+  // Without the closed hint, whether regions inside the sample may be
+  // retriangulated into disks (k = 2): the last repair only, once weights
+  // and moves have done what they can (a try within the rounds that
+  // retriangulates would end them early).
+  bool retriangulate_inside = false;
+  // Each point's squared local spacing, for that retriangulation: it may join
+  // two rims (an annulus) only with simplices that are not long (a band
+  // around a tube, not a bridge between two sheets).
+  const std::vector<double>* squared_spacing = nullptr;
+  double long_simplex_factor = 4;
 };
 
 class Star_repair
@@ -245,7 +256,9 @@ private:
           return false;
         }
       }
-      if(last && !settings_.closed_manifold) break;
+      // Without the closed hint, a region inside the sample (at its boundary it
+      // returned above) is retriangulated only for k = 2, and only into disks.
+      if(last && !settings_.closed_manifold && (k_ != 2 || !settings_.retriangulate_inside)) break;
       std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
       if(last) {
         hole.candidates = by_circumradius(points_, from_stars);
@@ -267,7 +280,7 @@ private:
       if(!filler.solve()) continue;
       std::vector<Simplex_key> chosen;
       for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
-      if(!is_planar_filling(chosen, k_)) {
+      if(!is_planar_filling(chosen, k_) || (last && !settings_.closed_manifold && !is_local_annulus_or_disks(chosen))) {
         ++outcome.refused_fillings;
         continue;
       }
@@ -280,6 +293,17 @@ private:
       return true;
     }
     return false;
+  }
+
+  // A retriangulation without the closed hint: disks, or planar parts with
+  // no long simplex (see Repair_settings::squared_spacing).
+  bool is_local_annulus_or_disks(const std::vector<Simplex_key>& chosen) const
+  {
+    if(is_planar_filling(chosen, k_, true)) return true;
+    if(!settings_.squared_spacing) return false;
+    for(const Simplex_key& s : chosen)
+      if(is_long_simplex(points_, *settings_.squared_spacing, s.data(), width_, settings_.long_simplex_factor)) return false;
+    return true;
   }
 
   // The hole around `vertices`: the simplices of their stars that are

@@ -1,0 +1,128 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The consistent part of a tangential complex: every simplex with a vertex
+// of an inconsistent simplex is cut out (the stars of those vertices
+// disagree, so none of their simplices is trusted), then, until the rest is
+// a manifold with boundary, the simplices at the vertices whose link is
+// neither a sphere nor a ball and at the facets in more than two simplices
+// (pinches where two cuts nearly meet). The cut simplices are grouped into
+// regions joined by shared vertices, for the report.
+
+#ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_CONSISTENT_PART_EXTRACTION_H
+#define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_CONSISTENT_PART_EXTRACTION_H
+
+#include <CGAL/Tangential_complex_reconstruction/Consistent_part.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+
+#include <CGAL/Simplicial_complex_d/Manifold_checks.h>
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Union_find.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Tangential_complex_reconstruction {
+namespace internal {
+
+// `all`: the simplices of the stars, each once, flat; `inconsistent`: those
+// of them missing from a vertex's star; `points`: the input positions.
+template <class ConcurrencyTag>
+Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const std::vector<std::uint32_t>& inconsistent,
+                                   std::size_t width, const Simplicial_complex_d::Point_cloud_d& points)
+{
+  namespace SC = Simplicial_complex_d;
+  const int k = int(width) - 1;
+  const std::size_t n = points.size(), count = all.size() / width;
+  Consistent_part part;
+  auto build = [&](const std::vector<char>& kept) {
+    SC::Abstract_simplicial_complex c;
+    for(std::size_t i = 0; i < count; ++i)
+      if(kept[i]) c.insert(SC::Vertex_range(all.data() + i * width, all.data() + (i + 1) * width));
+    return c;
+  };
+  std::vector<char> kept(count, 1);
+  if(inconsistent.empty()) {
+    part.complex = build(kept);
+    return part;
+  }
+  std::vector<char> distrusted(n, 0);
+  for(std::uint32_t v : inconsistent) distrusted[v] = 1;
+  auto cut_at_distrusted = [&] {
+    bool cut = false;
+    for(std::size_t i = 0; i < count; ++i)
+      if(kept[i])
+        for(std::size_t j = 0; j < width; ++j)
+          if(distrusted[all[i * width + j]]) { kept[i] = 0; cut = true; break; }
+    return cut;
+  };
+  cut_at_distrusted();
+  // Each pass cuts a ring around the failures; a few passes settle it.
+  for(int pass = 0; pass < 32; ++pass) {
+    part.complex = build(kept);
+    if(part.complex.number_of_vertices() == 0) break;
+    const SC::Check_result pseudo = SC::check_pseudomanifold(part.complex, k);
+    const SC::Check_result links = SC::check_combinatorial_manifold<ConcurrencyTag>(part.complex, k);
+    bool any = false;
+    for(const SC::Check_result* r : {&pseudo, &links})
+      for(const auto& s : r->failing_simplices)
+        for(auto v : s) { distrusted[std::size_t(v)] = 1; any = true; }
+    if(!any || !cut_at_distrusted()) break;
+  }
+  // The regions: the cut simplices joined by shared vertices.
+  SC::internal::Union_find<std::size_t> regions(n);
+  std::vector<char> in_cut(n, 0), in_kept(n, 0);
+  for(std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t* s = all.data() + i * width;
+    if(kept[i]) {
+      for(std::size_t j = 0; j < width; ++j) in_kept[s[j]] = 1;
+      continue;
+    }
+    ++part.cut_simplices;
+    for(std::size_t j = 0; j < width; ++j) {
+      in_cut[s[j]] = 1;
+      regions.unite(s[0], s[j]);
+    }
+  }
+  std::map<std::size_t, std::size_t> index;  // root -> region
+  std::vector<std::vector<std::uint32_t>> vertices;
+  for(std::uint32_t v = 0; v < n; ++v) {
+    if(!in_cut[v]) continue;
+    if(!in_kept[v]) ++part.cut_vertices;
+    auto it = index.emplace(regions.root(v), vertices.size()).first;
+    if(it->second == vertices.size()) vertices.emplace_back();
+    vertices[it->second].push_back(v);
+  }
+  std::vector<std::size_t> simplices(vertices.size(), 0);
+  for(std::size_t i = 0; i < count; ++i)
+    if(!kept[i]) ++simplices[index[regions.root(all[i * width])]];
+  const std::size_t D = points.dimension();
+  for(std::size_t r = 0; r < vertices.size(); ++r) {
+    Cut_region region;
+    region.simplices = simplices[r];
+    region.vertices = vertices[r].size();
+    region.center.assign(D, 0.);
+    for(std::uint32_t v : vertices[r])
+      for(std::size_t c = 0; c < D; ++c) region.center[c] += points.point(v)[c] / double(vertices[r].size());
+    for(std::uint32_t v : vertices[r]) {
+      double d2 = 0;
+      for(std::size_t c = 0; c < D; ++c) d2 += (points.point(v)[c] - region.center[c]) * (points.point(v)[c] - region.center[c]);
+      region.radius = (std::max)(region.radius, std::sqrt(d2));
+    }
+    part.regions.push_back(std::move(region));
+  }
+  std::stable_sort(part.regions.begin(), part.regions.end(),
+                   [](const Cut_region& a, const Cut_region& b) { return a.simplices > b.simplices; });
+  part.complete = part.cut_simplices == 0;
+  return part;
+}
+
+} // namespace internal
+} // namespace Tangential_complex_reconstruction
+} // namespace CGAL
+
+#endif // CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_CONSISTENT_PART_EXTRACTION_H
