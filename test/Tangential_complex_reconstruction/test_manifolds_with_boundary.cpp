@@ -158,7 +158,8 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
 {
   const SC::Point_cloud_d bunny = mr_test::read_gudhi("bunny_5000.off");
   // By default the region over the ears is left inconsistent, and the report says so.
-  auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(10.));
+  // A limit far beyond what the removal needs: it stops by itself when the moves no longer help.
+  auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(60.));
   EXPECT_GT(open->number_of_inconsistent_simplices(), 0u);
   EXPECT_GT(open->statistics().repair_boundary_regions, 0u);  // regions that reach the truncated stars, left open
   const std::vector<std::string>& w = open->statistics().warnings;

@@ -86,7 +86,7 @@ struct Statistics
   /// Fillings the repair refused because they would change the topology (`k = 2`: not planar).
   std::size_t repair_refused_fillings = 0;
   /// Inconsistent regions the repair did not try: it stopped at its share of the time limit (the last
-  /// repair a sixth of it, at least a second, and never past the limit itself).
+  /// repair a twelfth of it, at least a second, and never past the limit itself).
   std::size_t repair_untried_regions = 0;
   /// Seconds the repair took, every try of it (part of `removal_seconds`).
   double repair_seconds = 0;

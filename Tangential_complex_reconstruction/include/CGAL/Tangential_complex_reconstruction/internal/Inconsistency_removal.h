@@ -161,10 +161,11 @@ private:
   }
 
   // A repair that leaves anything is a failure (its work is dropped unless
-  // it is the last): a try within the rounds gets a thirtieth of the time
-  // limit, the last one a sixth, so that where regions cannot be repaired
-  // the removal ends soon (a partial answer in seconds, not at the limit).
-  static constexpr double try_repair_share = 1. / 30, last_repair_share = 1. / 6;
+  // it is the last): a try within the rounds gets a sixtieth of the time
+  // limit, the last one a twelfth (at least a second each), so that where
+  // regions cannot be repaired the removal ends soon (on CGAL's meshes at
+  // 10^4 points, a partial answer in seconds, not at the limit).
+  static constexpr double try_repair_share = 1. / 60, last_repair_share = 1. / 12;
   double repair_deadline(double share) const
   {
     const double now = std::chrono::duration<double>(Clock::now() - start_).count();

@@ -85,7 +85,8 @@ inline std::vector<std::string> reconstruction_warnings(const Statistics& s, std
                 "subdivision: " + n(s.repair_reinserted_vertices) + ", left out: " + n(s.repair_left_out_vertices) + ")");
   if(s.long_simplices > 0)
     w.push_back(n(s.long_simplices) + " simplices have an edge longer than " +
-                n(std::size_t(Statistics::long_simplex_factor)) + " times the local sample spacing");
+                n(std::size_t(Statistics::long_simplex_factor)) + " times the local sample spacing: they may span "
+                "holes or gaps of the sample, and the Betti numbers be those of the shape with them filled");
   if(s.repair_untried_regions > 0)
     w.push_back("the inconsistency removal stopped at its time limit, " + n(s.repair_untried_regions) +
                 " inconsistent regions were not tried by the repair");
