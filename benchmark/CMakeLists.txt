@@ -30,3 +30,8 @@ mr_add_benchmark(benchmark_whole_process Tangential_complex_reconstruction/bench
 add_dependencies(benchmark_whole_process reconstruct_with_tangential_complex)
 target_compile_definitions(benchmark_whole_process PRIVATE
                            MR_TANGENTIAL_TOOL="$<TARGET_FILE:reconstruct_with_tangential_complex>")
+
+# The peers on one real-shape sample (GUDHI's tangential complex, CGAL's
+# Advancing Front), for benchmark/real_shapes/run_real_shapes.py.
+mr_add_benchmark(benchmark_real_shape_peers Tangential_complex_reconstruction/benchmark_real_shape_peers.cpp
+                 CGAL::Simplicial_complex_d)

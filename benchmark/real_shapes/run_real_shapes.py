@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Real shapes: CGAL's test meshes, sampled by area (seeded), reconstructed
+with the tangential tool's defaults, judged against each mesh's own truth.
+
+A mesh's boundary loop counts as a hole only when the sample resolves it:
+its perimeter at least `--resolved` spacings (spacing = sqrt(area / n)); a
+loop under `--unresolved` spacings is expected filled; in between either
+answer is right. A run is
+  right    : a manifold, complete (no inconsistent simplex left, nothing cut
+             out), with the mesh's Betti numbers and boundary loops;
+  partial  : said so (not a manifold, inconsistencies left or regions cut out);
+  unresolved: the mesh's components touch or cross (closer than half a
+             spacing), so the sample is of no manifold; `said` when the
+             answer is partial or not a manifold;
+  wrong    : a manifold, said complete, with other Betti numbers or loops
+             (`wrong, warned` when a warning comes with it).
+With --peers build/bin/benchmark_real_shape_peers the same sample goes to
+GUDHI's tangential complex and CGAL's Advancing Front, judged alike (they
+say nothing of being partial: not a manifold is their partial).
+Usage: run_real_shapes.py --tool build/bin/reconstruct_with_tangential_complex
+       --meshes DIR [--peers BIN] [--points 10000] [--seed 1] [--work DIR] [names...]
+       (scripts/real_shapes.sh does it all: the data, the builds, the runs)
+"""
+import argparse, json, os, subprocess, sys, time, math
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy as np
+import mesh_sample
+
+DEVELOPMENT = ['elephant', 'camel', 'man', 'femur', 'elk', 'hand', 'handle', 'cactus', 'retinal', 'diplodocus',
+               'bear', 'cube-meshed', 'blobby', 'helmet', 'pipe', 'lion', 'ChineseDragon-10kv', 'mask_cone',
+               'horizons', 'polygon_mesh', 'blobby_3cc']
+
+
+def expected(t, n, resolved, unresolved):
+    """The Betti numbers and hole counts a sample of n points may rightly give."""
+    spacing = math.sqrt(t['area'] / n)
+    loops = [l / spacing for l in t['boundary_loop_lengths']]
+    sure = sum(1 for l in loops if l >= resolved)
+    maybe = sum(1 for l in loops if unresolved <= l < resolved)
+    b0, b1, b2 = t['betti_numbers_z2']
+    answers = []
+    # each unresolved loop filled: b1 drops by one, unless it is the component's last loop (b2 then rises)
+    # (exact for one component; several components: the count of holes is what is compared)
+    for open_maybe in range(maybe + 1):
+        filled = len(loops) - sure - open_maybe
+        holes = sure + open_maybe
+        if b0 == 1 and holes == 0 and len(loops) > 0:
+            answers.append(([b0, b1 - (filled - 1), 1], 0))
+        else:
+            answers.append(([b0, b1 - filled, b2], holes))
+    return answers, loops
+
+
+def run_one(tool, name, mesh, args):
+    v, tris = mesh_sample.read_off(mesh)
+    t = mesh_sample.truth(v, tris)
+    if args.points == 0:
+        pts = v[np.unique(tris)]
+        touch = False
+    else:
+        pts, t_of = mesh_sample.sample(v, tris, args.points, args.seed, with_triangles=True)
+        touch = mesh_sample.components_touch(pts, mesh_sample.triangle_components(tris)[t_of],
+                                             math.sqrt(t['area'] / len(pts)))
+    n = len(pts)
+    os.makedirs(args.work, exist_ok=True)
+    xyz = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.xyz')
+    np.savetxt(xyz, pts, fmt='%.9g')
+    rep = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.json')
+    out = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.off')
+    if os.path.exists(rep): os.remove(rep)
+    start = time.time()
+    cmd = [tool, '-i', xyz, '-r', rep, '-o', out, '-q'] + args.extra
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
+    seconds = time.time() - start
+    answers, loops = expected(t, n, args.resolved, args.unresolved)
+    row = {'shape': name, 'points': n, 'truth': t['betti_numbers_z2'], 'truth_loops': t['boundary_loops'],
+           'loops_in_spacings': [round(l, 1) for l in loops], 'mesh_manifold': t['manifold'],
+           'seconds': round(seconds, 2), 'components_touch': touch}
+    if p.returncode != 0 or not os.path.exists(rep):
+        row.update(verdict='error', message=p.stderr.strip().splitlines()[-1:] )
+        return row
+    r = json.load(open(rep))
+    holes = r['boundary']['components'] if r.get('has_boundary') else 0
+    complete = r.get('complete', r['inconsistent_simplices'] == 0)
+    row.update(betti=r['betti_numbers_z2'], holes=holes, manifold=r['is_manifold'], complete=complete,
+               inconsistent=r['inconsistent_simplices'], k=r['intrinsic_dimension']['value'],
+               warnings=len(r['warnings']), warning_text=r['warnings'])
+    ok_topology = any(r['betti_numbers_z2'] == b and holes == h for b, h in answers)
+    if touch:  # not a manifold to the sample: no answer is right, a confident one is wrong
+        row['verdict'] = 'unresolved, said' if not (r['is_manifold'] and complete) else 'unresolved, not said'
+    elif r['is_manifold'] and complete and ok_topology:
+        row['verdict'] = 'right'
+    elif not r['is_manifold'] or not complete:
+        row['verdict'] = 'partial'
+    else:
+        row['verdict'] = 'wrong, warned' if r['warnings'] else 'wrong'
+    row['expected'] = answers
+    if args.peers:
+        q = subprocess.run([args.peers, xyz, '--gudhi-time-limit', str(args.gudhi_time_limit)], capture_output=True,
+                           text=True, timeout=args.timeout)
+        for line in q.stdout.splitlines():
+            peer = json.loads(line)
+            right = peer['is_manifold'] and any(peer['betti_numbers_z2'] == b and peer['boundary_components'] == h
+                                                for b, h in answers)
+            verdict = 'right' if right else ('partial' if not peer['is_manifold'] else 'wrong')
+            if touch: verdict = 'unresolved, said' if not peer['is_manifold'] else 'unresolved, not said'
+            row[peer['peer']] = {'verdict': verdict,
+                                 'seconds': peer['seconds'], 'betti': peer['betti_numbers_z2'],
+                                 'holes': peer['boundary_components'], 'manifold': peer['is_manifold']}
+    return row
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument('--tool', required=True)
+    p.add_argument('--meshes', required=True, help='the data/meshes folder of CGAL\'s data.tar.gz')
+    p.add_argument('--points', type=int, default=10000, help='0: the mesh vertices')
+    p.add_argument('--seed', type=int, default=1)
+    p.add_argument('--work', default='build/real_shapes')
+    p.add_argument('--timeout', type=float, default=300)
+    p.add_argument('--resolved', type=float, default=20.0, help='a loop this many spacings long or more is a hole')
+    p.add_argument('--unresolved', type=float, default=10.0, help='a loop shorter than this may be filled')
+    p.add_argument('--json', help='write all rows as JSON')
+    p.add_argument('--peers', help='benchmark_real_shape_peers, to run GUDHI and Advancing Front on each sample')
+    p.add_argument('--gudhi-time-limit', type=float, default=30)
+    p.add_argument('shapes', nargs='*')
+    args, extra = p.parse_known_args()
+    args.extra = extra
+    rows = []
+    for name in args.shapes or DEVELOPMENT:
+        row = run_one(args.tool, name, os.path.join(args.meshes, name + '.off'), args)
+        rows.append(row)
+        print(f"{name:20s} {row['verdict']:14s} {row['seconds']:6.1f} s  truth {row['truth']} loops {row['truth_loops']}"
+              f"  got {row.get('betti')} holes {row.get('holes')} manifold {row.get('manifold')}"
+              f" complete {row.get('complete')} inconsistent {row.get('inconsistent')} k {row.get('k')}"
+              f" warnings {row.get('warnings')}", flush=True)
+        for peer in ('GUDHI tangential complex', 'CGAL Advancing Front'):
+            if peer in row:
+                q = row[peer]
+                print(f"  {peer:26s} {q['verdict']:8s} {q['seconds']:6.1f} s  got {q['betti']} holes {q['holes']}"
+                      f" manifold {q['manifold']}", flush=True)
+    count = {}
+    for r in rows: count[r['verdict']] = count.get(r['verdict'], 0) + 1
+    print('summary, ours:', ', '.join(f'{v} {c}' for v, c in sorted(count.items())), f'of {len(rows)}',
+          f"; total {sum(r['seconds'] for r in rows):.1f} s")
+    for peer in ('GUDHI tangential complex', 'CGAL Advancing Front'):
+        got = [r[peer] for r in rows if peer in r]
+        if got:
+            c = {}
+            for q in got: c[q['verdict']] = c.get(q['verdict'], 0) + 1
+            print(f'summary, {peer}:', ', '.join(f'{v} {n}' for v, n in sorted(c.items())), f'of {len(got)}',
+                  f"; total {sum(q['seconds'] for q in got):.1f} s")
+    if args.json:
+        json.dump(rows, open(args.json, 'w'), indent=1)
+
+
+if __name__ == '__main__':
+    main()
