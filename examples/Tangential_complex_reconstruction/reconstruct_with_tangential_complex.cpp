@@ -119,7 +119,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   net = SC::Point_cloud_d();  // the reconstruction has its copy
   if(radius == 0) smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
   // Where inconsistencies are left, the part the stars agree on, said partial.
-  TC::Consistent_part part = tc->consistent_part();
+  TC::Consistent_part part = tc->consistent_part(o.closed);
   SC::Abstract_simplicial_complex complex = std::move(part.complex);
   clock.lap("complex");
   const TC::Reconstruction_quality quality = radius > 0 ? tc->quality(smoothing.points) : tc->quality();
@@ -201,6 +201,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   std::vector<std::string> warnings = s.warnings;
   manifold_tools::add_smoothing_warnings(smoothing, warnings);
   manifold_tools::add_dimension_warning(report, warnings);
+  if(part.long_simplices_cut > 0) warnings.push_back(manifold_tools::long_cut_warning(part));
   if(!part.complete) warnings.insert(warnings.begin(), manifold_tools::partial_warning(part));
   report["warnings"] = warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();

@@ -23,7 +23,14 @@ inline nlohmann::json cut_out_to_json(const CGAL::Tangential_complex_reconstruct
     regions.push_back({{"simplices", r.simplices}, {"vertices", r.vertices}, {"center", r.center}, {"radius", r.radius}});
   }
   return {{"simplices", part.cut_simplices}, {"vertices", part.cut_vertices}, {"regions", part.regions.size()},
-          {"largest_regions", regions}};
+          {"largest_regions", regions}, {"long_simplices", part.long_simplices_cut}};
+}
+
+// Said whenever long simplices were cut out: the holes they spanned are now boundary.
+inline std::string long_cut_warning(const CGAL::Tangential_complex_reconstruction::Consistent_part& part)
+{
+  return std::to_string(part.long_simplices_cut) + (part.long_simplices_cut == 1 ? " long simplex was" : " long simplices were") +
+         " cut out: the holes or gaps they spanned are boundary (--closed keeps them)";
 }
 
 inline std::string partial_warning(const CGAL::Tangential_complex_reconstruction::Consistent_part& part)

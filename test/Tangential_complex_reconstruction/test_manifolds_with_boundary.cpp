@@ -8,6 +8,8 @@
 #include <CGAL/Simplicial_complex_d.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
 
+#include <CGAL/Simplicial_complex_d/internal/Random_source.h>
+
 #include <gtest/gtest.h>
 
 #include "../common/sanitizers.h"
@@ -167,9 +169,11 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
   EXPECT_NE(std::find_if(w.begin(), w.end(), [](const std::string& s) {
               return s.find("inconsistent simplices are left") != std::string::npos;
             }), w.end());
+#ifndef MR_UNDER_SANITIZERS  // there the rounds are 20 times slower and may meet the limit first
   // The moves stop once they no longer help, long before the time limit.
   EXPECT_TRUE(open->statistics().removal_moves_stalled);
   EXPECT_FALSE(open->statistics().removal_time_limit_reached);
+#endif
   // The part the stars agree on: a manifold with boundary, said partial, and where it was cut.
   const TC::Consistent_part part = open->consistent_part();
   EXPECT_FALSE(part.complete);
@@ -205,6 +209,31 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
   EXPECT_NE(std::find_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
               return w.find("regions were retriangulated") != std::string::npos;
             }), s.warnings.end());
+}
+
+// Two squares side by side with a gap of about six spacings between them: the
+// stars span the gap with long simplices, all of them agreeing. The
+// consistent part cuts the long ones out (the gap becomes boundary: the two
+// squares are no longer one disk), and keeps them when asked (closed).
+TEST(ManifoldsWithBoundary, LongSimplicesAcrossAGapAreCutOut)
+{
+  SC::Point_cloud_d squares(3);
+  SC::internal::Random_source random(3);
+  while(squares.size() < 1900) {
+    const double p[3] = {2 * random.uniform(), random.uniform(), 0.};
+    if(std::abs(p[0] - 1) > 0.1) squares.push_back(p);
+  }
+  auto tc = reconstructed(squares, 2);
+  EXPECT_EQ(tc->number_of_inconsistent_simplices(), 0u);
+  ASSERT_GT(tc->statistics().long_simplices, 0u);
+  const TC::Consistent_part kept = tc->consistent_part(true), cut = tc->consistent_part();
+  EXPECT_EQ(kept.long_simplices_cut, 0u);
+  EXPECT_EQ(kept.complex.f_vector(), tc->complex().f_vector());
+  EXPECT_EQ(cut.long_simplices_cut, tc->statistics().long_simplices);
+  const SC::Manifold_report whole = SC::manifold_report(kept.complex, 2), holed = SC::manifold_report(cut.complex, 2);
+  EXPECT_EQ(whole.betti_numbers, (Betti{1, 0, 0}));  // the gap filled over: one disk
+  EXPECT_TRUE(holed.is_manifold()) << holed.pseudomanifold.reason << holed.combinatorial_manifold.reason;
+  EXPECT_GT(holed.boundary_components + holed.betti_numbers[0], 2u);  // the gap is boundary: a hole, or two squares
 }
 
 TEST(ManifoldsWithBoundary, AFillingWithAHandleIsRefused)

@@ -356,15 +356,19 @@ public:
     return c;
   }
 
-  /// The part of the complex the stars agree on: the whole complex when no inconsistency is left;
-  /// otherwise, marked not `complete`, a manifold with boundary without the simplices at the vertices of
-  /// the inconsistent simplices and at the pinches that leaves, and the regions cut out. \pre `is_computed()`.
-  Consistent_part consistent_part() const
+  /// The part the stars agree on: without inconsistency, the whole complex less its long simplices (holes they
+  /// would span stay boundary; kept with `keep_long_simplices`); otherwise, not `complete`, a manifold with boundary
+  /// without the simplices at the inconsistent ones' vertices and at the pinches left, and the regions cut out.
+  Consistent_part consistent_part(bool keep_long_simplices = false) const
   {
     CGAL_precondition(computed_);
     const std::size_t w = set_.width();
-    return internal::consistent_part_of<ConcurrencyTag>(
-      internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false), set_.inconsistent, w, set_.original());
+    std::vector<std::uint32_t> all = internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false);
+    std::vector<char> is_long;
+    if(!keep_long_simplices)
+      for(const std::uint32_t* s : internal::Flat_simplices(all, w))
+        is_long.push_back(internal::is_long_simplex(set_.points, set_.squared_spacing, s, w, Statistics::long_simplex_factor));
+    return internal::consistent_part_of<ConcurrencyTag>(all, set_.inconsistent, w, set_.original(), is_long);
   }
 
   /// Number of inconsistent configurations: the (k+1)-simplices, each an

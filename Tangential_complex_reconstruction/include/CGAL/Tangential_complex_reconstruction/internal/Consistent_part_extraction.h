@@ -31,9 +31,11 @@ namespace internal {
 
 // `all`: the simplices of the stars, each once, flat; `inconsistent`: those
 // of them missing from a vertex's star; `points`: the input positions.
+// `is_long` (empty: none) flags the simplices of `all` that span holes: they are cut out too.
 template <class ConcurrencyTag>
 Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const std::vector<std::uint32_t>& inconsistent,
-                                   std::size_t width, const Simplicial_complex_d::Point_cloud_d& points)
+                                   std::size_t width, const Simplicial_complex_d::Point_cloud_d& points,
+                                   const std::vector<char>& is_long = {})
 {
   namespace SC = Simplicial_complex_d;
   const int k = int(width) - 1;
@@ -46,7 +48,9 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
     return c;
   };
   std::vector<char> kept(count, 1);
-  if(inconsistent.empty()) {
+  for(std::size_t i = 0; i < is_long.size(); ++i)
+    if(is_long[i]) { kept[i] = 0; ++part.long_simplices_cut; }
+  if(inconsistent.empty() && part.long_simplices_cut == 0) {
     part.complex = build(kept);
     return part;
   }
@@ -82,6 +86,7 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
       for(std::size_t j = 0; j < width; ++j) in_kept[s[j]] = 1;
       continue;
     }
+    if(!is_long.empty() && is_long[i]) continue;  // a hole's span, not a disagreement
     ++part.cut_simplices;
     for(std::size_t j = 0; j < width; ++j) {
       in_cut[s[j]] = 1;
@@ -99,7 +104,7 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
   }
   std::vector<std::size_t> simplices(vertices.size(), 0);
   for(std::size_t i = 0; i < count; ++i)
-    if(!kept[i]) ++simplices[index[regions.root(all[i * width])]];
+    if(!kept[i] && (is_long.empty() || !is_long[i])) ++simplices[index[regions.root(all[i * width])]];
   const std::size_t D = points.dimension();
   for(std::size_t r = 0; r < vertices.size(); ++r) {
     Cut_region region;
