@@ -39,7 +39,8 @@ struct Consistent_part
 {
   /// The kept `k`-simplices and their faces, over the point indices.
   Simplicial_complex_d::Abstract_simplicial_complex complex;
-  /// Nothing was cut out: `complex` is the whole tangential complex.
+  /// Nothing was cut out where the stars disagree or at the pinches a cut leaves: `complex` is the whole
+  /// tangential complex, less its long simplices (`long_simplices_cut`) when they were cut.
   bool complete = true;
   /// `k`-simplices cut out, in all regions.
   std::size_t cut_simplices = 0;

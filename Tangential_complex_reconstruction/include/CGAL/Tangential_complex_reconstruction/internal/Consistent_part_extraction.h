@@ -47,9 +47,10 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
       if(kept[i]) c.insert(SC::Vertex_range(all.data() + i * width, all.data() + (i + 1) * width));
     return c;
   };
+  auto spans_hole = [&](std::size_t i) { return !is_long.empty() && is_long[i] != 0; };
   std::vector<char> kept(count, 1);
-  for(std::size_t i = 0; i < is_long.size(); ++i)
-    if(is_long[i]) { kept[i] = 0; ++part.long_simplices_cut; }
+  for(std::size_t i = 0; i < count; ++i)
+    if(spans_hole(i)) { kept[i] = 0; ++part.long_simplices_cut; }
   if(inconsistent.empty() && part.long_simplices_cut == 0) {
     part.complex = build(kept);
     return part;
@@ -86,7 +87,7 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
       for(std::size_t j = 0; j < width; ++j) in_kept[s[j]] = 1;
       continue;
     }
-    if(!is_long.empty() && is_long[i]) continue;  // a hole's span, not a disagreement
+    if(spans_hole(i)) continue;  // a hole's span, not a disagreement
     ++part.cut_simplices;
     for(std::size_t j = 0; j < width; ++j) {
       in_cut[s[j]] = 1;
@@ -104,7 +105,7 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
   }
   std::vector<std::size_t> simplices(vertices.size(), 0);
   for(std::size_t i = 0; i < count; ++i)
-    if(!kept[i] && (is_long.empty() || !is_long[i])) ++simplices[index[regions.root(all[i * width])]];
+    if(!kept[i] && !spans_hole(i)) ++simplices[index[regions.root(all[i * width])]];
   const std::size_t D = points.dimension();
   for(std::size_t r = 0; r < vertices.size(); ++r) {
     Cut_region region;

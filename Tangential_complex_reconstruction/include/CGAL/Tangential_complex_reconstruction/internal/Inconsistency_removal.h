@@ -115,8 +115,7 @@ private:
                                  : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
     // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     Star_repair repairer(s_.points, stars, s_.k, [this, in_time] { return progress_.poll() && in_time(); }, in_time,
-                         Repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing,
-                                         Statistics::long_simplex_factor});
+                         Repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing});
     Repair_outcome result = repairer.run<ConcurrencyTag>(inconsistent);
     outcome.repair_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");

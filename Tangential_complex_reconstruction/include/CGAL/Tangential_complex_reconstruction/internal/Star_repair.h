@@ -55,15 +55,15 @@ struct Repair_settings
   bool closed_manifold = false;
   const std::vector<char>* truncated = nullptr;  // stars with cells left out (nullptr: none)
   // Without the closed hint, whether regions inside the sample may be
-  // retriangulated into disks (k = 2): the last repair only, once weights
-  // and moves have done what they can (a try within the rounds that
-  // retriangulates would end them early).
+  // retriangulated (k = 2): the last repair only, once weights and moves
+  // have done what they can (a try within the rounds that retriangulates
+  // would end them early).
   bool retriangulate_inside = false;
   // Each point's squared local spacing, for that retriangulation: it may join
-  // two rims (an annulus) only with simplices that are not long (a band
-  // around a tube, not a bridge between two sheets).
+  // two rims (an annulus) only with simplices that are not long
+  // (Statistics::long_simplex_factor): a band around a tube, not a bridge
+  // between two sheets.
   const std::vector<double>* squared_spacing = nullptr;
-  double long_simplex_factor = 4;
 };
 
 class Star_repair
@@ -257,7 +257,8 @@ private:
         }
       }
       // Without the closed hint, a region inside the sample (at its boundary it
-      // returned above) is retriangulated only for k = 2, and only into disks.
+      // returned above) is retriangulated only for k = 2, into disks or bands
+      // of short simplices (is_local_annulus_or_disks()).
       if(last && !settings_.closed_manifold && (k_ != 2 || !settings_.retriangulate_inside)) break;
       std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
       if(last) {
@@ -302,7 +303,7 @@ private:
     if(is_planar_filling(chosen, k_, true)) return true;
     if(!settings_.squared_spacing) return false;
     for(const Simplex_key& s : chosen)
-      if(is_long_simplex(points_, *settings_.squared_spacing, s.data(), width_, settings_.long_simplex_factor)) return false;
+      if(is_long_simplex(points_, *settings_.squared_spacing, s.data(), width_, Statistics::long_simplex_factor)) return false;
     return true;
   }
 
