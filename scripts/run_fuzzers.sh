@@ -4,12 +4,12 @@
 # each for SECONDS (default 600), two at a time, from the seeds of
 # test/fuzz/corpus/ (and, for the readers, the malformed-input corpus). Failing inputs land in build-fuzz/crashes/; copy each
 # into the harness's corpus folder once fixed, so that CTest replays it.
-# Usage: scripts/run_fuzzers.sh [SECONDS] [HARNESS...]   (off ply txt sc reconstructions)
+# Usage: scripts/run_fuzzers.sh [SECONDS] [HARNESS...]   (off ply txt sc xyz reconstructions)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-600}
 [ $# -gt 0 ] && shift
-harnesses=${*:-off ply txt sc reconstructions}
+harnesses=${*:-off ply txt sc xyz reconstructions}
 "$root/scripts/install_dependencies.sh" clang  # libFuzzer comes with it (libclang-common-14-dev)
 out="$root/build-fuzz"
 mkdir -p "$out/crashes"

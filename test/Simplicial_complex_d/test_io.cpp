@@ -139,6 +139,56 @@ TEST(Readers, TextAndCsv)
   EXPECT_EQ(SC::IO::read_text_points(plain, "memory.txt").points.dimension(), 4u);
 }
 
+TEST(Readers, XyzAndPwnFollowCgalsConvention)
+{
+  const std::string dir = source_dir + "/test/Simplicial_complex_d/with_normals/";
+  auto positions = SC::IO::read_point_file(dir + "tetrahedron.xyz");  // a count line, then 3 columns
+  EXPECT_EQ(positions.format, "XYZ");
+  ASSERT_EQ(positions.points.size(), 4u);
+  EXPECT_EQ(positions.points.dimension(), 3u);
+  EXPECT_TRUE(positions.normals.empty());
+  EXPECT_TRUE(positions.warnings.empty());
+  for(const char* name : {"tetrahedron_normals.xyz", "tetrahedron_normals.pwn"}) {
+    auto c = SC::IO::read_point_file(dir + name);
+    EXPECT_EQ(c.format, "XYZ") << name;
+    EXPECT_EQ(c.points.coordinates(), positions.points.coordinates()) << name;  // positions, not R^6
+    ASSERT_EQ(c.normals.size(), 4u) << name;
+    EXPECT_EQ(c.normals.dimension(), 3u);
+    EXPECT_EQ(c.normals.coordinate(0, 0), -1.);
+    EXPECT_EQ(c.normals.coordinate(3, 2), 1.);
+    EXPECT_TRUE(c.warnings.empty());
+  }
+  auto zero = SC::IO::read_point_file(dir + "zero_normals.xyz");
+  EXPECT_EQ(zero.points.size(), 4u);
+  EXPECT_TRUE(zero.normals.empty());
+  EXPECT_EQ(zero.warnings, (std::vector<std::string>{"every normal is zero: the points are read without normals"}));
+  std::istringstream some_zero("0 0 0 0 0 1\n1 0 0 0 0 0\n0 1 0 0 0 1\n");
+  auto c = SC::IO::read_XYZ(some_zero, "memory.xyz");
+  EXPECT_EQ(c.normals.size(), 3u);
+  EXPECT_EQ(c.warnings, (std::vector<std::string>{
+                          "1 of the 3 normals are zero (the first at point 1): they cannot give tangent spaces"}));
+}
+
+TEST(Readers, PlyNormalsAsciiAndBinary)
+{
+  const std::string dir = source_dir + "/test/Simplicial_complex_d/with_normals/";
+  auto ascii = SC::IO::read_point_file(dir + "tetrahedron_normals_ascii.ply");
+  auto binary = SC::IO::read_point_file(dir + "tetrahedron_normals_binary.ply");
+  auto xyz = SC::IO::read_point_file(dir + "tetrahedron_normals.xyz");
+  for(const auto* c : {&ascii, &binary}) {
+    EXPECT_EQ(c->format, "PLY");
+    EXPECT_EQ(c->points.coordinates(), xyz.points.coordinates());
+    EXPECT_EQ(c->normals.coordinates(), xyz.normals.coordinates());
+    EXPECT_TRUE(c->warnings.empty());
+  }
+  EXPECT_EQ(ascii.faces.size(), 4u);
+  auto partial = SC::IO::read_point_file(dir + "two_normal_coordinates.ply");
+  EXPECT_EQ(partial.points.size(), 4u);
+  EXPECT_TRUE(partial.normals.empty());
+  EXPECT_EQ(partial.warnings,
+            (std::vector<std::string>{"the vertex normals are not read: nz missing or not a float or a double"}));
+}
+
 TEST(Readers, OffWithCountsOnTheHeaderLineAndComments)
 {
   std::istringstream in("OFF 3 1 0 # counts on the header line\n0 0 0\n1 0 0 # a comment\n0 1 0\n3 0 1 2 255 0 0\n");
@@ -220,7 +270,7 @@ TEST(Writers, OffOfAComplexInR5IsProjectedAndSaysSo)
 TEST(Writers, TextAndCsvPointsRoundTripsAreExact)
 {
   SC::Point_cloud_d points = SC::add_gaussian_noise(SC::sample_klein_bottle(100, 3., 1., 1), 1e-3, 2);
-  for(const char* name : {"points.xyz", "points.csv"}) {
+  for(const char* name : {"points.txt", "points.csv"}) {
     std::string path = temporary_path(name);
     SC::IO::write_text_points(path, points, std::string(name).find("csv") != std::string::npos ? ',' : ' ');
     auto back = SC::IO::read_point_file(path);

@@ -1,5 +1,5 @@
 // libFuzzer harness for the point and complex readers: the bytes are a file
-// of the format named by FUZZ_EXTENSION (".off", ".ply", ".txt", ".sc"): a
+// of the format named by FUZZ_EXTENSION (".off", ".ply", ".txt", ".sc", ".xyz"): a
 // macro for libFuzzer (one binary a format), else an environment variable
 // (one corpus runner for every format, set by CTest).
 // A reader may only succeed or throw Read_error; anything else (a crash, a
@@ -21,7 +21,7 @@ static std::string fuzz_extension()
 #else
   const char* e = std::getenv("FUZZ_EXTENSION");
   if(e == nullptr || *e != '.') {
-    std::fprintf(stderr, "fuzz_readers: set FUZZ_EXTENSION to .off, .ply, .txt or .sc\n");
+    std::fprintf(stderr, "fuzz_readers: set FUZZ_EXTENSION to .off, .ply, .txt, .sc or .xyz\n");
     std::exit(2);
   }
   return e;

@@ -35,6 +35,7 @@
 #include <CGAL/Simplicial_complex_d/IO/read_OFF.h>
 #include <CGAL/Simplicial_complex_d/IO/read_PLY.h>
 #include <CGAL/Simplicial_complex_d/IO/read_point_file.h>
+#include <CGAL/Simplicial_complex_d/IO/read_XYZ.h>
 #include <CGAL/Simplicial_complex_d/IO/read_text_points.h>
 #include <CGAL/Simplicial_complex_d/IO/write_surface.h>
 #include <CGAL/Simplicial_complex_d/IO/write_text_points.h>

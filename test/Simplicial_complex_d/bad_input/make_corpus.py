@@ -65,6 +65,14 @@ case('txt_nan.csv', 'x,y\n1,2\nNaN,3\n', 3, "coordinate 'NaN' is not finite")
 case('txt_non_numeric.txt', '1 2 3\n4 five 6\n', 2, "expected a number, found 'five'")
 case('txt_binary_junk.xyz', b'\x00\x01\x02 \x03\n1 2 3\n', 1, "expected a number, found '\\x00\\x01\\x02'")
 
+# CGAL's XYZ points (.xyz, .pwn): 3 or 6 numbers a row
+case('xyz_four_columns.xyz', '0 0 0 1\n1 0 0 1\n', 1,
+     "expected 3 numbers a row (x y z) or 6 (x y z nx ny nz), as in CGAL's .xyz and .pwn files, found 4: "
+     "points of another dimension go in a .txt, .csv or .tsv file")
+case('xyz_ragged.pwn', '0 0 0 0 0 1\n1 0 0\n', 2, 'expected 6 numbers as on the first row (line 1), found 3')
+case('xyz_count_only.xyz', '# a count, no points\n12\n', 0, 'the file holds a point count but no points')
+case('xyz_fractional_count.xyz', '2.5\n0 0 0\n', 1, "expected a point count (a whole number), found '2.5'")
+
 # PLY
 def ply(header_lines, body=b''):
     return ('\n'.join(['ply'] + header_lines + ['end_header']) + '\n').encode() + body

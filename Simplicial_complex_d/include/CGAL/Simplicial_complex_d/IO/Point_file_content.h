@@ -16,16 +16,20 @@ namespace IO {
 
 /*!
 \ingroup PkgSimplicialComplexDIO
-What a reader found in a file: its points, its faces (if the format has any),
-and warnings about tolerated irregularities (for example a header whose
+What a reader found in a file: its points, their normals and its faces (if
+the format has them), and warnings about tolerated irregularities (for example a header whose
 dimension disagrees with the rows).
 */
 struct Point_file_content
 {
-  /// Name of the format read: `OFF`, `nOFF`, `text`, `PLY` or `complex`.
+  /// Name of the format read: `OFF`, `nOFF`, `text`, `XYZ`, `PLY` or `complex`.
   std::string format;
   /// The points, in file order; vertex ids index them.
   Point_cloud_d points;
+  /// The normals of the points, in the same order, when the file gives them
+  /// (`.xyz` and `.pwn` rows of 6 numbers, PLY vertices with `nx`, `ny`, `nz`);
+  /// empty otherwise. Not normalized; a zero one (said in a warning) is no normal.
+  Point_cloud_d normals;
   /// The faces or simplices, each as the vertex ids of its corners in file order.
   std::vector<std::vector<Vertex_id>> faces;
   /// Irregularities the reader accepted, one sentence each.

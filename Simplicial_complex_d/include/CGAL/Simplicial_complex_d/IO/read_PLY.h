@@ -6,15 +6,18 @@
 
 #include <CGAL/Simplicial_complex_d/IO/Point_file_content.h>
 #include <CGAL/Simplicial_complex_d/IO/internal/Line_reader.h>
+#include <CGAL/Simplicial_complex_d/IO/internal/Normal_check.h>
 #include <CGAL/Simplicial_complex_d/IO/internal/open_file.h>
 
 #include <CGAL/IO/PLY.h>
+#include <CGAL/IO/read_ply_points.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <iterator>
 #include <istream>
 #include <limits>
 #include <map>
@@ -256,6 +259,24 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
   return elements;
 }
 
+
+// Whether the vertices have normals CGAL's point reader takes (nx, ny, nz,
+// floats or doubles); a warning when they have some of them, not usable.
+inline bool ply_has_normals(const std::vector<Ply_element_header>& elements, std::vector<std::string>& warnings)
+{
+  for(const Ply_element_header& e : elements) {
+    if(!is_ply_vertex_element(e.name)) continue;
+    std::string missing;
+    for(const char* p : {"nx", "ny", "nz"})
+      if(!e.scalar_of(p, {"float", "float32", "double", "float64"})) missing += std::string(missing.empty() ? "" : ", ") + p;
+    if(missing.empty()) return true;
+    if(e.find("nx") >= 0 || e.find("ny") >= 0 || e.find("nz") >= 0)
+      warnings.push_back("the vertex normals are not read: " + missing + " missing or not a float or a double");
+    return false;
+  }
+  return false;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -263,8 +284,10 @@ inline std::vector<Ply_element_header> check_ply_header(std::istream& in, const 
 \ingroup PkgSimplicialComplexDIO
 
 Reads a 3D PLY file, ASCII or binary, with CGAL's PLY reader: the `vertex`
-element's `x`, `y`, `z` properties and, if present, the `face` element's vertex
-indices. The header is checked first, so that unknown types, missing
+element's `x`, `y`, `z` properties, its normals `nx`, `ny`, `nz` when it has
+them (as <code>%CGAL::IO::read_PLY_with_properties()</code> with
+<code>%CGAL::IO::make_ply_normal_reader()</code>), and, if present, the `face`
+element's vertex indices. The header is checked first, so that unknown types, missing
 properties and counts the file cannot hold are reported precisely.
 
 \throws Read_error on malformed input, naming the file, line and problem.
@@ -298,6 +321,24 @@ inline Point_file_content read_PLY(const std::string& path)
 
   Point_file_content result;
   result.format = "PLY";
+  if(internal::ply_has_normals(elements, result.warnings)) {
+    using Vector_3 = CGAL::Simple_cartesian<double>::Vector_3;
+    std::vector<Vector_3> normals;
+    in.clear();
+    in.seekg(0);
+    if(!CGAL::IO::read_PLY_with_properties(in, std::back_inserter(normals),
+                                           CGAL::IO::make_ply_normal_reader(CGAL::Identity_property_map<Vector_3>())) ||
+       normals.size() != points.size())
+      throw Read_error(path, 0, "the PLY vertex normals cannot be read");
+    result.normals.set_dimension(3);
+    for(std::size_t i = 0; i < normals.size(); ++i) {
+      const double n[3] = {normals[i].x(), normals[i].y(), normals[i].z()};
+      if(!std::isfinite(n[0]) || !std::isfinite(n[1]) || !std::isfinite(n[2]))
+        throw Read_error(path, 0, "the normal of vertex " + std::to_string(i) + " has a coordinate that is not finite");
+      result.normals.push_back(n);
+    }
+    internal::check_normals(result);
+  }
   result.points.set_dimension(3);
   result.points.reserve(points.size());
   for(std::size_t i = 0; i < points.size(); ++i) {

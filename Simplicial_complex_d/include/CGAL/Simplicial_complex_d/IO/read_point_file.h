@@ -8,6 +8,7 @@
 #include <CGAL/Simplicial_complex_d/IO/Complex_text_format.h>
 #include <CGAL/Simplicial_complex_d/IO/read_OFF.h>
 #include <CGAL/Simplicial_complex_d/IO/read_PLY.h>
+#include <CGAL/Simplicial_complex_d/IO/read_XYZ.h>
 #include <CGAL/Simplicial_complex_d/IO/read_text_points.h>
 
 #include <algorithm>
@@ -22,8 +23,9 @@ namespace IO {
 \ingroup PkgSimplicialComplexDIO
 
 Reads a point (or complex) file in any supported format. The extension decides
-when it names a format (`.off`: OFF or nOFF, `.ply`: PLY, `.sc`: the plain dD
-complex format), so that a file whose header is missing is reported rather
+when it names a format (`.off`: OFF or nOFF, `.ply`: PLY, `.xyz` and `.pwn`:
+%CGAL's XYZ points of R<sup>3</sup>, with or without normals, `.sc`: the plain
+dD complex format), so that a file whose header is missing is reported rather
 than read as something else; for any other extension the first word decides
 (`OFF`, `nOFF`, `ply`, `SIMPLICIAL_COMPLEX_D`), and failing that the file is
 read as text with one point a row.
@@ -39,6 +41,7 @@ inline Point_file_content read_point_file(const std::string& path)
                  [](unsigned char c) { return char(std::tolower(c)); });
   if(extension == "off") return read_OFF(path);
   if(extension == "ply") return read_PLY(path);
+  if(extension == "xyz" || extension == "pwn") return read_XYZ(path);
   if(extension == "sc") return read_complex_text(path);
 
   std::string word;
