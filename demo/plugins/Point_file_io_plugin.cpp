@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Manifold Reconstruction contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The lab's file plugin: point sets read from OFF, nOFF, PLY, text/CSV and
-// the package's complex text format, complexes written as OFF or PLY
+// The lab's file plugin: point sets read from OFF, nOFF, PLY, CGAL's .xyz
+// and .pwn (with their normals), text/CSV and the package's complex text format, complexes written as OFF or PLY
 // (dimension 2 at most) or text (any dimension).
 
 #include <Lab/Io_plugin_interface.h>
@@ -24,7 +24,7 @@ class Point_file_io_plugin : public QObject, public Io_plugin_interface
 
 public:
   QString name() const override { return "point_file_io_plugin"; }
-  QString load_filters() const override { return "Points (*.off *.ply *.txt *.csv *.xyz *.pts *.sc);;All files (*)"; }
+  QString load_filters() const override { return "Points (*.off *.ply *.xyz *.pwn *.txt *.csv *.pts *.sc);;All files (*)"; }
   QString save_filters() const override { return "OFF (*.off);;PLY (*.ply);;Text, any dimension (*.txt);;Simplicial complex (*.sc)"; }
   bool can_load(const QString&) const override { return true; }  // the reader tells formats apart by content too
 
@@ -36,7 +36,12 @@ public:
     Loaded loaded;
     loaded.format = QString::fromStdString(content.format);
     auto points = std::make_shared<SC::Point_cloud_d>(std::move(content.points));
-    loaded.items.push_back(std::make_unique<Scene_points_item>(QFileInfo(path).fileName(), points));
+    auto item = std::make_unique<Scene_points_item>(QFileInfo(path).fileName(), points);
+    if(!content.normals.empty()) {
+      messages.information(QString("%1: %2 points in R^3 with their normals").arg(path).arg(content.normals.size()));
+      item->set_normals(std::make_shared<SC::Point_cloud_d>(std::move(content.normals)));
+    }
+    loaded.items.push_back(std::move(item));
     return loaded;
   }
 

@@ -15,6 +15,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Tangential_complex_reconstruction.h>
 
+#include <normals_option.h>
 #include <sparsification_radius.h>
 
 #include <QElapsedTimer>
@@ -49,21 +50,30 @@ private:
     SC::Manifold_report report;
     std::vector<std::string> warnings;
     int smoothing_passes = 0;
+    manifold_tools::Normals_choice tangent_spaces;
   };
 
-  static void compute(const SC::Point_cloud_d& input, const Tangential_settings& s, const SC::Progress_callback& callback,
-                      Result& r)
+  // `normals`: the file's (possibly none), which give the tangent spaces where their stars disagree less than PCA's.
+  static void compute(const SC::Point_cloud_d& input, const SC::Point_cloud_d& normals, const Tangential_settings& s,
+                      const SC::Progress_callback& callback, Result& r)
   {
     using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
     const TC::Smoothing_choice smoothing =
       s.smooth ? TC::smooth_if_noisy<Kernel, CGAL::Parallel_tag>(input, s.k) : TC::Smoothing_choice{input};
     const double radius = manifold_tools::sparsification_radius(s.sparsify.toStdString(), smoothing.points);
-    SC::Point_cloud_d net;
-    if(radius > 0) net = manifold_tools::sparsified(smoothing.points, radius, s.k);
+    SC::Point_cloud_d net, net_normals;
+    r.tangent_spaces = manifold_tools::choose_normals("auto", normals, s.k, input.dimension());
+    if(radius > 0) {
+      const std::vector<std::uint32_t> kept = manifold_tools::sparsified(smoothing.points, radius, s.k);
+      net = SC::subset_of(smoothing.points, kept);
+      if(r.tangent_spaces.use) net_normals = SC::subset_of(normals, kept);
+    }
     const SC::Point_cloud_d& points = radius > 0 ? net : smoothing.points;
+    const SC::Point_cloud_d& given = radius > 0 ? net_normals : normals;
     auto run = [&](const auto& np) {
-      TC::Tangential_complex<Kernel, CGAL::Parallel_tag> tc(points, s.k, np);
-      tc.compute_tangential_complex();
+      auto made = manifold_tools::compute_stars<TC::Tangential_complex<Kernel, CGAL::Parallel_tag>>(
+        points, given, s.k, np, r.tangent_spaces);
+      auto& tc = *made;
       r.inconsistent_before = tc.number_of_inconsistent_simplices();
       tc.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(s.strategy.toStdString()))
                                   .maximum_running_time(s.time_limit)
@@ -86,6 +96,7 @@ private:
     Scene_item* item = selected_point_set(*scene_);
     if(!item) return;
     const Shared_points input = item->shared_points();
+    const SC::Point_cloud_d& normals = item->normals();
     const std::size_t D = input->dimension(), n = input->size();
     Tangential_settings s;
     const Estimated_dimension estimated = default_intrinsic_dimension(*input, int(D) - 1);
@@ -102,7 +113,7 @@ private:
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Tangential complex of " + item->name(),
-                                        [&](const SC::Progress_callback& callback) { compute(*input, s, callback, r); });
+                                        [&](const SC::Progress_callback& callback) { compute(*input, normals, s, callback, r); });
     if(!error.isEmpty()) {
       messages_->error("tangential complex of " + item->name() + ": " + error);
       return;
@@ -124,6 +135,8 @@ private:
                                 .arg(seconds, 0, 'f', 2)
                                 .arg(r.smoothing_passes));
     messages_->information(complex_item->summary());
+    messages_->information(name + ": tangent spaces: " + (r.tangent_spaces.use ? "the file's normals" : "local PCA") + " (" +
+                           QString::fromStdString(r.tangent_spaces.why) + ")");
     if(s.k == estimated.k && !estimated.warning.empty()) messages_->warning(name + ": " + QString::fromStdString(estimated.warning));
     for(const std::string& w : r.warnings) messages_->warning(name + ": " + QString::fromStdString(w));
     item->set_visible(false);  // the complex's vertices show the points

@@ -45,6 +45,10 @@ lab_run_test(lab_tangential_klein_bottle_R5 tangential ${data}/Kl.off
 # Noise by default: the plugin smooths a noisy sphere (sigma 0.01) by one pass, as the tool does.
 lab_run_test(lab_tangential_noisy_sphere tangential ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/noisy_sphere_3000.txt
   "tangential complex of noisy_sphere_3000.txt \\(k = 2\\): 3000 of 3000 points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 0 1, manifold: yes, boundary: none, [0-9.]+ s, smoothing passes: 1")
+# A file with normals: the plugin keeps them with the points and, as the
+# tool, takes them as tangent spaces when their stars disagree less than PCA's.
+lab_run_test(lab_tangential_normals tangential ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/torus_normals_700.xyz
+  "torus_normals_700.xyz: 700 points in R\\^3 with their normals.*tangential complex of torus_normals_700.xyz \\(k = 2\\): 700 of 700 points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 2 1, manifold: yes.*tangent spaces: the file's normals \\(the file's normals were compared with local PCA, and their stars disagree less")
 # For k = 2 the surface at the plateau's landmarks is shown, as the tool writes it.
 lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
   "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from.*surface of sphere3D_2646.off at the plateau's 119 landmarks: f-vector 119 351 234, Z/2 Betti numbers 1 0 1, a combinatorial 2-manifold, boundary: none")

@@ -21,6 +21,7 @@
 #include "../common/seconds_since.h"
 #include "../common/sparsification_radius.h"
 #include "../common/thread_limit.h"
+#include "../common/normals_option.h"
 #include "smoothing_option.h"
 
 #include <boost/program_options.hpp>
@@ -42,7 +43,7 @@ const char* tool = "reconstruct_with_tangential_complex";
 
 struct Options
 {
-  std::string input, output, report, dimension, strategy = "automatic", sparsify, smooth = "auto";
+  std::string input, output, report, dimension, strategy = "automatic", sparsify, smooth = "auto", normals = "auto";
   int threads = 0;
   unsigned seed = 0;
   double time_limit = 60;
@@ -81,14 +82,17 @@ nlohmann::json timings_to_json(const manifold_tools::Phase_clock& clock, const T
   return t;
 }
 
+using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
+
+// The stars from the points, with their given normals as tangent spaces as `normals_choice` says.
 template <class Concurrency>
-std::unique_ptr<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>
-compute(const Options& o, const SC::Point_cloud_d& points, int k, const SC::Progress_callback& callback,
-        std::size_t& before, manifold_tools::Phase_clock& clock)
+std::unique_ptr<TC::Tangential_complex<Kernel, Concurrency>>
+compute(const Options& o, const SC::Point_cloud_d& points, const SC::Point_cloud_d& normals, int k,
+        const SC::Progress_callback& callback, std::size_t& before, manifold_tools::Normals_choice& normals_choice,
+        manifold_tools::Phase_clock& clock)
 {
-  auto tc = std::make_unique<TC::Tangential_complex<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>, Concurrency>>(
-    points, k, TC::parameters::callback(callback).star_reach(o.star_reach));
-  tc->compute_tangential_complex();
+  auto tc = manifold_tools::compute_stars<TC::Tangential_complex<Kernel, Concurrency>>(
+    points, normals, k, TC::parameters::callback(callback).star_reach(o.star_reach), normals_choice);
   before = tc->number_of_inconsistent_simplices();
   clock.lap("reconstruction");
   tc->remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(o.strategy))
@@ -102,8 +106,8 @@ compute(const Options& o, const SC::Point_cloud_d& points, int k, const SC::Prog
 }
 
 template <class Concurrency>
-int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json& report,
-        manifold_tools::Progress_bar& bar, manifold_tools::Phase_clock& clock)
+int run(const Options& o, const SC::Point_cloud_d& input, const SC::Point_cloud_d& normals,
+        manifold_tools::Normals_choice normals_choice, int k, nlohmann::json& report, manifold_tools::Progress_bar& bar, manifold_tools::Phase_clock& clock)
 {
   const int passes = manifold_tools::parse_smoothing(o.smooth);
   TC::Smoothing_choice smoothing = manifold_tools::smooth<Concurrency>(input, k, passes, o.star_reach);
@@ -112,10 +116,17 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
   report["smoothing_passes"] = smoothing.passes;
   const double radius = sparsification_radius(o.sparsify, smoothing.points);
   std::size_t before = 0;
-  // Sparsified, the reconstruction takes the net, and its quality is measured against all the points.
-  SC::Point_cloud_d net;
-  if(radius > 0) net = manifold_tools::sparsified(smoothing.points, radius, k);
-  auto tc = compute<Concurrency>(o, radius > 0 ? net : smoothing.points, k, bar.callback(), before, clock);
+  // Sparsified, the reconstruction takes the net (and its points' normals),
+  // and its quality is measured against all the points.
+  SC::Point_cloud_d net, net_normals;
+  if(radius > 0) {
+    const std::vector<std::uint32_t> kept = manifold_tools::sparsified(smoothing.points, radius, k);
+    net = SC::subset_of(smoothing.points, kept);
+    if(!normals.empty()) net_normals = SC::subset_of(normals, kept);
+  }
+  auto tc = compute<Concurrency>(o, radius > 0 ? net : smoothing.points, radius > 0 ? net_normals : normals, k,
+                                 bar.callback(), before, normals_choice, clock);
+  report["tangent_spaces"] = manifold_tools::normals_to_json(normals_choice, o.normals);
   net = SC::Point_cloud_d();  // the reconstruction has its copy
   if(radius == 0) smoothing.points = SC::Point_cloud_d();  // the reconstruction has its copy
   // Where inconsistencies are left, the part the stars agree on, said partial.
@@ -223,6 +234,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, int k, nlohmann::json&
               << (smoothing.normal_spreads.empty() ? std::string()
                                                    : ", normal spread " + std::to_string(smoothing.normal_spreads.front()))
               << ")\n"
+              << "tangent spaces: " << (normals_choice.use ? "the file's normals" : "local PCA") << " ("
+              << normals_choice.why << ")\n"
               << "inconsistent simplices: " << before << " before removal, " << left
               << " after (" << o.strategy << ", " << s.removal_rounds << " rounds"
               << (s.removal_time_limit_reached ? ", time limit reached" : "")
@@ -258,7 +271,8 @@ int main(int argc, char** argv)
   po::options_description options(
     "Usage: reconstruct_with_tangential_complex --input FILE [--intrinsic-dimension K|auto] [options]");
   options.add_options()("help,h", "show this help")
-    ("input,i", po::value(&o.input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
+    ("input,i", po::value(&o.input), "points: .off, nOFF, .ply, .xyz or .pwn (CGAL's: x y z [nx ny nz]), or text/CSV "
+                                     "with one point of any dimension a row")
     ("intrinsic-dimension,k", po::value(&o.dimension), "dimension k of the manifold, or 'auto' (the default) to estimate it")
     ("output,o", po::value(&o.output), "write the complex: .off or .ply (k <= 2), .txt or .sc (any k)")
     ("report,r", po::value(&o.report), "write a JSON report")
@@ -276,6 +290,10 @@ int main(int argc, char** argv)
     ("star-reach", po::value(&o.star_reach),
      "reach of a star in local spacings (distance to the max(2k, 6)-th neighbor; default 5): farther cells are left out, "
      "so that stars at the sample's boundary stay local; 'inf' keeps whole stars")
+    ("normals", po::value(&o.normals),
+     "tangent spaces from the file's normals (.xyz, .pwn or PLY, for k = D - 1): 'auto' (default: when every point has "
+     "one, the stars are computed from them and by local PCA, and those that disagree less are kept), 'use' (an error "
+     "when they cannot be used) or 'ignore' (local PCA)")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
   int k = 0;
@@ -290,6 +308,7 @@ int main(int argc, char** argv)
     if(!(o.time_limit >= 0) || !std::isfinite(o.time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
     TC::strategy_from_name(o.strategy);
     manifold_tools::parse_smoothing(o.smooth);
+    manifold_tools::check_normals_mode(o.normals);
     if(!(o.star_reach > 0)) throw po::error("--star-reach must be positive");
     if(!o.output.empty()) manifold_tools::check_output_extension(o.output, k > 0 ? k : -1);
   } catch(const std::exception& e) {
@@ -307,7 +326,7 @@ int main(int argc, char** argv)
 
     nlohmann::json report;
     report["input"] = {{"file", o.input}, {"format", content.format}, {"points", points.size()},
-                       {"ambient_dimension", points.dimension()}};
+                       {"ambient_dimension", points.dimension()}, {"normals", !content.normals.empty()}};
     report["seed"] = o.seed;
     if(k == 0) {
       k = manifold_tools::estimate_dimension_into(points, report, int(points.dimension()) - 1);  // k < D
@@ -316,14 +335,17 @@ int main(int argc, char** argv)
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
     }
     clock.lap("dimension_estimate");
+    const manifold_tools::Normals_choice normals = manifold_tools::choose_normals(o.normals, content.normals, k, points.dimension());
+    const SC::Point_cloud_d none;
+    const SC::Point_cloud_d& given = normals.use ? content.normals : none;
 
     manifold_tools::Progress_bar bar(!o.quiet);
     const manifold_tools::Thread_limit limit(o.threads);
     report["threads"] = limit.threads();
 #ifdef CGAL_LINKED_WITH_TBB
-    if(limit.threads() > 1) return run<CGAL::Parallel_tag>(o, points, k, report, bar, clock);
+    if(limit.threads() > 1) return run<CGAL::Parallel_tag>(o, points, given, normals, k, report, bar, clock);
 #endif
-    return run<CGAL::Sequential_tag>(o, points, k, report, bar, clock);
+    return run<CGAL::Sequential_tag>(o, points, given, normals, k, report, bar, clock);
   } catch(const SC::Cancelled& e) {
     std::cerr << tool << ": interrupted (" << e.what() << "): nothing written\n";
     return manifold_tools::interrupted_exit_code;

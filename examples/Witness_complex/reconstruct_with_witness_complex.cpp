@@ -51,7 +51,9 @@ int main(int argc, char** argv)
   bool weighted = false, closed = false, quiet = false, landmarks_given = false;
   po::options_description options("Usage: reconstruct_with_witness_complex --input FILE [--intrinsic-dimension K|auto] [options]");
   options.add_options()("help,h", "show this help")
-    ("input,i", po::value(&input), "points: .off, nOFF, .ply, or text/CSV with one point a row")
+    ("input,i", po::value(&input), "points: .off, nOFF, .ply, .xyz or .pwn (CGAL's: x y z [nx ny nz]; normals are not "
+                                   "needed, the witness complex compares distances), or text/CSV with one point of any "
+                                   "dimension a row")
     ("intrinsic-dimension,k", po::value(&dimension), "dimension k of the manifold, or 'auto' (the default) to estimate it")
     ("max-landmarks,m", po::value(&max_landmarks), "landmarks inserted at most (default 1000)")
     ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
@@ -100,7 +102,8 @@ int main(int argc, char** argv)
     const SC::Point_cloud_d& points = content.points;
     if(points.size() < 2) throw std::invalid_argument("a reconstruction needs at least 2 points, got " + std::to_string(points.size()));
     nlohmann::json report;
-    report["input"] = {{"file", input}, {"format", content.format}, {"points", points.size()}, {"ambient_dimension", points.dimension()}};
+    report["input"] = {{"file", input}, {"format", content.format}, {"points", points.size()}, {"ambient_dimension", points.dimension()},
+                       {"normals", !content.normals.empty()}};
     if(k == 0) {
       k = manifold_tools::estimate_dimension_into(points, report);
     } else {

@@ -27,17 +27,17 @@ inline double sparsification_radius(const std::string& text, const CGAL::Simplic
   return r;
 }
 
-// The points of an epsilon-net of `points` of radius `radius` > 0, which a
-// reconstruction of dimension k takes instead of all of them; refused when
-// it keeps fewer than k + 2 points.
-inline CGAL::Simplicial_complex_d::Point_cloud_d sparsified(const CGAL::Simplicial_complex_d::Point_cloud_d& points,
+// The indices of an epsilon-net of `points` of radius `radius` > 0, whose
+// points a reconstruction of dimension k takes instead of all of them;
+// refused when it keeps fewer than k + 2 points.
+inline std::vector<std::uint32_t> sparsified(const CGAL::Simplicial_complex_d::Point_cloud_d& points,
                                                             double radius, int k)
 {
   const std::vector<std::uint32_t> kept = CGAL::Simplicial_complex_d::epsilon_net(points, radius);
   if(kept.size() < std::size_t(k) + 2)
     throw std::invalid_argument("the sparsification radius " + std::to_string(radius) + " keeps " +
                                 std::to_string(kept.size()) + " points, fewer than k + 2");
-  return CGAL::Simplicial_complex_d::subset_of(points, kept);
+  return kept;
 }
 
 } // namespace manifold_tools

@@ -55,7 +55,7 @@ tc_tool_report(three_sphere_auto_dimension
 add_test(NAME tangential_tool_summary
   COMMAND reconstruct_with_tangential_complex --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2)
 set_tests_properties(tangential_tool_summary PROPERTIES
-  PASS_REGULAR_EXPRESSION "intrinsic dimension: 2 \\(given\\)\nsmoothing: 0 passes \\(auto, normal spread 0\\.0[0-2][0-9]*\\)\ninconsistent simplices: 0 before removal, 0 after \\(automatic, 0 rounds\\)\n.*Betti numbers \\(Z/2\\): 1 2 1\n.*manifold: yes")
+  PASS_REGULAR_EXPRESSION "intrinsic dimension: 2 \\(given\\)\nsmoothing: 0 passes \\(auto, normal spread 0\\.0[0-2][0-9]*\\)\ntangent spaces: local PCA \\(the file gives no normals\\)\ninconsistent simplices: 0 before removal, 0 after \\(automatic, 0 rounds\\)\n.*Betti numbers \\(Z/2\\): 1 2 1\n.*manifold: yes")
 
 function(tc_tool_error name expected)
   mr_add_tool_error_test(reconstruct_with_tangential_complex tangential_tool_error_${name} "${expected}" ${ARGN})
@@ -157,6 +157,37 @@ set_tests_properties(tangential_tool_noisy_sphere_summary PROPERTIES
   PASS_REGULAR_EXPRESSION "smoothing: 1 pass \\(auto, normal spread 0\\.1[0-9]*\\)\n.*manifold: yes, closed\nwarning: the sample looked noisy \\(its points spread across the manifold by 0\\.1[0-9]+ times the local spacing\\): it was denoised by 1 pass of projection onto local PCA planes, which took the inconsistent simplices from [0-9]+ to [0-9]+ \\(spread 0\\.0[0-2][0-9]\\); the complex's vertices are the denoised points \\(--smooth 0 keeps the input\\)\ntime:")
 set_tests_properties(tangential_tool_noisy_sphere_smoothed tangential_tool_noisy_sphere_not_smoothed
   tangential_tool_noisy_sphere_summary PROPERTIES LABELS fast)
+
+# Files with normals (CGAL's .xyz: x y z nx ny nz) are points of R^3 with
+# normals, never points of R^6. By default the stars are computed from the
+# normals and by PCA, and the tangent spaces whose stars disagree less are
+# kept: a torus's exact normals win, a cube's face normals, which jump at the
+# creases, lose; forced, they leave the cube partial.
+set(tc_torus_normals ${CMAKE_CURRENT_SOURCE_DIR}/data/torus_normals_700.xyz)
+set(tc_cube_normals ${CMAKE_CURRENT_SOURCE_DIR}/data/cube_face_normals_2000.xyz)
+tc_tool_report(smooth_normals_kept "--input;${tc_torus_normals}"
+  "input/format=XYZ;input/normals=ON;input/ambient_dimension=3;intrinsic_dimension/value=2;tangent_spaces/source=normals;tangent_spaces/normals_mode=auto;betti_numbers_z2=[1,2,1];is_manifold=ON;complete=ON"
+  "" "tangent_spaces/inconsistent_simplices/normals<tangent_spaces/inconsistent_simplices/pca")
+tc_tool_report(crease_normals_left "--input;${tc_cube_normals}"
+  "input/normals=ON;input/ambient_dimension=3;tangent_spaces/source=pca;betti_numbers_z2=[1,0,1];is_manifold=ON;complete=ON"
+  "" "tangent_spaces/inconsistent_simplices/pca<tangent_spaces/inconsistent_simplices/normals")
+tc_tool_report(crease_normals_forced "--input;${tc_cube_normals};--normals;use"
+  "tangent_spaces/source=normals;tangent_spaces/normals_mode=use;complete=OFF" "")
+tc_tool_report(normals_ignored "--input;${tc_torus_normals};--normals;ignore"
+  "input/normals=ON;tangent_spaces/source=pca;tangent_spaces/why=--normalsignore;betti_numbers_z2=[1,2,1]" "")
+tc_tool_report(no_normals_in_the_file "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off"
+  "input/normals=OFF;tangent_spaces/source=pca;tangent_spaces/why=thefilegivesnonormals" "")
+set_tests_properties(tangential_tool_smooth_normals_kept tangential_tool_crease_normals_left
+  tangential_tool_crease_normals_forced tangential_tool_normals_ignored tangential_tool_no_normals_in_the_file
+  PROPERTIES LABELS fast)
+tc_tool_error(xyz_of_four_columns "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/xyz_four_columns.xyz:1: expected 3 numbers a row (x y z) or 6 (x y z nx ny nz), as in CGAL's .xyz and .pwn files, found 4: points of another dimension go in a .txt, .csv or .tsv file"
+              --input ${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/xyz_four_columns.xyz)
+tc_tool_error(normals_required_but_none "--normals use: the file gives no normals"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off --normals use)
+tc_tool_error(normals_of_a_curve "--normals use: normals give the tangent spaces of a hypersurface only (k = D - 1), here k = 1 in R^3"
+              --input ${tc_torus_normals} -k 1 --normals use)
+tc_tool_error(bad_normals_mode "--normals must be 'auto', 'use' or 'ignore', got 'maybe' (see --help)"
+              --input ${tc_torus_normals} --normals maybe)
 
 add_test(NAME tangential_complex_of_a_torus COMMAND tangential_complex_of_a_torus)
 

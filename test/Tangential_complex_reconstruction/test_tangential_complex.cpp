@@ -297,6 +297,42 @@ TEST(TangentialComplex, TangentSpacesWrittenAndReadBackThroughPropertyMaps)
   EXPECT_EQ(given.number_of_inconsistent_simplices(), estimated.number_of_inconsistent_simplices());
 }
 
+TEST(TangentialComplex, TangentSpacesFromNormals)
+{
+  // A sphere's normals, scaled and some flipped (only their direction
+  // counts), give tangent planes orthogonal to them, and a sphere.
+  const SC::Point_cloud_d sphere = SC::sample_sphere(1500, 2, 1., 3);
+  SC::Point_cloud_d normals(3);
+  for(std::size_t i = 0; i < sphere.size(); ++i) {
+    const double s = i % 3 == 0 ? -2. : 0.5;
+    const double n[3] = {s * sphere.coordinate(i, 0), s * sphere.coordinate(i, 1), s * sphere.coordinate(i, 2)};
+    normals.push_back(n);
+  }
+  const TC::Tangent_spaces_from_normals<Kernel> map(normals);
+  const auto plane = get(map, 4);
+  ASSERT_EQ(plane.size(), 2u);
+  for(const auto& v : plane) {
+    double dot = 0;
+    for(int c = 0; c < 3; ++c) dot += v[c] * sphere.coordinate(4, c);
+    EXPECT_NEAR(dot, 0., 1e-12);
+  }
+  TC::Tangential_complex<> tc(sphere, 2, TC::parameters::tangent_space_map(map));
+  tc.compute_tangential_complex();
+  EXPECT_EQ(tc.statistics().tangent_spaces_seconds, 0.);
+  tc.remove_inconsistencies();
+  EXPECT_EQ(tc.number_of_inconsistent_simplices(), 0u);
+  EXPECT_EQ(SC::betti_numbers(tc.complex()), (Betti{1, 0, 1}));
+
+  SC::Point_cloud_d few = SC::subset_of(normals, {0, 1, 2});
+  const double zero[3] = {0., 0., 0.};
+  few.push_back(zero);
+  const TC::Tangent_spaces_from_normals<Kernel> bad(few);
+  EXPECT_EQ(message([&] { get(bad, 3); }), "the normal given at point 3 is zero: it gives no tangent space");
+  EXPECT_EQ(message([&] { get(bad, 4); }), "no normal is given for point 4: there are 4 normals");
+  EXPECT_EQ(message([&] { TC::Tangential_complex<> tc2(sphere, 2, TC::parameters::tangent_space_map(bad)); }),
+            "the normal given at point 3 is zero: it gives no tangent space");
+}
+
 TEST(TangentialComplex, FreeFunctionWithPointsOfTheKernel)
 {
   std::vector<Kernel::Point_d> points;

@@ -27,6 +27,11 @@ wc_tool_report(witness_tool_sphere_report
   ARGS -k 2 --max-landmarks 200 --growth 0.02 --betti-csv ${wc_out}/sphere.csv --betti-plot ${wc_out}/sphere.svg --output ${wc_out}/sphere.txt
   CHECKS "plateau/betti_numbers_z2=[1,0,1]" "landmarks=200" "input/points=2646" "input/ambient_dimension=3" "intrinsic_dimension/source=given" "complex/kind=weak" "complex/relaxed=ON" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/f_vector=[119,351,234]" "surface/is_the_output=ON" "surface/unused_landmarks=0" "surface/has_boundary=OFF"
   FILES "${wc_out}/sphere.csv" "${wc_out}/sphere.svg" "${wc_out}/sphere.txt")
+# CGAL's .xyz with normals: points of R^3 (not R^6), the normals reported.
+wc_tool_report(witness_tool_xyz_with_normals FAST
+  INPUT ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/torus_normals_700.xyz
+  ARGS --max-landmarks 100
+  CHECKS "input/format=XYZ" "input/normals=ON" "input/ambient_dimension=3" "intrinsic_dimension/value=2")
 # The intrinsic dimension is estimated when it is not given.
 wc_tool_report(witness_tool_dimension_by_default FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off

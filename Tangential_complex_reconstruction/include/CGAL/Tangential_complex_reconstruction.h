@@ -12,6 +12,7 @@
 #include <CGAL/Tangential_complex_reconstruction/Named_parameters.h>
 #include <CGAL/Tangential_complex_reconstruction/Reconstruction_quality.h>
 #include <CGAL/Tangential_complex_reconstruction/Statistics.h>
+#include <CGAL/Tangential_complex_reconstruction/Tangent_spaces_from_normals.h>
 #include <CGAL/Tangential_complex_reconstruction/Tangential_complex.h>
 #include <CGAL/Tangential_complex_reconstruction/reconstruct_with_tangential_complex.h>
 #include <CGAL/Tangential_complex_reconstruction/version.h>

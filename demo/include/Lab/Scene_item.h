@@ -59,6 +59,9 @@ public:
   void set_visible(bool visible) { visible_ = visible; }
   const CGAL::Simplicial_complex_d::Point_cloud_d& points() const { return *points_; }
   const Shared_points& shared_points() const { return points_; }
+  // The normals of the points, when the file gave them (none: an empty cloud).
+  const CGAL::Simplicial_complex_d::Point_cloud_d& normals() const { return normals_ ? *normals_ : no_normals(); }
+  void set_normals(Shared_points normals) { normals_ = std::move(normals); }
   // A line for the item list's tool tip.
   virtual QString description() const = 0;
   virtual const Item_drawing& drawing() const = 0;
@@ -101,8 +104,15 @@ protected:
   }
 
 private:
+  static const CGAL::Simplicial_complex_d::Point_cloud_d& no_normals()
+  {
+    static const CGAL::Simplicial_complex_d::Point_cloud_d none;
+    return none;
+  }
+
   QString name_;
   Shared_points points_;
+  Shared_points normals_;
   QColor color_;
   bool visible_ = true;
 };

@@ -35,7 +35,7 @@ public:
   std::size_t size() const { return drawing_.points.size(); }
   QString description() const override
   {
-    return QString("%1 points in R^%2").arg(size()).arg(points().dimension());
+    return QString("%1 points in R^%2%3").arg(size()).arg(points().dimension()).arg(normals().empty() ? "" : ", with normals");
   }
   const Item_drawing& drawing() const override { return drawing_; }
   std::vector<Drawing_batch> draw(const Projector& at) const override { return batches_of(drawing_, subset_ ? 7.f : 3.f, at); }
