@@ -64,7 +64,26 @@ def run_one(tool, name, mesh, args):
     n = len(pts)
     os.makedirs(args.work, exist_ok=True)
     xyz = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.xyz')
-    np.savetxt(xyz, pts, fmt='%.9g')
+    if args.normals == 'none':
+        np.savetxt(xyz, pts, fmt='%.9g')
+    else:  # CGAL's x y z nx ny nz, each normal its triangle's (the mesh vertices': area-weighted), maybe tilted
+        a, b, c = v[tris[:, 0]], v[tris[:, 1]], v[tris[:, 2]]
+        face = np.cross(b - a, c - a)
+        if args.points == 0:
+            vertex = np.zeros_like(v)
+            for j in range(3): np.add.at(vertex, tris[:, j], face)
+            nrm = vertex[np.unique(tris)]
+        else:
+            nrm = face[t_of]
+        nrm = nrm / np.maximum(np.linalg.norm(nrm, axis=1), 1e-300)[:, None]
+        tilt = float(args.normals.split('=')[1]) if args.normals.startswith('tilted=') else 0.0
+        if tilt > 0:  # each normal turned by a Gaussian angle (degrees) about a random axis orthogonal to it
+            rng = np.random.default_rng(args.seed + 1000)
+            axis = np.cross(nrm, rng.normal(size=nrm.shape))
+            axis /= np.linalg.norm(axis, axis=1)[:, None]
+            angle = np.radians(rng.normal(scale=tilt, size=len(nrm)))[:, None]
+            nrm = np.cos(angle) * nrm + np.sin(angle) * np.cross(axis, nrm)
+        np.savetxt(xyz, np.hstack([pts, nrm]), fmt='%.9g')
     rep = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.json')
     out = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.off')
     if os.path.exists(rep): os.remove(rep)
@@ -123,6 +142,9 @@ def main():
     p.add_argument('--json', help='write all rows as JSON')
     p.add_argument('--peers', help='benchmark_real_shape_peers, to run GUDHI and Advancing Front on each sample')
     p.add_argument('--gudhi-time-limit', type=float, default=30)
+    p.add_argument('--normals', default='none',
+                   help="none (3 columns), faces (x y z nx ny nz, each point its triangle's normal; the mesh vertices: "
+                        "area-weighted), tilted=DEG (those turned by Gaussian angles of DEG degrees)")
     p.add_argument('shapes', nargs='*')
     args, extra = p.parse_known_args()
     args.extra = extra
