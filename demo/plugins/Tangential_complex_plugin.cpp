@@ -71,13 +71,18 @@ private:
     const SC::Point_cloud_d& points = radius > 0 ? net : smoothing.points;
     const SC::Point_cloud_d& given = radius > 0 ? net_normals : normals;
     auto run = [&](const auto& np) {
-      auto made = manifold_tools::compute_stars<TC::Tangential_complex<Kernel, CGAL::Parallel_tag>>(
-        points, given, s.k, np, r.tangent_spaces);
-      auto& tc = *made;
-      r.inconsistent_before = tc.number_of_inconsistent_simplices();
-      tc.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(s.strategy.toStdString()))
-                                  .maximum_running_time(s.time_limit)
-                                  .closed_manifold(s.closed));
+      using Complex = TC::Tangential_complex<Kernel, CGAL::Parallel_tag>;
+      auto made = manifold_tools::compute_stars<Complex>(points, given, s.k, np, r.tangent_spaces);
+      r.inconsistent_before = made->number_of_inconsistent_simplices();
+      auto remove = [&](Complex& c) {
+        c.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(s.strategy.toStdString()))
+                                   .maximum_running_time(s.time_limit)
+                                   .closed_manifold(s.closed));
+      };
+      remove(*made);
+      manifold_tools::retry_with_the_other_tangent_spaces(made, r.inconsistent_before, points, given, s.k, np,
+                                                          r.tangent_spaces, remove);
+      const Complex& tc = *made;
       r.complex = tc.complex();
       r.inconsistent = tc.inconsistent_simplices();
       r.points = std::make_shared<SC::Point_cloud_d>(tc.points());

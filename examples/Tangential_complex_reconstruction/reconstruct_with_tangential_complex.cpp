@@ -84,24 +84,32 @@ nlohmann::json timings_to_json(const manifold_tools::Phase_clock& clock, const T
 
 using Kernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
 
-// The stars from the points, with their given normals as tangent spaces as `normals_choice` says.
+// The stars from the points, with their given normals as tangent spaces as
+// `normals_choice` says, and the removal (tried with the other tangent spaces
+// too when the first leaves inconsistencies and both were compared).
 template <class Concurrency>
 std::unique_ptr<TC::Tangential_complex<Kernel, Concurrency>>
 compute(const Options& o, const SC::Point_cloud_d& points, const SC::Point_cloud_d& normals, int k,
         const SC::Progress_callback& callback, std::size_t& before, manifold_tools::Normals_choice& normals_choice,
         manifold_tools::Phase_clock& clock)
 {
-  auto tc = manifold_tools::compute_stars<TC::Tangential_complex<Kernel, Concurrency>>(
-    points, normals, k, TC::parameters::callback(callback).star_reach(o.star_reach), normals_choice);
+  using Complex = TC::Tangential_complex<Kernel, Concurrency>;
+  const auto np = TC::parameters::callback(callback).star_reach(o.star_reach);
+  auto tc = manifold_tools::compute_stars<Complex>(points, normals, k, np, normals_choice);
   before = tc->number_of_inconsistent_simplices();
   clock.lap("reconstruction");
-  tc->remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(o.strategy))
+  auto remove = [&](Complex& c) {
+    c.remove_inconsistencies(TC::parameters::inconsistency_removal_strategy(TC::strategy_from_name(o.strategy))
                                .random_seed(o.seed)
                                .maximum_running_time(o.time_limit)
                                .number_of_iterations(o.max_rounds)
                                .repair_inconsistencies(!o.no_repair)
                                .closed_manifold(o.closed));
+  };
+  remove(*tc);
   clock.lap("inconsistency_removal");
+  manifold_tools::retry_with_the_other_tangent_spaces(tc, before, points, normals, k, np, normals_choice, remove);
+  clock.lap("tangent_space_retry");
   return tc;
 }
 
@@ -292,8 +300,9 @@ int main(int argc, char** argv)
      "so that stars at the sample's boundary stay local; 'inf' keeps whole stars")
     ("normals", po::value(&o.normals),
      "tangent spaces from the file's normals (.xyz, .pwn or PLY, for k = D - 1): 'auto' (default: when every point has "
-     "one, the stars are computed from them and by local PCA, and those that disagree less are kept), 'use' (an error "
-     "when they cannot be used) or 'ignore' (local PCA)")
+     "one, the stars are computed from them and by local PCA, those that disagree less are kept, and when their removal "
+     "leaves inconsistencies the other ones are removed too and the better kept), 'use' (an error when they cannot be "
+     "used) or 'ignore' (local PCA)")
     ("seed,s", po::value(&o.seed), "seed of the random weights and moves (default 0)")
     ("quiet,q", po::bool_switch(&o.quiet), "print nothing but errors");
   int k = 0;

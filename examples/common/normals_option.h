@@ -5,6 +5,9 @@
 // simplices: measured on CGAL's meshes, smooth normals (a mesh's or a
 // scanner's) beat PCA, normals that jump at creases or are noisy lose to it,
 // and the stars' disagreement before removal tells which case a file is.
+// When the kept ones still leave inconsistencies after their removal, the
+// other ones get a removal too, and the complex left with fewer is kept: a
+// file's normals never make the result worse than its positions alone.
 #ifndef MANIFOLD_TOOLS_NORMALS_OPTION_H
 #define MANIFOLD_TOOLS_NORMALS_OPTION_H
 
@@ -26,6 +29,8 @@ struct Normals_choice
   std::string why;        // a sentence for the report
   bool compare = false;   // 'auto' with usable normals: the stars computed both ways
   std::size_t with_normals = 0, with_pca = 0;  // their inconsistent simplices, when compared
+  bool retried = false;   // both removed, as the first left inconsistencies
+  std::size_t left_with_normals = 0, left_with_pca = 0;  // after the removals, when retried
 };
 
 // Throws std::invalid_argument for an unknown mode.
@@ -62,30 +67,36 @@ inline Normals_choice choose_normals(const std::string& mode, const CGAL::Simpli
   return {true, "the file gives a normal at every point", true};
 }
 
-// The complex with its stars computed (`np`: the constructor's named
-// parameters), from the given normals or by PCA as `choice` says; compared
-// both ways when it says so, `choice` then updated with the verdict.
+// The complex of `points` with its stars computed (`np`: the constructor's
+// named parameters), its tangent spaces from `normals` or by PCA.
+template <class Complex, class NamedParameters>
+std::unique_ptr<Complex> complex_with_stars(const CGAL::Simplicial_complex_d::Point_cloud_d& points,
+                                            const CGAL::Simplicial_complex_d::Point_cloud_d& normals, int k,
+                                            const NamedParameters& np, bool with_normals)
+{
+  using Tangents = CGAL::Tangential_complex_reconstruction::Tangent_spaces_from_normals<typename Complex::Geom_traits>;
+  auto tc = with_normals ? std::make_unique<Complex>(points, k, np.tangent_space_map(Tangents(normals)))
+                         : std::make_unique<Complex>(points, k, np);
+  tc->compute_tangential_complex();
+  return tc;
+}
+
+// The complex with its stars computed, from the given normals or by PCA as
+// `choice` says; compared both ways when it says so, `choice` then updated
+// with the verdict.
 template <class Complex, class NamedParameters>
 std::unique_ptr<Complex> compute_stars(const CGAL::Simplicial_complex_d::Point_cloud_d& points,
                                        const CGAL::Simplicial_complex_d::Point_cloud_d& normals, int k,
                                        const NamedParameters& np, Normals_choice& choice)
 {
-  using Traits = typename Complex::Geom_traits;
-  auto make = [&](bool with_normals) {
-    auto tc = with_normals ? std::make_unique<Complex>(points, k, np.tangent_space_map(
-                                                                    CGAL::Tangential_complex_reconstruction::Tangent_spaces_from_normals<Traits>(normals)))
-                           : std::make_unique<Complex>(points, k, np);
-    tc->compute_tangential_complex();
-    return tc;
-  };
-  std::unique_ptr<Complex> tc = make(choice.use);
+  std::unique_ptr<Complex> tc = complex_with_stars<Complex>(points, normals, k, np, choice.use);
   if(!choice.use || !choice.compare) return tc;
   choice.with_normals = tc->number_of_inconsistent_simplices();
   if(choice.with_normals == 0) {
     choice.with_pca = std::numeric_limits<std::size_t>::max();  // not needed: none can do better
     return tc;
   }
-  std::unique_ptr<Complex> pca = make(false);
+  std::unique_ptr<Complex> pca = complex_with_stars<Complex>(points, normals, k, np, false);
   choice.with_pca = pca->number_of_inconsistent_simplices();
   const std::string counts = " (" + std::to_string(choice.with_normals) + " inconsistent simplices from the normals, " +
                              std::to_string(choice.with_pca) + " by PCA)";
@@ -98,11 +109,46 @@ std::unique_ptr<Complex> compute_stars(const CGAL::Simplicial_complex_d::Point_c
   return tc;
 }
 
+// After `remove` (the removal, on a complex) left inconsistencies in `tc`,
+// chosen by compute_stars(), the other tangent spaces get their stars and
+// removal, and the complex left with fewer inconsistent simplices is kept
+// (`before`: its count before removal).
+template <class Complex, class NamedParameters, class Removal>
+void retry_with_the_other_tangent_spaces(std::unique_ptr<Complex>& tc, std::size_t& before,
+                                         const CGAL::Simplicial_complex_d::Point_cloud_d& points,
+                                         const CGAL::Simplicial_complex_d::Point_cloud_d& normals, int k,
+                                         const NamedParameters& np, Normals_choice& choice, const Removal& remove)
+{
+  if(!choice.compare || choice.with_pca == std::numeric_limits<std::size_t>::max() ||
+     tc->number_of_inconsistent_simplices() == 0)
+    return;
+  std::unique_ptr<Complex> other = complex_with_stars<Complex>(points, normals, k, np, !choice.use);
+  const std::size_t other_before = other->number_of_inconsistent_simplices();
+  remove(*other);
+  const std::size_t left = tc->number_of_inconsistent_simplices(), other_left = other->number_of_inconsistent_simplices();
+  choice.retried = true;
+  choice.left_with_normals = choice.use ? left : other_left;
+  choice.left_with_pca = choice.use ? other_left : left;
+  const std::string counts = std::to_string(choice.left_with_normals) + " inconsistent simplices from the normals, " +
+                             std::to_string(choice.left_with_pca) + " by PCA";
+  if(other_left < left) {
+    tc = std::move(other);
+    before = other_before;
+    choice.use = !choice.use;
+    choice.why += "; after the removal, tried both ways, " + counts + ": " +
+                  (choice.use ? "the normals" : "PCA") + " kept";
+  } else {
+    choice.why += "; after the removal, tried both ways, " + counts;
+  }
+}
+
 inline nlohmann::json normals_to_json(const Normals_choice& c, const std::string& mode)
 {
   nlohmann::json j = {{"source", c.use ? "normals" : "pca"}, {"normals_mode", mode}, {"why", c.why}};
   if(c.compare && c.with_pca != std::numeric_limits<std::size_t>::max())
     j["inconsistent_simplices"] = {{"normals", c.with_normals}, {"pca", c.with_pca}};
+  j["retried"] = c.retried;
+  if(c.retried) j["inconsistent_simplices_left"] = {{"normals", c.left_with_normals}, {"pca", c.left_with_pca}};
   return j;
 }
 

@@ -120,7 +120,7 @@ set_tests_properties(tangential_tool_hemisphere_boundary tangential_tool_torus_h
 # The report's timings cover the whole run: every phase is there, and the
 # phases add up to the total (nothing left unaccounted).
 set(tc_phases read dimension_estimate smoothing neighbors tangent_spaces stars inconsistency_detection
-    reconstruction_setup inconsistency_removal complex homology_and_checks quality write_complex report)
+    reconstruction_setup inconsistency_removal tangent_space_retry complex homology_and_checks quality write_complex report)
 set(tc_phase_checks "0<timings_seconds/total;-0.000001<timings_seconds/unaccounted;timings_seconds/unaccounted<0.000001")
 foreach(phase IN LISTS tc_phases)
   list(APPEND tc_phase_checks "-0.000001<timings_seconds/${phase}")
@@ -169,15 +169,21 @@ tc_tool_report(smooth_normals_kept "--input;${tc_torus_normals}"
   "input/format=XYZ;input/normals=ON;input/ambient_dimension=3;intrinsic_dimension/value=2;tangent_spaces/source=normals;tangent_spaces/normals_mode=auto;betti_numbers_z2=[1,2,1];is_manifold=ON;complete=ON"
   "" "tangent_spaces/inconsistent_simplices/normals<tangent_spaces/inconsistent_simplices/pca")
 tc_tool_report(crease_normals_left "--input;${tc_cube_normals}"
-  "input/normals=ON;input/ambient_dimension=3;tangent_spaces/source=pca;betti_numbers_z2=[1,0,1];is_manifold=ON;complete=ON"
+  "input/normals=ON;input/ambient_dimension=3;tangent_spaces/source=pca;tangent_spaces/retried=OFF;betti_numbers_z2=[1,0,1];is_manifold=ON;complete=ON"
   "" "tangent_spaces/inconsistent_simplices/pca<tangent_spaces/inconsistent_simplices/normals")
+# Normals of local PCA on 15 points (as files of other software hold): their
+# stars disagree less than ours, but their removal leaves inconsistencies;
+# ours, tried too, leave none and are kept.
+tc_tool_report(normals_retried "--input;${CMAKE_CURRENT_SOURCE_DIR}/data/cube_pca15_normals_2000.xyz"
+  "tangent_spaces/source=pca;tangent_spaces/retried=ON;tangent_spaces/inconsistent_simplices_left/pca=0;betti_numbers_z2=[1,0,1];is_manifold=ON;complete=ON"
+  "" "tangent_spaces/inconsistent_simplices/normals<tangent_spaces/inconsistent_simplices/pca;0<tangent_spaces/inconsistent_simplices_left/normals")
 tc_tool_report(crease_normals_forced "--input;${tc_cube_normals};--normals;use"
   "tangent_spaces/source=normals;tangent_spaces/normals_mode=use;complete=OFF" "")
 tc_tool_report(normals_ignored "--input;${tc_torus_normals};--normals;ignore"
   "input/normals=ON;tangent_spaces/source=pca;tangent_spaces/why=--normalsignore;betti_numbers_z2=[1,2,1]" "")
 tc_tool_report(no_normals_in_the_file "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off"
   "input/normals=OFF;tangent_spaces/source=pca;tangent_spaces/why=thefilegivesnonormals" "")
-set_tests_properties(tangential_tool_smooth_normals_kept tangential_tool_crease_normals_left
+set_tests_properties(tangential_tool_smooth_normals_kept tangential_tool_crease_normals_left tangential_tool_normals_retried
   tangential_tool_crease_normals_forced tangential_tool_normals_ignored tangential_tool_no_normals_in_the_file
   PROPERTIES LABELS fast)
 tc_tool_error(xyz_of_four_columns "${PROJECT_SOURCE_DIR}/test/Simplicial_complex_d/bad_input/xyz_four_columns.xyz:1: expected 3 numbers a row (x y z) or 6 (x y z nx ny nz), as in CGAL's .xyz and .pwn files, found 4: points of another dimension go in a .txt, .csv or .tsv file"

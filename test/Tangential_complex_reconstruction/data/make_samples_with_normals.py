@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Writes the seeded samples with normals (CGAL's x y z nx ny nz) of the tool's
 tests: a torus of revolution with its exact, smooth normals, and the surface
-of a cube with each face's normal, which jumps at the creases.
-Usage: make_samples_with_normals.py torus|cube N OUTPUT (seed 7; the tests use
-torus 700 and cube 2000, made in that order by separate runs).
+of a cube with each face's normal, which jumps at the creases, or (with K)
+the normals of local PCA on K points, as files made by other software hold.
+Usage: make_samples_with_normals.py torus|cube N OUTPUT [K] (seed 7; the
+tests use torus 700, cube 2000 and cube 2000 with K = 15, each a separate run).
 """
 import numpy as np, sys
 rng = np.random.default_rng(7)
@@ -27,4 +28,10 @@ def cube(n):
     return p, nrm
 n = int(sys.argv[2])
 p, nrm = torus(n) if sys.argv[1] == 'torus' else cube(n)
+if len(sys.argv) > 4:
+    K = int(sys.argv[4])
+    nearest = np.argsort(((p[:, None, :] - p[None, :, :]) ** 2).sum(-1), axis=1)[:, :K]
+    for i in range(n):
+        q = p[nearest[i]] - p[nearest[i]].mean(0)
+        nrm[i] = np.linalg.eigh(q.T @ q)[1][:, 0]
 np.savetxt(sys.argv[3], np.hstack([p, nrm]), fmt='%.7g')
