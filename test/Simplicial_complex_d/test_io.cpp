@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/invalid_argument_message.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -352,6 +354,31 @@ TEST(Samples, TorusOfRevolutionIsUniformForTheArea)
   for(std::size_t i = 0; i < t.size(); ++i) outer += std::hypot(t.coordinate(i, 0), t.coordinate(i, 1)) > R;
   double expected = (M_PI + 2 * r / R) / (2 * M_PI);
   EXPECT_NEAR(double(outer) / t.size(), expected, 0.015);
+}
+
+TEST(Samples, ByAreaOnAMesh)
+{
+  // A unit square of two triangles and a degenerate one: points in the
+  // square, as many on each half (by area), the same for the same seed.
+  SC::Point_cloud_d v(3);
+  const double corners[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  for(const double* p : corners) v.push_back(p);
+  const std::vector<std::vector<SC::Vertex_id>> faces = {{0, 1, 2, 3}, {0, 0, 1}, {2}};
+  const SC::Point_cloud_d s = SC::sample_by_area(v, faces, 4000, 9);
+  ASSERT_EQ(s.size(), 4000u);
+  std::size_t below = 0;
+  for(std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_GE(s.coordinate(i, 0), 0.);
+    EXPECT_LE(s.coordinate(i, 0), 1.);
+    EXPECT_EQ(s.coordinate(i, 2), 0.);
+    below += s.coordinate(i, 1) < s.coordinate(i, 0);
+  }
+  EXPECT_NEAR(double(below) / 4000, 0.5, 0.03);
+  EXPECT_EQ(SC::sample_by_area(v, faces, 10, 9).coordinates(), SC::subset_of(s, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}).coordinates());
+  EXPECT_EQ(message([&] { SC::sample_by_area(v, {{0, 1, 7}}, 5, 1); }),
+            "a face uses vertex 7, out of range: the mesh has 4 vertices");
+  EXPECT_EQ(message([&] { SC::sample_by_area(v, {{0, 1}, {0, 0, 1}}, 5, 1); }),
+            "the mesh has no triangle of positive area to sample");
 }
 
 TEST(Samples, IsometricEmbeddingAndNoise)

@@ -17,6 +17,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_checks.h>
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples.h>
+#include <CGAL/Simplicial_complex_d/Mesh_sampling.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Noise_estimate.h>
