@@ -16,6 +16,10 @@
 #include <QMimeData>
 #include <QPluginLoader>
 
+#include <Lab/Scene_points_item.h>
+
+#include <CGAL/Simplicial_complex_d/Mesh_sampling.h>
+
 #include <algorithm>
 #include <memory>
 
@@ -61,6 +65,11 @@ void Main_window::create_menus()
     const QString path = QFileDialog::getOpenFileName(this, "Open points", QString(), io_plugins_.empty() ? "All files (*)" : io_plugins_.front()->load_filters());
     if(!path.isEmpty()) open_file(path);
   });
+  file->addAction("Sample the &mesh by area...", this, [this] {
+    bool ok = false;
+    const int n = QInputDialog::getInt(this, "Sample the mesh by area", "Points (seed 1):", 10000, 10, 10000000, 1000, &ok);
+    if(ok) sample_selected_mesh(std::size_t(n), 1);
+  });
   file->addAction("&Save complex as...", QKeySequence::Save, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Save complex", QString(), io_plugins_.empty() ? "All files (*)" : io_plugins_.front()->save_filters());
     if(!path.isEmpty()) save_complex(path);
@@ -81,6 +90,11 @@ void Main_window::create_menus()
     messages_->information("projection: " + viewer_->projection().description());
   });
   view->addAction("Project onto &coordinates...", this, &Main_window::choose_coordinates);
+  view->addSeparator();
+  only_problems_ = view->addAction("Show only the &problems", QKeySequence(Qt::Key_P), this,
+                                   [this](bool only) { show_only_problems(only); });
+  only_problems_->setCheckable(true);
+  view->addAction("Frame the p&roblems", QKeySequence(Qt::Key_R), this, [this] { frame_problems(); });
   operations_ = menuBar()->addMenu("&Operations");
 }
 
@@ -192,6 +206,44 @@ bool Main_window::save_complex(const QString& path)
     messages_->error("save: " + QString(e.what()));
     return false;
   }
+}
+
+bool Main_window::sample_selected_mesh(std::size_t n, std::uint64_t seed)
+{
+  const int index = scene_->main_selection_index();
+  Scene_item* it = scene_->item(index);
+  if(!it || !it->mesh_faces()) {
+    messages_->error("sample by area: select a point set read from a mesh (a file with faces)");
+    return false;
+  }
+  try {
+    auto points = std::make_shared<CGAL::Simplicial_complex_d::Point_cloud_d>(
+      CGAL::Simplicial_complex_d::sample_by_area(it->points(), *it->mesh_faces(), n, seed));
+    const QString name = QString("%1 sampled by area (%2 points, seed %3)").arg(it->name()).arg(n).arg(seed);
+    messages_->information(name + QString(": on the %1 faces of the mesh").arg(it->mesh_faces()->size()));
+    it->set_visible(false);  // the sample shows the mesh
+    scene_->item_changed(index);
+    scene_->add_item(new Scene_points_item(name, points));
+    viewer_->fit_to_scene();
+    return true;
+  } catch(const std::exception& e) {
+    messages_->error("sample by area: " + QString(e.what()));
+    return false;
+  }
+}
+
+void Main_window::show_only_problems(bool only)
+{
+  if(only_problems_ && only_problems_->isChecked() != only) only_problems_->setChecked(only);
+  viewer_->show_only_problems(only);
+}
+
+bool Main_window::frame_problems()
+{
+  if(viewer_->frame_problems()) return true;
+  messages_->information("frame the problems: no marked simplex or boundary facet is shown");
+  viewer_->fit_to_scene();
+  return false;
 }
 
 bool Main_window::save_screenshot(const QString& path)

@@ -42,6 +42,14 @@ public:
   // Writes the selected complex through a file plugin; false (and an error message) on failure.
   bool save_complex(const QString& path);
   bool save_screenshot(const QString& path);
+  // A new point set: `n` points sampled by area (seeded) on the mesh of the
+  // selected item, which must have been read from a mesh; false (and an error
+  // message) otherwise.
+  bool sample_selected_mesh(std::size_t n, std::uint64_t seed);
+  // Shows only the marked simplices and boundary facets over a faded scene.
+  void show_only_problems(bool only);
+  // Centers the view on the marked simplices and boundary facets; false (and a message) when there are none.
+  bool frame_problems();
 
 protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -57,6 +65,7 @@ private:
   Messages_panel* messages_;
   QListView* items_;
   QMenu* operations_;
+  QAction* only_problems_ = nullptr;
   std::vector<Plugin_interface*> plugins_;
   std::vector<Io_plugin_interface*> io_plugins_;
 };

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace Lab {
@@ -22,11 +23,14 @@ uniform mat3 normal_matrix;
 uniform vec4 color;
 uniform float lit;
 uniform float point_size;
+uniform float depth_bias;
 varying vec4 shade;
 void main() {
   gl_Position = mvp * vec4(position, 1.0);
+  gl_Position.z -= depth_bias * gl_Position.w;  // overlays drawn in front of what they lie on
   gl_PointSize = point_size;
-  float light = abs(dot(normalize(normal_matrix * normal), vec3(0.0, 0.0, 1.0)));
+  vec3 n = normal_matrix * normal;
+  float light = dot(n, n) > 0.0 ? abs(normalize(n).z) : 1.0;
   shade = vec4(color.rgb * mix(1.0, 0.35 + 0.65 * light, lit), color.a);
 })";
 
@@ -70,6 +74,45 @@ void Viewer::add_item(const Scene_item& item)
 
 void Viewer::fit_to_scene()
 {
+  framed_ = false;
+  fit_to([](const Drawing_batch&) { return true; });
+}
+
+bool Viewer::frame_problems()
+{
+  fit_to_scene();
+  const float scene = radius_;
+  const QVector3D scene_center = center_;
+  if(!fit_to([](const Drawing_batch& b) { return b.overlay; })) return false;
+  // Some of the surface around them, however small they are, seen from the
+  // side away from the scene's center (from outside, on most shapes).
+  radius_ = std::max(radius_, 0.2f * scene);
+  distance_ = 2.6f * radius_;
+  // The view axis: the marked triangles' normals, each turned away from the
+  // scene's center, summed; their edges' when they have no triangle.
+  const QVector3D out = center_ - scene_center;
+  QVector3D axis;
+  for(const Drawing_batch& b : batches_)
+    if(b.overlay)
+      for(std::size_t i = 0; i + 2 < b.triangle_normals.size(); i += 9) {
+        const QVector3D n(b.triangle_normals[i], b.triangle_normals[i + 1], b.triangle_normals[i + 2]);
+        axis += QVector3D::dotProduct(n, out) < 0 ? -n : n;
+      }
+  if(axis.length() < 1e-6f) axis = out;
+  if(axis.length() > 1e-6f * scene) rotation_ = QQuaternion::rotationTo(axis / axis.length(), QVector3D(0, 0, 1));
+  framed_ = true;  // and drawn through what is in front of them, where folds hide them
+  update();
+  return true;
+}
+
+void Viewer::show_only_problems(bool only)
+{
+  only_problems_ = only;
+  update();
+}
+
+bool Viewer::fit_to(const std::function<bool(const Drawing_batch&)>& take)
+{
   QVector3D lo(1, 1, 1), hi(-1, -1, -1);
   bool any = false;
   auto extend = [&](const std::vector<float>& v) {
@@ -80,12 +123,14 @@ void Viewer::fit_to_scene()
       hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
     }
   };
-  for(const Drawing_batch& b : batches_) { extend(b.triangles); extend(b.lines); extend(b.points); }
+  for(const Drawing_batch& b : batches_)
+    if(take(b)) { extend(b.triangles); extend(b.lines); extend(b.points); }
   center_ = any ? (lo + hi) / 2 : QVector3D();
   radius_ = any ? std::max(1e-6f, (hi - lo).length() / 2) : 1.f;
   distance_ = 2.6f * radius_;
   pan_ = QVector3D();
   update();
+  return any;
 }
 
 void Viewer::draw(const std::vector<float>& positions, const std::vector<float>* normals, GLenum mode, QColor color, float size)
@@ -120,14 +165,36 @@ void Viewer::paintGL()
   program_.bind();
   program_.setUniformValue("mvp", projection * view);
   program_.setUniformValue("normal_matrix", view.normalMatrix());
+  // The items, faded when only the problems are shown; then the overlays
+  // over them: pulled toward the viewer (they lie on the same triangles and
+  // edges, which would hide them), with wide lines, and through everything
+  // when only they are shown or they were framed.
+  program_.setUniformValue("depth_bias", 0.f);
   for(const Drawing_batch& b : batches_) {
+    if(b.overlay) continue;
+    const QColor color = only_problems_ ? QColor::fromRgbF(0.85f + 0.15f * b.color.redF(), 0.85f + 0.15f * b.color.greenF(),
+                                                           0.85f + 0.15f * b.color.blueF())
+                                        : b.color;
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.f, 1.f);  // the edges drawn over their triangles
-    draw(b.triangles, &b.triangle_normals, GL_TRIANGLES, b.color, 1);
+    draw(b.triangles, &b.triangle_normals, GL_TRIANGLES, color, 1);
     glDisable(GL_POLYGON_OFFSET_FILL);
-    draw(b.lines, nullptr, GL_LINES, b.triangles.empty() ? b.color : b.color.darker(170), 1);
-    draw(b.points, nullptr, GL_POINTS, b.color, b.point_size);
+    draw(b.lines, nullptr, GL_LINES, b.triangles.empty() || only_problems_ ? color : color.darker(170), 1);
+    draw(b.points, nullptr, GL_POINTS, color, b.point_size);
   }
+  if(only_problems_ || framed_) glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  program_.setUniformValue("depth_bias", 2e-4f);
+  glLineWidth(3.f);
+  for(const Drawing_batch& b : batches_) {
+    if(!b.overlay) continue;
+    draw(b.triangles, &b.triangle_normals, GL_TRIANGLES, b.color, 1);
+    draw(b.lines, nullptr, GL_LINES, b.color, 1);
+    draw(b.points, nullptr, GL_POINTS, b.color, b.point_size + 2);
+  }
+  glLineWidth(1.f);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_DEPTH_TEST);
   program_.release();
 }
 

@@ -12,6 +12,8 @@
 #include <write_complex_file.h>
 
 #include <QFileInfo>
+
+#include <algorithm>
 #include <QObject>
 
 namespace Lab {
@@ -41,6 +43,10 @@ public:
       messages.information(QString("%1: %2 points in R^3 with their normals").arg(path).arg(content.normals.size()));
       item->set_normals(std::make_shared<SC::Point_cloud_d>(std::move(content.normals)));
     }
+    // A mesh (a face of three vertices at least): its vertices are the points,
+    // and the faces are kept to sample it by area (File > Sample the mesh by area...).
+    if(std::any_of(content.faces.begin(), content.faces.end(), [](const auto& f) { return f.size() >= 3; }))
+      item->set_mesh_faces(std::make_shared<std::vector<std::vector<SC::Vertex_id>>>(std::move(content.faces)));
     loaded.items.push_back(std::move(item));
     return loaded;
   }

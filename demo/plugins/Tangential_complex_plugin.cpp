@@ -51,6 +51,7 @@ private:
     std::vector<std::string> warnings;
     int smoothing_passes = 0;
     manifold_tools::Normals_choice tangent_spaces;
+    TC::Consistent_part part;  // its regions: where the stars disagree
   };
 
   // `normals`: the file's (possibly none), which give the tangent spaces where their stars disagree less than PCA's.
@@ -83,6 +84,8 @@ private:
       manifold_tools::retry_with_the_other_tangent_spaces(made, r.inconsistent_before, points, given, s.k, np,
                                                           r.tangent_spaces, remove);
       const Complex& tc = *made;
+      r.part = tc.consistent_part(s.closed);
+      r.part.complex = SC::Abstract_simplicial_complex();  // the regions only: the whole complex is shown
       r.complex = tc.complex();
       r.inconsistent = tc.inconsistent_simplices();
       r.points = std::make_shared<SC::Point_cloud_d>(tc.points());
@@ -143,6 +146,21 @@ private:
     messages_->information(name + ": tangent spaces: " + (r.tangent_spaces.use ? "the file's normals" : "local PCA") + " (" +
                            QString::fromStdString(r.tangent_spaces.why) + ")");
     if(s.k == estimated.k && !estimated.warning.empty()) messages_->warning(name + ": " + QString::fromStdString(estimated.warning));
+    if(!r.part.regions.empty()) {
+      // The regions the tool cuts out of its answer, largest first; their inconsistent simplices are red.
+      QString sizes, center;
+      for(std::size_t i = 0; i < r.part.regions.size() && i < 10; ++i)
+        sizes += QString(i ? ", " : "") + QString::number(r.part.regions[i].simplices);
+      if(r.part.regions.size() > 10) sizes += ", ...";
+      const TC::Cut_region& largest = r.part.regions.front();
+      for(std::size_t c = 0; c < largest.center.size() && c < 3; ++c) center += QString(c ? ", " : "") + QString::number(largest.center[c]);
+      messages_->warning(QString("%1: %2 where the stars disagree (simplices each: %3), the largest around (%4%5) "
+                                 "within %6, in red (View > Frame the problems, View > Show only the problems)")
+                           .arg(name)
+                           .arg(r.part.regions.size() == 1 ? QString("1 region") : QString("%1 regions").arg(r.part.regions.size()))
+                           .arg(sizes).arg(center)
+                           .arg(largest.center.size() > 3 ? ", ..." : "").arg(largest.radius));
+    }
     for(const std::string& w : r.warnings) messages_->warning(name + ": " + QString::fromStdString(w));
     item->set_visible(false);  // the complex's vertices show the points
     scene_->item_changed(scene_->main_selection_index());

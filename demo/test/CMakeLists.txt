@@ -49,6 +49,38 @@ lab_run_test(lab_tangential_noisy_sphere tangential ${PROJECT_SOURCE_DIR}/test/T
 # tool, takes them as tangent spaces when their stars disagree less than PCA's.
 lab_run_test(lab_tangential_normals tangential ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/torus_normals_700.xyz
   "torus_normals_700.xyz: 700 points in R\\^3 with their normals.*tangential complex of torus_normals_700.xyz \\(k = 2\\): 700 of 700 points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 2 1, manifold: yes.*tangent spaces: the file's normals \\(the file's normals were compared with local PCA, and their stars disagree less")
+# What reaches the screen: the marked (inconsistent) simplices red and the
+# boundary facets blue over the surface, counted in the framebuffer's pixels.
+# lab_pixel_test(NAME FILE REGEX CHECKS [LAB_ARGS...]): the tangential plugin's
+# scripted run on FILE (with LAB_ARGS) prints REGEX, and its screenshot has
+# the red and blue that CHECKS (of check_screenshot) ask for.
+function(lab_pixel_test name file regex checks)
+  set(png ${CMAKE_CURRENT_BINARY_DIR}/${name}.png)
+  add_test(NAME ${name} COMMAND ${lab} --run-plugin tangential ${ARGN} --screenshot ${png} ${file})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}.*screenshot written to" FAIL_REGULAR_EXPRESSION "error:"
+                       ENVIRONMENT "${lab_test_environment}" LABELS demo FIXTURES_SETUP ${name}_png RESOURCE_LOCK xvfb)
+  add_test(NAME ${name}_pixels COMMAND check_screenshot ${png} 10 0.02 ${checks})
+  set_tests_properties(${name}_pixels PROPERTIES FIXTURES_REQUIRED ${name}_png LABELS demo)
+endfunction()
+set(tc_data ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data)
+lab_pixel_test(lab_pixels_closed_torus ${data}/tore3D_1307.off "0 inconsistent simplices .*boundary: none" "no-red;no-blue")
+lab_pixel_test(lab_pixels_disk ${tc_data}/hemisphere_2000.txt "0 inconsistent simplices .*boundary: [0-9]+ facets" "no-red;blue")
+# A torus with a hole 13 spacings across: inconsistencies are left on its rim.
+lab_pixel_test(lab_pixels_punctured_torus ${tc_data}/punctured_torus_3000.txt
+  "[1-9][0-9]* inconsistent simplices .*boundary: [0-9]+ facets.*1 region where the stars disagree \\(simplices each: [0-9]+\\), the largest around" "red;blue")
+# The bunny keeps 3 inconsistent simplices over its ears, a few pixels in
+# the whole view: framed, they fill the picture. Shown alone over the faded
+# rest, the punctured torus's are seen through the surface.
+lab_pixel_test(lab_pixels_bunny_framed ${data}/bunny_5000.off "[1-9][0-9]* inconsistent simplices" "red;problems" --frame-problems)
+lab_pixel_test(lab_pixels_only_problems ${tc_data}/punctured_torus_3000.txt "[1-9][0-9]* inconsistent simplices" "red;blue;problems"
+  --only-problems)
+# A mesh opens as its vertices, and is sampled by area on request.
+add_test(NAME lab_sample_mesh_by_area
+  COMMAND ${lab} --sample-by-area 3000 --run-plugin tangential ${CMAKE_CURRENT_SOURCE_DIR}/data/icosphere_320.off)
+set_tests_properties(lab_sample_mesh_by_area PROPERTIES
+  PASS_REGULAR_EXPRESSION "icosphere_320.off sampled by area \\(3000 points, seed 1\\): on the 320 faces of the mesh.*tangential complex of icosphere_320.off sampled by area \\(3000 points, seed 1\\) \\(k = 2\\): 3000 of 3000 points used, 0 inconsistent simplices .* Z/2 Betti numbers 1 0 1, manifold: yes"
+  FAIL_REGULAR_EXPRESSION "error:" ENVIRONMENT "${lab_test_environment}" LABELS demo RESOURCE_LOCK xvfb)
+
 # For k = 2 the surface at the plateau's landmarks is shown, as the tool writes it.
 lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
   "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from.*surface of sphere3D_2646.off at the plateau's 119 landmarks: f-vector 119 351 234, Z/2 Betti numbers 1 0 1, a combinatorial 2-manifold, boundary: none")
@@ -85,3 +117,7 @@ lab_error_test(lab_error_unknown_plugin "no plugin 'mesh' (expected tangential o
 lab_error_test(lab_error_k_not_below_d "tangential complex of line.txt: the intrinsic dimension k = 1 must be smaller than the ambient dimension D = 1"
                --run-plugin tangential ${CMAKE_CURRENT_BINARY_DIR}/line.txt)
 lab_error_test(lab_error_no_file "--run-plugin needs a point file" --run-plugin witness)
+lab_error_test(lab_error_sample_no_mesh "sample by area: select a point set read from a mesh (a file with faces)"
+               --sample-by-area 100 ${data}/tore3D_1307.off)
+lab_error_test(lab_error_sample_count "--sample-by-area needs a number of points, at least 1, got 'many'"
+               --sample-by-area many ${data}/tore3D_1307.off)

@@ -150,7 +150,9 @@ private Q_SLOTS:
     QCOMPARE(batches[0].lines.size(), std::size_t(6 * 2 * 3));
     QCOMPARE(batches[0].points.size(), std::size_t(4 * 3));
     QCOMPARE(batches[0].point_size, 2.f);
+    QVERIFY(!batches[0].overlay);
     QCOMPARE(batches[1].color, QColor(220, 30, 30));
+    QVERIFY(batches[1].overlay);  // drawn over the surface, not under it
     QCOMPARE(batches[1].triangles.size(), std::size_t(3 * 3));
     QCOMPARE(batches[1].lines.size(), std::size_t(3 * 2 * 3));
     QCOMPARE(triangle.draw(first_three).back().color, QColor(30, 90, 220));  // its boundary, in blue

@@ -24,6 +24,7 @@
 namespace Lab {
 
 using Shared_points = std::shared_ptr<const CGAL::Simplicial_complex_d::Point_cloud_d>;
+using Shared_faces = std::shared_ptr<const std::vector<std::vector<CGAL::Simplicial_complex_d::Vertex_id>>>;
 
 // Indices into the item's points: single points, pairs, triples.
 struct Item_drawing
@@ -33,12 +34,14 @@ struct Item_drawing
 };
 
 // Projected geometry in one color: flat-shaded triangles (three corners
-// each, with their normal), lines (two ends each) and points.
+// each, with their normal), lines (two ends each) and points. An overlay
+// (marked simplices, boundary facets) is drawn after the rest, over it.
 struct Drawing_batch
 {
   std::vector<float> triangles, triangle_normals, lines, points;
   QColor color;
   float point_size = 3;
+  bool overlay = false;
 };
 
 // Where a point of R^D is drawn (the viewer's projection).
@@ -62,6 +65,9 @@ public:
   // The normals of the points, when the file gave them (none: an empty cloud).
   const CGAL::Simplicial_complex_d::Point_cloud_d& normals() const { return normals_ ? *normals_ : no_normals(); }
   void set_normals(Shared_points normals) { normals_ = std::move(normals); }
+  // The faces of the mesh the points are the vertices of, when the file gave them (else null).
+  const Shared_faces& mesh_faces() const { return faces_; }
+  void set_mesh_faces(Shared_faces faces) { faces_ = std::move(faces); }
   // A line for the item list's tool tip.
   virtual QString description() const = 0;
   virtual const Item_drawing& drawing() const = 0;
@@ -74,6 +80,9 @@ public:
   virtual bool is_point_set() const { return false; }
   // Its complex, if it is one.
   virtual const CGAL::Simplicial_complex_d::Abstract_simplicial_complex* as_complex() const { return nullptr; }
+  // The colors of the marked simplices (inconsistent or cut out) and of the boundary facets.
+  static QColor marked_color() { return QColor(220, 30, 30); }
+  static QColor boundary_color() { return QColor(30, 90, 220); }
 
 protected:
   // The batches of `d`: the item's color (points of size `point_size`), then
@@ -88,7 +97,11 @@ protected:
       b.color = color;
       for(std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const QVector3D p = at(triangles[t]), q = at(triangles[t + 1]), r = at(triangles[t + 2]);
-        const QVector3D n = QVector3D::crossProduct(q - p, r - p).normalized();
+        // Not QVector3D::normalized(), which gives 0 below a fixed length:
+        // the small triangles of a small shape would then be drawn black.
+        const QVector3D c = QVector3D::crossProduct(q - p, r - p);
+        const float length = c.length();
+        const QVector3D n = length > 0 ? c / length : QVector3D(0, 0, 1);
         for(const QVector3D& x : {p, q, r}) { push(b.triangles, x); push(b.triangle_normals, n); }
       }
       for(std::uint32_t v : edges) push(b.lines, at(v));
@@ -97,9 +110,14 @@ protected:
     add(d.triangles, d.edges, color_);
     for(std::uint32_t v : d.points) push(out.back().points, at(v));
     out.back().point_size = point_size;
-    if(!d.marked_triangles.empty() || !d.marked_edges.empty()) add(d.marked_triangles, d.marked_edges, QColor(220, 30, 30));
-    if(!d.boundary_triangles.empty() || !d.boundary_edges.empty())
-      add(d.boundary_triangles, d.boundary_edges, QColor(30, 90, 220));
+    if(!d.marked_triangles.empty() || !d.marked_edges.empty()) {
+      add(d.marked_triangles, d.marked_edges, marked_color());
+      out.back().overlay = true;
+    }
+    if(!d.boundary_triangles.empty() || !d.boundary_edges.empty()) {
+      add(d.boundary_triangles, d.boundary_edges, boundary_color());
+      out.back().overlay = true;
+    }
     return out;
   }
 
@@ -113,6 +131,7 @@ private:
   QString name_;
   Shared_points points_;
   Shared_points normals_;
+  Shared_faces faces_;
   QColor color_;
   bool visible_ = true;
 };
