@@ -135,11 +135,24 @@ private:
   // rounds brought the fewest inconsistencies so far down by less than a
   // tenth: moves are random, and where they keep failing (creases, details
   // finer than the sample) more rounds only spend the time limit.
+  // With a time limit they also stop when `moves_stall_seconds` have passed
+  // since the moves began or last brought it down by a tenth (after 5
+  // rounds): on large samples a round takes seconds, and 20 of them the
+  // whole limit.
   static constexpr std::size_t moves_window = 20;
-  bool moves_stalled() const
+  static constexpr double moves_stall_seconds = 4;
+  bool moves_stalled()
   {
     if(!moving_ || settings_.strategy != Inconsistency_removal_strategy::automatic) return false;
     const std::size_t r = counts_.size();
+    const std::size_t best = *std::min_element(counts_.begin(), counts_.end());
+    if(r == moves_started_ + 1 || best * 10 <= progress_mark_ * 9) {
+      progress_mark_ = best;
+      progress_mark_time_ = Clock::now();
+    }
+    if(settings_.time_limit_seconds > 0 && r >= moves_started_ + 5 &&
+       std::chrono::duration<double>(Clock::now() - progress_mark_time_).count() > moves_stall_seconds)
+      return true;
     if(r < moves_started_ + moves_window) return false;
     const auto best_before = *std::min_element(counts_.begin(), counts_.end() - std::ptrdiff_t(moves_window));
     const auto best_now = *std::min_element(counts_.begin(), counts_.end());
@@ -334,6 +347,8 @@ private:
   std::vector<std::size_t> counts_;                // inconsistent simplices after each round
   bool moving_ = false;                            // the automatic strategy moves points
   std::size_t moves_started_ = 0;                  // counts_.size() when it began to
+  std::size_t progress_mark_ = 0;                  // the fewest inconsistencies when the moves last cut them by a tenth
+  Clock::time_point progress_mark_time_;           // and when
   std::size_t repair_tried_at_ = std::size_t(-1);  // inconsistent simplices at the last repair that failed
   std::size_t reported_ = 0;                       // progress: inconsistent simplices removed
   std::unique_ptr<Snapshot> best_;  // the best state since the automatic strategy began to move points
