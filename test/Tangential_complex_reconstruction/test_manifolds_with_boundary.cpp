@@ -189,7 +189,9 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
   }
   EXPECT_EQ(cut, part.cut_simplices);
   EXPECT_GE(part.regions.front().simplices, part.regions.back().simplices);
-  EXPECT_EQ(part.complex.number_of_simplices(2) + part.cut_simplices, open->complex().number_of_simplices(2));
+  // Every triangle kept, cut out in a region, or cut as long (the removal's end state decides which occur).
+  EXPECT_EQ(part.complex.number_of_simplices(2) + part.cut_simplices + part.long_simplices_cut,
+            open->complex().number_of_simplices(2));
   for(const auto& s : open->inconsistent_simplices())  // nothing the stars disagree on is kept
     EXPECT_FALSE(part.complex.find(s).has_value());
   // With closed_manifold the region is retriangulated: a sphere, every point in it.
