@@ -1,5 +1,5 @@
 mr_add_gtest(test_tangential_complex_reconstruction Tangential_complex_reconstruction
-             test_tangential_complex.cpp test_inconsistency_removal.cpp test_removal_building_blocks.cpp
+             test_tangential_complex.cpp test_intrinsic_dimension.cpp test_inconsistency_removal.cpp test_removal_building_blocks.cpp
              test_manifolds_with_boundary.cpp)
 
 # The command-line tool: results in its JSON report, outputs, errors.
