@@ -17,6 +17,12 @@ answer is right. A run is
 With --peers build/bin/benchmark_real_shape_peers the same sample goes to
 GUDHI's tangential complex and CGAL's Advancing Front, judged alike (they
 say nothing of being partial: not a manifold is their partial).
+With the witness tool (--tool build/bin/reconstruct_with_witness_complex) the
+answer is the reconstruction's Betti numbers, right when they are the mesh's
+or within what the sample resolves (resolved_betti(): the persistence of
+the sample's alpha filtration, with GUDHI's Python module), and the default
+shapes are the witness development meshes and seeded surfaces (a name
+`seeded:KIND:ARGS`, seeded_shapes.py).
 Usage: run_real_shapes.py --tool build/bin/reconstruct_with_tangential_complex
        --meshes DIR [--peers BIN] [--points 10000] [--seed 1] [--work DIR] [names...]
        (scripts/real_shapes.sh does it all: the data, the builds, the runs)
@@ -25,10 +31,17 @@ import argparse, json, os, subprocess, sys, time, math
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np
 import mesh_sample
+import seeded_shapes
 
 DEVELOPMENT = ['elephant', 'camel', 'man', 'femur', 'elk', 'hand', 'handle', 'cactus', 'retinal', 'diplodocus',
                'bear', 'cube-meshed', 'blobby', 'helmet', 'pipe', 'lion', 'ChineseDragon-10kv', 'mask_cone',
                'horizons', 'polygon_mesh', 'blobby_3cc']
+# the witness complex's development set (handles and holes), when --tool is the witness tool
+WITNESS_DEVELOPMENT = ['elephant', 'femur', 'elk', 'helmet', 'pipe', 'cheese', 'lion', 'polygon_mesh', 'blobby_3cc']
+# and its seeded surfaces (seeded_shapes.py): handles of genus 1 to 10 and three thicknesses, a knot, a link, holes
+WITNESS_SEEDED = ['seeded:' + s for s in ('chain:1:0.3', 'chain:2:0.3', 'chain:3:0.3', 'chain:5:0.3', 'chain:10:0.3',
+                                          'chain:3:0.15', 'chain:3:0.5', 'chain:5:0.5', 'trefoil:0.2', 'linked:0.25',
+                                          'holes:4:20', 'holes:8:12', 'holes:20:8')]
 
 
 def expected(t, n, resolved, unresolved):
@@ -51,10 +64,62 @@ def expected(t, n, resolved, unresolved):
     return answers, loops
 
 
+def resolved_betti(pts, spacing, unresolved=2.5, sure=6.0):
+    """What of the shape's homology the sample resolves, from the persistence of its alpha filtration (the union
+    of balls about the points; GUDHI's Python module, None without it): per dimension the range [lo, hi] of
+    Betti numbers, lo counting the classes born under 2 spacings (features of the surface, not voids made
+    where parts of it meet) that die after `sure` spacings (radii), hi those that die after `unresolved`
+    (sampling noise dies by 2.4). A witness complex's landmarks are a few spacings apart at best: a handle
+    thinner than that is no handle to it."""
+    try:
+        import gudhi
+    except ImportError:
+        return None
+    st = gudhi.AlphaComplex(points=pts).create_simplex_tree()
+    st.compute_persistence()
+    ranges = []
+    for d in range(pts.shape[1]):
+        iv = np.sqrt(np.maximum(st.persistence_intervals_in_dimension(d), 0)) / spacing if d < 3 else np.zeros((0, 2))
+        born = [b for a, b in iv.reshape(-1, 2) if a < 2.0]
+        ranges.append([sum(1 for b in born if b > sure), sum(1 for b in born if b > unresolved)])
+    return ranges
+
+
+def witness_verdict(row, r, answers, touch, resolved):
+    """The witness tool's run: right when the reconstruction's Betti numbers are the mesh's (the loops the
+    sample does not resolve maybe filled), `right as resolved` when they are within what the sample resolves
+    (resolved_betti) only; a wrong answer is `wrong, warned` when a warning comes with it."""
+    got = r['reconstruction']['betti_numbers_z2']
+    warned = len(r['warnings']) > 0
+    row.update(betti=got, plateau=r['plateau']['betti_numbers_z2'], holes=None,
+               manifold=r['reconstruction']['is_manifold'], complete=None, inconsistent=None,
+               k=r['intrinsic_dimension']['value'], warnings=len(r['warnings']), warning_text=r['warnings'],
+               plateau_landmarks=[r['plateau']['landmarks_from'], r['plateau']['landmarks_to']],
+               output=r['reconstruction']['complex'], expected=answers)
+    row['resolved'] = resolved
+    as_resolved = resolved is not None and all(lo <= g <= hi for g, (lo, hi) in zip(got, resolved))
+    if touch:
+        row['verdict'] = 'unresolved, said' if warned else 'unresolved, not said'
+    elif any(got == b for b, _ in answers):
+        row['verdict'] = 'right'
+    elif as_resolved:
+        row['verdict'] = 'right as resolved'
+    else:
+        row['verdict'] = 'wrong, warned' if warned else 'wrong'
+    return row
+
+
 def run_one(tool, name, mesh, args):
-    v, tris = mesh_sample.read_off(mesh)
-    t = mesh_sample.truth(v, tris)
-    if args.points == 0:
+    if name.startswith('seeded:'):  # a surface of our own (seeded_shapes.py), its truth known
+        pts, t = seeded_shapes.make(name[len('seeded:'):], args.points or 10000, args.seed)
+        touch, v = False, None
+        name = name.replace(':', '_')
+    else:
+        v, tris = mesh_sample.read_off(mesh)
+        t = mesh_sample.truth(v, tris)
+    if v is None:
+        pass
+    elif args.points == 0:
         pts = v[np.unique(tris)]
         touch = False
     else:
@@ -64,7 +129,7 @@ def run_one(tool, name, mesh, args):
     n = len(pts)
     os.makedirs(args.work, exist_ok=True)
     xyz = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.xyz')
-    if args.normals == 'none':
+    if args.normals == 'none' or v is None:
         np.savetxt(xyz, pts, fmt='%.9g')
     else:  # CGAL's x y z nx ny nz, each normal its triangle's (the mesh vertices': area-weighted), maybe tilted
         a, b, c = v[tris[:, 0]], v[tris[:, 1]], v[tris[:, 2]]
@@ -91,7 +156,7 @@ def run_one(tool, name, mesh, args):
     cmd = [tool, '-i', xyz, '-r', rep, '-o', out, '-q'] + args.extra
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
     seconds = time.time() - start
-    answers, loops = expected(t, n, args.resolved, args.unresolved)
+    loops = [l / math.sqrt(t['area'] / n) for l in t['boundary_loop_lengths']]
     row = {'shape': name, 'points': n, 'truth': t['betti_numbers_z2'], 'truth_loops': t['boundary_loops'],
            'loops_in_spacings': [round(l, 1) for l in loops], 'mesh_manifold': t['manifold'],
            'seconds': round(seconds, 2), 'components_touch': touch}
@@ -99,6 +164,9 @@ def run_one(tool, name, mesh, args):
         row.update(verdict='error', message=p.stderr.strip().splitlines()[-1:] )
         return row
     r = json.load(open(rep))
+    answers, loops = expected(t, n, args.resolved, args.unresolved)
+    if 'plateau' in r:  # the witness tool: its answer is the plateau's Betti numbers
+        return witness_verdict(row, r, answers, touch, resolved_betti(pts, math.sqrt(t['area'] / n)))
     holes = r['boundary']['components'] if r.get('has_boundary') else 0
     complete = r.get('complete', r['inconsistent_simplices'] == 0)
     row.update(betti=r['betti_numbers_z2'], holes=holes, manifold=r['is_manifold'], complete=complete,
@@ -149,13 +217,15 @@ def main():
     args, extra = p.parse_known_args()
     args.extra = extra
     rows = []
-    for name in args.shapes or DEVELOPMENT:
+    default = WITNESS_DEVELOPMENT + WITNESS_SEEDED if 'witness' in os.path.basename(args.tool) else DEVELOPMENT
+    for name in args.shapes or default:
         row = run_one(args.tool, name, os.path.join(args.meshes, name + '.off'), args)
         rows.append(row)
         print(f"{name:20s} {row['verdict']:14s} {row['seconds']:6.1f} s  truth {row['truth']} loops {row['truth_loops']}"
               f"  got {row.get('betti')} holes {row.get('holes')} manifold {row.get('manifold')}"
               f" complete {row.get('complete')} inconsistent {row.get('inconsistent')} k {row.get('k')}"
-              f" warnings {row.get('warnings')}", flush=True)
+              f" warnings {row.get('warnings')}" + (f" resolved {row['resolved']}" if 'resolved' in row else ''),
+              flush=True)
         for peer in ('GUDHI tangential complex', 'CGAL Advancing Front'):
             if peer in row:
                 q = row[peer]

@@ -67,7 +67,7 @@ private:
     const Shared_points input = item->shared_points();
     const std::size_t D = input->dimension(), n = input->size();
     Witness_settings s;
-    const Estimated_dimension estimated = default_intrinsic_dimension(*input, 27);
+    const Estimated_dimension estimated = default_intrinsic_dimension(*input, std::min(27, int(D) - 1));  // k < D, as the tool
     s.k = estimated.k;
     s.landmarks = int(std::min<std::size_t>(n, 200));
     s.relaxation = WC::default_relaxation(WC::Multiscale_complex::weak, s.k + 1);  // as the tool

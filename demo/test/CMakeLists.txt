@@ -89,7 +89,7 @@ lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
 # its landmarks and at the runner-up's are tori, so the demo takes the
 # runner-up 1 2 1, as the tool does, says so, and shows its surface.
 lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
-  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 1 0 from .*warning: witness complex of tore3D_1307.off: the longest plateau, 1 1 0 \\(landmarks 12 to 47\\), is no closed surface's and has no surface with its Betti numbers.*surface of tore3D_1307.off at the plateau's [0-9]+ landmarks: f-vector [0-9 ]+, Z/2 Betti numbers 1 2 1, a combinatorial 2-manifold, boundary: none")
+  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 1 0 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers, the finer taken, 43% as long as the coarser: 1 2 1 \\(landmarks 73 to 113, length 0.26\\) and 1 1 0 \\(landmarks 12 to 47, length 0.61\\).*surface of tore3D_1307.off at the plateau's [0-9]+ landmarks: f-vector [0-9 ]+, Z/2 Betti numbers 1 2 1, a combinatorial 2-manifold, boundary: none")
 
 # A band 0.02 wide: k = 1 is estimated and the dimension warning shown, as in
 # the tools (no screenshot check: a curve's complex is not shaded).

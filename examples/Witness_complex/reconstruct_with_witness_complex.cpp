@@ -43,7 +43,7 @@ using manifold_tools::since;
 
 int main(int argc, char** argv)
 {
-  std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output;
+  std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output, plateau_choice = "finest";
   std::size_t max_landmarks = 1000;
   double relaxation = -1, growth = 0, time_limit = 0;
   int threads = 0;
@@ -59,7 +59,8 @@ int main(int argc, char** argv)
     ("complex", po::value(&complex_kind), "weak (default), strong or lazy (nu = 2)")
     ("relaxation", po::value(&relaxation), "relaxation as a fraction of the scale (default 0.1 for weak and strong with k >= 2, else 0)")
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
-    ("closed", po::bool_switch(&closed), "a hint, not needed for a right answer: the manifold has no boundary, so the plateau is the longest run whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1)")
+    ("closed", po::bool_switch(&closed), "a hint, not needed for a right answer: the manifold has no boundary, so the plateau is chosen among the runs whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1)")
+    ("plateau", po::value(&plateau_choice), "finest (default: the finest run at least 40% as long as the longest, the manifold's own homology; coarser runs are its offsets') or longest")
     ("time-limit", po::value(&time_limit), "stop inserting landmarks (and weighting them) after this many seconds, checked at each percent of the work; the steps so far give the plateau (default 0: none)")
     ("weighted", po::bool_switch(&weighted), "reconstruct with sliver-removing weights at the plateau's landmarks: for k = 2 the surface from the weighted witness filtration, otherwise the weighted witness complex (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
@@ -84,6 +85,8 @@ int main(int argc, char** argv)
       throw po::error("--complex strong needs --relaxation above 0 (without one it has only vertices)");
     if(weighted && complex_kind != "weak")
       throw po::error("--weighted goes with --complex weak (the weighted witness complex is a relaxed weak one)");
+    if(plateau_choice != "finest" && plateau_choice != "longest")
+      throw po::error("unknown --plateau '" + plateau_choice + "' (expected finest or longest)");
     if(max_landmarks < 2) throw po::error("--max-landmarks must be at least 2");
     if(vm.count("relaxation") && !(relaxation >= 0)) throw po::error("--relaxation must be at least 0");
     if(!(growth >= 0)) throw po::error("--growth must be at least 0");
@@ -105,7 +108,7 @@ int main(int argc, char** argv)
     report["input"] = {{"file", input}, {"format", content.format}, {"points", points.size()}, {"ambient_dimension", points.dimension()},
                        {"normals", !content.normals.empty()}};
     if(k == 0) {
-      k = manifold_tools::estimate_dimension_into(points, report);
+      k = manifold_tools::estimate_dimension_into(points, report, int(points.dimension()) - 1);  // k < D
     } else {
       report["intrinsic_dimension"] = {{"value", k}, {"source", "given"}};
     }
@@ -141,6 +144,7 @@ int main(int argc, char** argv)
                             .closed_manifold(closed)
                             .lazy_nu(lazy_nu)
                             .coarse_cone_fraction(coarse_cone_fraction)
+                            .finest_plateau_fraction(plateau_choice == "finest" ? 0.4 : 1.)
                             .callback(limited);
     const manifold_tools::Thread_limit limit(threads);
     report["threads"] = limit.threads();
@@ -153,7 +157,7 @@ int main(int argc, char** argv)
     }();
     if(closed && !r.plateau.closed_manifold_betti && !r.steps.empty())
       std::cerr << tool << ": warning: --closed: no step has Betti numbers satisfying Z/2 Poincare duality; "
-                << "the plateau is the longest run of any Betti numbers\n";
+                << "the plateau is chosen among the runs of any Betti numbers\n";
     // The weighted complex at the plateau's end, relaxed on power distances
     // as much as the plateau's complex is on distances.
     WC::Weighted_witness_result w;
@@ -224,6 +228,7 @@ int main(int argc, char** argv)
     };
     report["plateau"] = plateau_json(r.plateau);
     report["plateau"]["coarse_cone_fraction"] = coarse_cone_fraction;
+    report["plateau"]["rule"] = plateau_choice;
     report["plateau"]["taken_by_surfaces"] = !runner_up_warning.empty();
     report["runner_up"] = r.runner_up.found ? plateau_json(r.runner_up) : nlohmann::json(nullptr);
     const std::size_t filling = complex.number_of_simplices(k + 1);

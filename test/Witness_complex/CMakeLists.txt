@@ -60,13 +60,20 @@ add_test(NAME witness_tool_weighted_warns
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet;--weighted" -DEXPECTED_EXIT=0
           "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surface extracted from the weighted witness filtration at the plateau's landmarks has the Betti numbers 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
-# GUDHI's tore3D_1307.off: the longest plateau is the solid torus's (1 1 0,
-# landmarks 12 to 47); the surfaces at its landmarks and at the runner-up's
-# are tori, so the runner-up 1 2 1 is taken and its surface handed out, a
-# closed 2-manifold with V - E + F = 0; the report and a warning say so.
-wc_tool_report(witness_tool_torus_runner_up_taken FAST
+# GUDHI's tore3D_1307.off: the longest run is the solid torus's (1 1 0,
+# landmarks 12 to 47), the finer torus 1 2 1 (72 to 113) 43% as long: the
+# finest plateau is the torus, its surface handed out (a closed 2-manifold,
+# V - E + F = 0), the solid torus the runner-up, and a warning says so.
+wc_tool_report(witness_tool_torus_finest_plateau FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
   ARGS -k 2
+  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/rule=finest" "plateau/taken_by_surfaces=OFF" "plateau/landmarks_from=72" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/0=twoplateauswithdifferentBettinumbers,thefinertaken,45%aslongasthecoarser:121(landmarks72to113,length0.28)and110(landmarks12to47,length0.61)")
+# With --plateau longest the plateau is the solid torus's 1 1 0; the surfaces
+# at its landmarks and at the runner-up's are tori, so the runner-up 1 2 1 is
+# taken and its surface handed out; the report and a warning say so.
+wc_tool_report(witness_tool_torus_runner_up_taken FAST
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
+  ARGS -k 2 --plateau longest
   CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/taken_by_surfaces=ON" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/1=thelongestplateau,110(landmarks12to47),isnoclosedsurface'sandhasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisaclosed2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau")
 set_tests_properties(witness_tool_weighted_warns PROPERTIES LABELS fast)
 # For k = 3 --weighted hands out the weighted witness complex: on the
@@ -122,7 +129,7 @@ set_tests_properties(witness_tool_warnings PROPERTIES LABELS fast)
 add_test(NAME witness_tool_closed_without_dual_step
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/collinear.off;-k;2;--closed;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --closed: no step has Betti numbers satisfying Z/2 Poincare duality; the plateau is the longest run of any Betti numbers\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --closed: no step has Betti numbers satisfying Z/2 Poincare duality; the plateau is chosen among the runs of any Betti numbers\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_closed_without_dual_step PROPERTIES LABELS fast)
 # The same input gives byte-identical files with 1 and 2 threads.
@@ -148,6 +155,8 @@ function(wc_tool_error name expected)
 endfunction()
 wc_tool_error(unknown_complex "unknown --complex 'alpha' (expected weak, strong or lazy) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex alpha)
+wc_tool_error(unknown_plateau "unknown --plateau 'middle' (expected finest or longest) (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --plateau middle)
 wc_tool_error(strong_unrelaxed "--complex strong needs --relaxation above 0 (without one it has only vertices) (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --complex strong --relaxation 0)
 wc_tool_error(weighted_strong "--weighted goes with --complex weak (the weighted witness complex is a relaxed weak one) (see --help)"

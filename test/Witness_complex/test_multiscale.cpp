@@ -74,9 +74,14 @@ TEST(Multiscale, DefaultsOnManifoldsOfKnownTopology)
     b.resize(std::size_t(c.k) + 1, 0);
     EXPECT_EQ(b, c.betti) << c.name << ": the complex of the plateau";
     if(std::string(c.name).find("torus") != std::string::npos && c.k == 2 && points.dimension() == 3) {
+      // With every step on a plateau, the longest run is the coarse cones' 1 0 0; on the torus of
+      // revolution the finest long one is the torus (on the double torus the cones' run is longer still).
       const auto every_step = WC::parameters::growth(0.02).coarse_cone_fraction(2.);
-      const WC::Multiscale_result coarse = WC::multiscale_witness_reconstruction(metric, 1000, 3, every_step);
-      EXPECT_EQ(coarse.plateau.betti_numbers, (Betti{1, 0, 0})) << c.name << ", every step";
+      const WC::Multiscale_result coarse =
+          WC::multiscale_witness_reconstruction(metric, 1000, 3, every_step.finest_plateau_fraction(1.));
+      EXPECT_EQ(coarse.plateau.betti_numbers, (Betti{1, 0, 0})) << c.name << ", every step, the longest";
+      const WC::Multiscale_result finest = WC::multiscale_witness_reconstruction(metric, 1000, 3, every_step);
+      if(std::string(c.name) == "torus") EXPECT_EQ(finest.plateau.betti_numbers, c.betti) << c.name << ", every step, the finest";
     }
   }
 }

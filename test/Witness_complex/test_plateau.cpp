@@ -1,4 +1,4 @@
-// The choice of the plateau on hand-made steps: the longest run, the runs a
+// The choice of the plateau on hand-made steps: the longest and the finest run, the runs a
 // closed manifold allows, the coarse steps left out, the warnings, and the
 // cone fraction that tells coarse steps.
 #include <CGAL/Witness_complex.h>
@@ -27,6 +27,36 @@ TEST(Multiscale, LongestPlateauOnHandMadeSteps)
   EXPECT_EQ(p.landmarks_from, 4u);
   EXPECT_EQ(p.landmarks_to, 6u);
   EXPECT_DOUBLE_EQ(p.length, std::log(20.));
+}
+
+// The finest plateau: a solid torus (1 1 0, length log 4) then a torus
+// (1 2 1, length log 2, half as long): the torus is taken, the solid torus
+// is the runner-up, and the warning says the finer was taken. A finer run
+// under 40% of the longest (3 4 0, length log 1.5) or shorter than 0.2 is
+// not; finest_fraction 1 takes the longest.
+TEST(Multiscale, FinestPlateauOnHandMadeSteps)
+{
+  std::vector<WC::Scale_step> steps{{1, INFINITY, 1, {1, 0, 0}}, {2, 8., 3, {1, 1, 0}}, {3, 2., 6, {1, 1, 0}},
+                                    {4, 1., 8, {1, 2, 1}},       {5, 0.5, 9, {1, 2, 1}}, {6, 0.45, 9, {3, 4, 0}},
+                                    {7, 0.3, 9, {3, 4, 0}}};
+  const WC::Betti_plateau p = WC::finest_plateau(steps);
+  EXPECT_EQ(p.betti_numbers, (Betti{1, 2, 1}));
+  EXPECT_EQ(p.landmarks_from, 4u);
+  EXPECT_EQ(p.landmarks_to, 5u);
+  EXPECT_DOUBLE_EQ(p.length, std::log(2.));
+  const WC::Betti_plateau second = WC::runner_up_plateau(steps, p);
+  EXPECT_EQ(second.betti_numbers, (Betti{1, 1, 0}));
+  EXPECT_EQ(WC::plateau_warnings(steps, p, second, 3, 1000).front(),
+            "two plateaus with different Betti numbers, the finer taken, 50% as long as the coarser: 1 2 1 (landmarks 4 "
+            "to 5, length 0.69) and 1 1 0 (landmarks 2 to 3, length 1.39)");
+  WC::Plateau_rule longest;
+  longest.finest_fraction = 1;
+  EXPECT_EQ(WC::finest_plateau(steps, longest).betti_numbers, (Betti{1, 1, 0}));
+  EXPECT_EQ(WC::longest_plateau(steps).betti_numbers, (Betti{1, 1, 0}));
+  WC::Plateau_rule long_enough;
+  long_enough.min_finest_length = 0.8;  // the torus's log 2 = 0.69 is too short to be taken for being finer
+  EXPECT_EQ(WC::finest_plateau(steps, long_enough).betti_numbers, (Betti{1, 1, 0}));
+  EXPECT_EQ(WC::plateau_rule(WC::parameters::finest_plateau_fraction(0.7)).finest_fraction, 0.7);
 }
 
 // With closed_manifold, only runs whose Betti numbers satisfy Z/2 Poincare

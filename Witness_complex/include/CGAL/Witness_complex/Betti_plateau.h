@@ -40,7 +40,7 @@ struct Scale_step
 
 /*!
 \ingroup PkgWitnessComplexRef
-How `longest_plateau()` chooses.
+How `longest_plateau()` and `finest_plateau()` choose.
 */
 struct Plateau_rule
 {
@@ -51,6 +51,15 @@ struct Plateau_rule
   /// coarse: on no plateau (unless `coarse_steps_needed()`). 1 or more keeps
   /// every step but the cones themselves.
   double coarse_cone_fraction = 0.5;
+  /// The plateau is the finest of the runs at least this share of the
+  /// longest run's length (and at least `min_finest_length` long), not the
+  /// longest: the coarser plateaus hold the homology of the manifold's
+  /// offsets (a thin tube's solid torus, a sphere whose holes are closed),
+  /// the finest steady one that of the manifold. 1 takes the longest.
+  double finest_fraction = 0.4;
+  /// A run shorter than this (a scale change under 22%) is never taken for
+  /// being finer (see `finest_fraction`).
+  double min_finest_length = 0.2;
 };
 
 /*!
@@ -137,11 +146,13 @@ inline bool coarse_steps_needed(const std::vector<Scale_step>& steps, const Plat
 
 namespace internal {
 
-// The longest run of `steps` for `rule`, its Betti numbers other than
-// `other_than` when given. Runs are made of consecutive steps, of finite
-// radius (but for a single step), that are not coarse (unless `coarse_steps_needed()`).
-inline Betti_plateau longest_run(const std::vector<Scale_step>& steps, const Plateau_rule& rule,
-                                 const std::vector<std::size_t>* other_than)
+// The runs of `steps` for `rule`, by increasing number of landmarks, their
+// Betti numbers other than `other_than` when given. Runs are made of
+// consecutive steps, of finite radius (but for a single step), that are not
+// coarse (unless `coarse_steps_needed()`); with `rule.closed_manifold`, only
+// those whose Betti numbers can be a closed manifold's, when there is one.
+inline std::vector<Betti_plateau> runs(const std::vector<Scale_step>& steps, const Plateau_rule& rule,
+                                       const std::vector<std::size_t>* other_than)
 {
   const std::size_t first = first_plateau_step(steps);
   const bool with_coarse = coarse_steps_needed(steps, rule);
@@ -153,30 +164,37 @@ inline Betti_plateau longest_run(const std::vector<Scale_step>& steps, const Pla
   if(rule.closed_manifold)
     for(std::size_t i = first; i < steps.size() && !any_closed; ++i)
       any_closed = usable(i) && closed_manifold_betti_numbers(steps[i].betti_numbers);
-  Betti_plateau best;
-  best.length = -1;
+  std::vector<Betti_plateau> result;
   std::size_t i = first;
   while(i < steps.size()) {
     if(!usable(i)) { ++i; continue; }
     std::size_t j = i;
     while(j + 1 < steps.size() && usable(j + 1) && steps[j + 1].betti_numbers == steps[i].betti_numbers) ++j;
-    const double length = j == i ? 0. : std::log(steps[i].radius / steps[j].radius);
-    const bool closed = closed_manifold_betti_numbers(steps[i].betti_numbers);
-    if(length > best.length && (closed || !any_closed)) {
-      best.closed_manifold_betti = closed;
-      best.betti_numbers = steps[i].betti_numbers;
-      best.first_step = i;
-      best.last_step = j;
-      best.landmarks_from = steps[i].landmarks;
-      best.landmarks_to = steps[j].landmarks;
-      best.radius_from = steps[i].radius;
-      best.radius_to = steps[j].radius;
-      best.length = length;
-      best.found = true;
+    Betti_plateau run;
+    run.closed_manifold_betti = closed_manifold_betti_numbers(steps[i].betti_numbers);
+    if(run.closed_manifold_betti || !any_closed) {
+      run.betti_numbers = steps[i].betti_numbers;
+      run.first_step = i;
+      run.last_step = j;
+      run.landmarks_from = steps[i].landmarks;
+      run.landmarks_to = steps[j].landmarks;
+      run.radius_from = steps[i].radius;
+      run.radius_to = steps[j].radius;
+      run.length = j == i ? 0. : std::log(steps[i].radius / steps[j].radius);
+      run.found = true;
+      result.push_back(std::move(run));
     }
     i = j + 1;
   }
-  if(best.length < 0) best.length = 0;
+  return result;
+}
+
+// The longest of `runs` (the first of equal ones); not found when there is none.
+inline Betti_plateau longest_of(const std::vector<Betti_plateau>& runs)
+{
+  Betti_plateau best;
+  for(const Betti_plateau& run : runs)
+    if(!best.found || run.length > best.length) best = run;
   return best;
 }
 
@@ -195,7 +213,31 @@ there is none.
 */
 inline Betti_plateau longest_plateau(const std::vector<Scale_step>& steps, const Plateau_rule& rule = Plateau_rule())
 {
-  return internal::longest_run(steps, rule, nullptr);
+  return internal::longest_of(internal::runs(steps, rule, nullptr));
+}
+
+/*!
+\ingroup PkgWitnessComplexRef
+The plateau the multi-scale reconstruction takes: of the runs of
+`longest_plateau()`, the finest (the most landmarks) among those at least
+`rule.finest_fraction` as long as the longest and at least
+`rule.min_finest_length` long; the longest when none is. As landmarks are
+added, the witness complexes go through the homology of the manifold's
+offsets from the largest to the smallest radius: a thin tube is first a
+solid torus (1 1 0), then a torus (1 2 1); a sphere with small holes is
+first a sphere. The finest steady answer is the manifold's own; the coarser
+one, often longer, is then the runner-up (`runner_up_plateau()`).
+*/
+inline Betti_plateau finest_plateau(const std::vector<Scale_step>& steps, const Plateau_rule& rule = Plateau_rule())
+{
+  const std::vector<Betti_plateau> runs = internal::runs(steps, rule, nullptr);
+  const Betti_plateau longest = internal::longest_of(runs);
+  Betti_plateau finest = longest;
+  for(const Betti_plateau& run : runs)
+    if(run.last_step > finest.last_step && run.length >= rule.finest_fraction * longest.length &&
+       run.length >= rule.min_finest_length)
+      finest = run;
+  return finest;
 }
 
 /*!
@@ -207,7 +249,7 @@ when there is none).
 inline Betti_plateau runner_up_plateau(const std::vector<Scale_step>& steps, const Betti_plateau& plateau,
                                        const Plateau_rule& rule = Plateau_rule())
 {
-  return internal::longest_run(steps, rule, &plateau.betti_numbers);
+  return internal::longest_of(internal::runs(steps, rule, &plateau.betti_numbers));
 }
 
 namespace internal {
@@ -255,10 +297,16 @@ inline std::vector<std::string> plateau_warnings(const std::vector<Scale_step>& 
     w.push_back("the plateau's complexes are nearly cones over one landmark (cone fraction at least " +
                 internal::fixed(rule.coarse_cone_fraction, 2) +
                 "), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)");
-  if(runner_up.found && runner_up.length >= 0.4 * plateau.length && plateau.length > 0)
-    w.push_back("two plateaus with different Betti numbers, the second " +
-                std::to_string(int(std::lround(100 * runner_up.length / plateau.length))) +
-                "% as long as the first: " + internal::plateau_text(plateau) + " and " + internal::plateau_text(runner_up));
+  if(runner_up.found && runner_up.length >= 0.4 * plateau.length && plateau.length > 0) {
+    if(runner_up.length <= plateau.length)
+      w.push_back("two plateaus with different Betti numbers, the second " +
+                  std::to_string(int(std::lround(100 * runner_up.length / plateau.length))) +
+                  "% as long as the first: " + internal::plateau_text(plateau) + " and " + internal::plateau_text(runner_up));
+    else
+      w.push_back("two plateaus with different Betti numbers, the finer taken, " +
+                  std::to_string(int(std::lround(100 * plateau.length / runner_up.length))) +
+                  "% as long as the coarser: " + internal::plateau_text(plateau) + " and " + internal::plateau_text(runner_up));
+  }
   if(plateau.landmarks_to < 5 * std::size_t(max_dimension))
     w.push_back("the plateau holds " + std::to_string(plateau.landmarks_to) + " landmarks only");
   if(plateau.length < 0.3)

@@ -42,8 +42,8 @@ along a Hilbert curve for memory locality; results keep the input's
 numbering. Each step after the first `few_landmarks` finds its
 complex and Betti numbers from the simplices counted now, through stored
 facet indices. The
-plateau is the longest run of equal Betti numbers in scale
-(`longest_plateau()`), the steps whose complex is nearly a cone
+plateau is the finest of the long runs of equal Betti numbers in scale
+(`finest_plateau()`), the steps whose complex is nearly a cone
 (`Scale_step::cone_fraction`, the coarse scales where the landmarks do not
 sample the manifold yet) left out; its complex, kept from its last step, is
 the reconstruction. The result also holds the runner-up plateau and the
@@ -82,8 +82,8 @@ steps found from scratch share their pass over the witnesses by chunks of
     \cgalParamDefault{2}
   \cgalParamNEnd
   \cgalParamNBegin{closed_manifold}
-    \cgalParamDescription{the manifold is closed: the plateau is the longest run whose Betti numbers can be
-      those of a closed `(max_dimension - 1)`-manifold (`longest_plateau()`)}
+    \cgalParamDescription{the manifold is closed: the plateau is chosen among the runs whose Betti numbers can be
+      those of a closed `(max_dimension - 1)`-manifold (`finest_plateau()`)}
     \cgalParamType{`bool`}
     \cgalParamDefault{`false`}
   \cgalParamNEnd
@@ -92,6 +92,12 @@ steps found from scratch share their pass over the witnesses by chunks of
       coarse: the landmarks do not sample the manifold yet, and no plateau holds them (`Plateau_rule`)}
     \cgalParamType{`double`}
     \cgalParamDefault{0.5}
+  \cgalParamNEnd
+  \cgalParamNBegin{finest_plateau_fraction}
+    \cgalParamDescription{the plateau is the finest run at least this share of the longest run's length
+      (`finest_plateau()`): the coarser runs hold the homology of the manifold's offsets; 1 takes the longest}
+    \cgalParamType{`double` in `(0, 1]`}
+    \cgalParamDefault{0.4}
   \cgalParamNEnd
   \cgalParamNBegin{few_landmarks}
     \cgalParamDescription{up to this many landmarks, each recorded step's weak or strong complex is found from

@@ -52,8 +52,8 @@ inline double default_relaxation(Multiscale_complex complex, int max_dimension)
 
 /*!
 \ingroup PkgWitnessComplexRef
-The rule of `longest_plateau()` that the named parameters `closed_manifold`
-and `coarse_cone_fraction` set (the others are ignored), as the multi-scale
+The rule of `finest_plateau()` that the named parameters `closed_manifold`,
+`coarse_cone_fraction` and `finest_plateau_fraction` set (the others are ignored), as the multi-scale
 reconstruction given `np` applies it.
 */
 template <class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -64,6 +64,7 @@ Plateau_rule plateau_rule(const NamedParameters& np = CGAL::parameters::default_
   Plateau_rule rule;
   rule.closed_manifold = choose_parameter(get_parameter(np, internal_np::closed_manifold), false);
   rule.coarse_cone_fraction = choose_parameter(get_parameter(np, internal_np::coarse_cone_fraction), 0.5);
+  rule.finest_fraction = choose_parameter(get_parameter(np, internal_np::finest_plateau_fraction), 0.4);
   return rule;
 }
 
@@ -75,9 +76,9 @@ struct Multiscale_result
 {
   /// The recorded steps, by increasing number of landmarks.
   std::vector<Scale_step> steps;
-  /// The longest plateau (`longest_plateau()`).
+  /// The plateau (`finest_plateau()`): the finest steady Betti numbers.
   Betti_plateau plateau;
-  /// The longest plateau with other Betti numbers (`runner_up_plateau()`):
+  /// The longest run with other Betti numbers (`runner_up_plateau()`):
   /// the answer the scales hold second.
   Betti_plateau runner_up;
   /// What a user should read before trusting the plateau, in plain sentences

@@ -131,8 +131,8 @@ public:
   }
   /// The recorded steps, by increasing number of landmarks.
   const std::vector<Scale_step>& steps() const { return steps_; }
-  /// The longest plateau of the steps so far (`longest_plateau()`).
-  Betti_plateau plateau() const { return longest_plateau(steps_, rule_); }
+  /// The plateau of the steps so far (`finest_plateau()`).
+  Betti_plateau plateau() const { return finest_plateau(steps_, rule_); }
 
   /*!
   The witness complex at recorded step `step`: kept when it is the last step

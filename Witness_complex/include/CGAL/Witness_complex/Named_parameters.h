@@ -19,6 +19,7 @@ enum growth_t { growth };
 enum lazy_nu_t { lazy_nu };
 enum closed_manifold_t { closed_manifold };
 enum coarse_cone_fraction_t { coarse_cone_fraction };
+enum finest_plateau_fraction_t { finest_plateau_fraction };
 enum few_landmarks_t { few_landmarks };
 enum step_callback_t { step_callback };
 enum max_relative_weight_t { max_relative_weight };
@@ -42,6 +43,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_SCD_CHAINED_PARAMETER(internal_np::lazy_nu_t, lazy_nu)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::finest_plateau_fraction_t, finest_plateau_fraction)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::step_callback_t, step_callback)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
@@ -72,12 +74,15 @@ CGAL_SCD_NAMED_PARAMETER(internal_np::relaxation_t, relaxation)
 CGAL_SCD_NAMED_PARAMETER(internal_np::growth_t, growth)
 /// An `int`: `nu` of the lazy witness complex (0, 1 or 2).
 CGAL_SCD_NAMED_PARAMETER(internal_np::lazy_nu_t, lazy_nu)
-/// A `bool`: the manifold is closed (compact, without boundary), and the plateau is the longest run whose
-/// Betti numbers can be those of a closed `(max_dimension - 1)`-manifold (see `longest_plateau()`).
+/// A `bool`: the manifold is closed (compact, without boundary), and the plateau is chosen among the runs whose
+/// Betti numbers can be those of a closed `(max_dimension - 1)`-manifold (see `finest_plateau()`).
 CGAL_SCD_NAMED_PARAMETER(internal_np::closed_manifold_t, closed_manifold)
 /// A `double`: steps whose complex is at least this much a cone (`Scale_step::cone_fraction`) are coarse,
 /// on no plateau (see `Plateau_rule`).
 CGAL_SCD_NAMED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
+/// A `double` in `(0, 1]`: the plateau is the finest run at least this share of the longest's length
+/// (`finest_plateau()`, `Plateau_rule::finest_fraction`); 1 takes the longest.
+CGAL_SCD_NAMED_PARAMETER(internal_np::finest_plateau_fraction_t, finest_plateau_fraction)
 /// A `std::size_t` up to 20: up to this many landmarks, each recorded step's weak or strong complex is found
 /// from scratch, in one pass over the witnesses; the results do not depend on it.
 CGAL_SCD_NAMED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)

@@ -36,13 +36,16 @@ struct Multiscale_settings
   // `nu` of the lazy witness complex (0, 1 or 2).
   int lazy_nu = 2;
   // The manifold is closed (compact, without boundary): the plateau is the
-  // longest run whose Betti numbers can be those of a closed
-  // `(max_dimension - 1)`-manifold (see `longest_plateau()`).
+  // chosen among the runs whose Betti numbers can be those of a closed
+  // `(max_dimension - 1)`-manifold (see `finest_plateau()`).
   bool closed_manifold = false;
   // Steps whose complex is at least this much a cone
   // (`Scale_step::cone_fraction`) are coarse: the landmarks do not sample
   // the manifold yet, and no plateau holds them (see `Plateau_rule`).
   double coarse_cone_fraction = 0.5;
+  // The plateau is the finest run at least this share of the longest's
+  // length (see `finest_plateau()`).
+  double finest_plateau_fraction = 0.4;
   // Up to this many landmarks (at most 20), each recorded step's weak or
   // strong complex is found from scratch, in one pass over the witnesses
   // that marks each set of landmarks given in a byte array indexed by the
@@ -75,18 +78,20 @@ Multiscale_settings multiscale_settings(const NamedParameters& np)
   const Plateau_rule rule = plateau_rule(np);
   s.closed_manifold = rule.closed_manifold;
   s.coarse_cone_fraction = rule.coarse_cone_fraction;
+  s.finest_plateau_fraction = rule.finest_fraction;
   s.few_landmarks = choose_parameter(get_parameter(np, internal_np::few_landmarks), s.few_landmarks);
   s.callback = choose_parameter(get_parameter(np, internal_np::progress_callback), Simplicial_complex_d::Progress_callback());
   s.on_step = choose_parameter(get_parameter(np, internal_np::step_callback), decltype(s.on_step)());
   return s;
 }
 
-// The rule of longest_plateau() that `s` sets.
+// The rule of finest_plateau() that `s` sets.
 inline Plateau_rule plateau_rule_of(const Multiscale_settings& s)
 {
   Plateau_rule rule;
   rule.closed_manifold = s.closed_manifold;
   rule.coarse_cone_fraction = s.coarse_cone_fraction;
+  rule.finest_fraction = s.finest_plateau_fraction;
   return rule;
 }
 
