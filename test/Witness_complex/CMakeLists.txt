@@ -32,6 +32,14 @@ wc_tool_report(witness_tool_xyz_with_normals FAST
   INPUT ${PROJECT_SOURCE_DIR}/test/Tangential_complex_reconstruction/data/torus_normals_700.xyz
   ARGS --max-landmarks 100
   CHECKS "input/format=XYZ" "input/normals=ON" "input/ambient_dimension=3" "intrinsic_dimension/value=2")
+# A slab whose thickness the sample resolves looks 3-dimensional in R^3: the
+# estimate is capped at D - 1 = 2 with a warning, as in the tangential tool
+# (CGAL's cheese.off was refused with "k = 3 must be smaller than D = 3").
+# The slab was made by: numpy's default_rng(11), 1500 points uniform in [0,1]^2 x [0,0.4].
+wc_tool_report(witness_tool_dimension_capped FAST
+  INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/slab_1500.txt
+  ARGS --max-landmarks 100
+  CHECKS "intrinsic_dimension/value=2" "intrinsic_dimension/uncapped_value=3" "warnings/0=theestimateddimensionis3,atmost2ispossiblehere:k=2isused(apartwhosethicknessthesampleresolveslooksfull-dimensional)")
 # The intrinsic dimension is estimated when it is not given.
 wc_tool_report(witness_tool_dimension_by_default FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
