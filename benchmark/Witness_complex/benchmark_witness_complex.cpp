@@ -54,6 +54,7 @@ struct Measure
   std::size_t simplices = 0, steps = 0;
   std::size_t betti[4] = {0, 0, 0, 0};
   long peak_kb = 0;
+  WC::Multiscale_timings phases;  // of the multi-scale runs
 };
 
 using manifold_tools::since;
@@ -84,6 +85,7 @@ Measure ours_multiscale(const SC::Point_cloud_d& points, std::size_t L, int dime
   const WC::Multiscale_result m = parallel ? WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, L, dimension + 1, o)
                                            : WC::multiscale_witness_reconstruction(metric, L, dimension + 1, o);
   r.total = since(t);
+  r.phases = m.timings;
   r.steps = m.steps.size();
   r.simplices = m.complex.number_of_simplices();
   for(std::size_t i = 0; i < m.plateau.betti_numbers.size() && i < 4; ++i) r.betti[i] = m.plateau.betti_numbers[i];
@@ -123,6 +125,10 @@ void print(const char* side, const Measure& m)
   if(m.steps) std::printf(", %zu steps, plateau Betti %zu %zu %zu", m.steps, m.betti[0], m.betti[1], m.betti[2]);
   else if(m.betti[0]) std::printf(", Betti %zu %zu %zu", m.betti[0], m.betti[1], m.betti[2]);
   std::printf("\n");
+  if(m.steps)
+    std::printf("  %-22s phases: landmark selection %.3f s, nearest-landmark lists %.3f s, complex updates %.3f s, "
+                "Betti numbers %.3f s, plateau %.3f s\n", "", m.phases.landmark_selection, m.phases.nearest_landmark_lists,
+                m.phases.complex_updates, m.phases.betti_numbers, m.phases.plateau);
 }
 
 // Keeps the faster of two runs of one side (a failed run counts as none).

@@ -177,6 +177,7 @@ int main(int argc, char** argv)
     // surfaces, the runner-up's).
     std::optional<manifold_tools::Plateau_surface> surface;
     std::string runner_up_warning;
+    const auto surface_start = std::chrono::steady_clock::now();
     if(k == 2 && manifold_tools::surface_possible(r.plateau)) {
       manifold_tools::Surface_choice c = manifold_tools::choose_surface(metric, r, weighted, weights_at);
       if(c.runner_up_taken) {
@@ -188,6 +189,7 @@ int main(int argc, char** argv)
     }
     const std::vector<std::size_t> at_plateau(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(r.plateau.landmarks_to));
     if(weighted) weights_at(at_plateau, r.plateau.radius_to);
+    const double surface_seconds = since(surface_start);
     const bool use_surface = surface && surface->found;
     const bool weighted_complex_out = weighted && !surface;  // k != 2
     const double reconstruction_seconds = since(t);
@@ -264,9 +266,28 @@ int main(int argc, char** argv)
       warnings.push_back("the weighted witness complex has the Betti numbers " + WC::internal::betti_text(betti) +
                          ", not the plateau's " + WC::internal::betti_text(r.plateau.betti_numbers) +
                          ": it does not reconstruct this sample (the plateau's complex does, without --weighted)");
+    // A closed surface from a sample whose points show the rims of holes.
+    const auto evidence_start = std::chrono::steady_clock::now();
+    report["sample_boundary"] = nullptr;
+    if(k == 2 && WC::closed_manifold_betti_numbers(betti)) {
+      const SC::Boundary_point_chains chains = SC::boundary_point_chains(points, SC::Neighbor_search_d(points));
+      report["sample_boundary"] = manifold_tools::boundary_chains_json(chains);
+      if(chains.chains.size() >= manifold_tools::chains_that_say_holes)
+        warnings.push_back(manifold_tools::closed_over_holes_warning(chains, betti));
+    }
+    const double evidence_seconds = since(evidence_start);
     report["warnings"] = warnings;
     report["time_limit"] = {{"seconds", time_limit}, {"reached", time_limit_reached}};
-    report["timings_seconds"] = {{"read", read_seconds}, {"reconstruction", reconstruction_seconds}, {"total", since(start)}};
+    report["timings_seconds"] = {{"read", read_seconds},
+                                 {"landmark_selection", r.timings.landmark_selection},
+                                 {"nearest_landmark_lists", r.timings.nearest_landmark_lists},
+                                 {"complex_updates", r.timings.complex_updates},
+                                 {"betti_numbers", r.timings.betti_numbers},
+                                 {"plateau", r.timings.plateau},
+                                 {"surface_and_weights", surface_seconds},
+                                 {"boundary_evidence", evidence_seconds},
+                                 {"reconstruction", reconstruction_seconds},
+                                 {"total", since(start)}};
     report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
     manifold_tools::throw_if_interrupted("reconstruction");  // a stopped computation returned what it did
     if(!csv.empty()) manifold_tools::write_betti_csv(csv, r);

@@ -1,4 +1,4 @@
-mr_add_gtest(test_simplicial_complex_d Simplicial_complex_d test_topology.cpp test_io.cpp)
+mr_add_gtest(test_simplicial_complex_d Simplicial_complex_d test_topology.cpp test_io.cpp test_sample_evidence.cpp)
 if(TARGET CGAL::TBB_support)  # the parallel manifold report against the sequential one
   target_link_libraries(test_simplicial_complex_d PRIVATE CGAL::TBB_support)
 endif()

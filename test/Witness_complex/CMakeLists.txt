@@ -40,6 +40,16 @@ wc_tool_report(witness_tool_dimension_capped FAST
   INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/slab_1500.txt
   ARGS --max-landmarks 100
   CHECKS "intrinsic_dimension/value=2" "intrinsic_dimension/uncapped_value=3" "warnings/0=theestimateddimensionis3,atmost2ispossiblehere:k=2isused(apartwhosethicknessthesampleresolveslooksfull-dimensional)")
+# A sphere without 12 caps of 2.8 spacings in radius (made by
+# data/make_sphere_with_holes.py): the plateau is the closed sphere's 1 0 1,
+# but the rims of the holes are chains of boundary points, and a warning says so.
+wc_tool_report(witness_tool_closed_over_holes FAST
+  INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_12_holes_3000.txt
+  CHECKS "reconstruction/betti_numbers_z2=[1,0,1]" "sample_boundary/chains=7" "sample_boundary/chain_sizes/0=22" "warnings/0=thereconstructionisclosed(Bettinumbers101)butthesampleshowstherimsofholes:7chainsofboundarypoints(thelargestof22,18,17points),pointswhosenearestneighborsleaveanangulargapononeside;holesnarrowerthanthelandmarks'spacingmayhavebeenclosed(adensersamplemayresolvethem)")
+# A closed torus: its sample shows no rim, no such warning (sample_boundary/chains 0).
+wc_tool_report(witness_tool_closed_without_rims FAST
+  INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
+  CHECKS "reconstruction/betti_numbers_z2=[1,2,1]" "sample_boundary/chains=0")
 # The intrinsic dimension is estimated when it is not given.
 wc_tool_report(witness_tool_dimension_by_default FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "../common/sanitizers.h"
 
 #include <cmath>
@@ -327,6 +329,33 @@ TEST(Multiscale, ParallelEqualsSequential)
   }
 }
 #endif
+
+// Where the time went: every phase's seconds are counted, none negative, and
+// they add up to no more than the run's own wall-clock time, sequential or
+// parallel (the Betti numbers found beside the insertions count their own time).
+TEST(Multiscale, TimingsSplitTheRunByPhase)
+{
+  const SC::Point_cloud_d sphere = SC::sample_sphere(5000, 2, 1., 3);
+  const WC::Euclidean_metric metric(sphere);
+  for(const bool parallel : {false, true}) {
+    const auto start = std::chrono::steady_clock::now();
+    const WC::Multiscale_result r =
+#ifdef CGAL_LINKED_WITH_TBB
+        parallel ? WC::multiscale_witness_reconstruction<CGAL::Parallel_tag>(metric, 300, 3, WC::parameters::growth(0.02)) :
+#endif
+                 WC::multiscale_witness_reconstruction(metric, 300, 3, WC::parameters::growth(0.02));
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const WC::Multiscale_timings& t = r.timings;
+    for(double phase : {t.landmark_selection, t.nearest_landmark_lists, t.complex_updates, t.betti_numbers, t.plateau})
+      EXPECT_GE(phase, 0.);
+    EXPECT_GT(t.nearest_landmark_lists, 0.);
+    EXPECT_GT(t.complex_updates, 0.);
+    EXPECT_GT(t.betti_numbers, 0.);
+    const double sum = t.landmark_selection + t.nearest_landmark_lists + t.complex_updates + t.plateau;
+    EXPECT_LE(sum, wall) << (parallel ? "parallel" : "sequential");
+    if(!parallel) EXPECT_LE(sum + t.betti_numbers, wall);
+  }
+}
 
 // The class run step by step is the free function: the same steps, plateau
 // and complex, whether its landmarks come one at a time or all at once; a

@@ -7,6 +7,7 @@
 #define CGAL_SIMPLICIAL_COMPLEX_D_H
 
 #include <CGAL/Simplicial_complex_d/Abstract_simplicial_complex.h>
+#include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
 #include <CGAL/Simplicial_complex_d/Coface_index.h>
 #include <CGAL/Simplicial_complex_d/Connected_components.h>
 #include <CGAL/Simplicial_complex_d/Coordinate_checks.h>

@@ -19,6 +19,7 @@
 #endif
 
 #include <CGAL/Simplicial_complex_d/internal/Affine_dimension_impl.h>
+#include <CGAL/Simplicial_complex_d/internal/Boundary_evidence_impl.h>
 #include <CGAL/Simplicial_complex_d/internal/Intrinsic_dimension_impl.h>
 #include <CGAL/Simplicial_complex_d/internal/Local_pca_smoothing_impl.h>
 #include <CGAL/Simplicial_complex_d/internal/Neighbor_search_d_impl.h>

@@ -70,6 +70,26 @@ Plateau_rule plateau_rule(const NamedParameters& np = CGAL::parameters::default_
 
 /*!
 \ingroup PkgWitnessComplexRef
+Where the time of a multi-scale reconstruction went: wall-clock seconds per
+phase. With `CGAL::Parallel_tag` the Betti numbers of a step are found
+beside the next insertions, and their time is their own.
+*/
+struct Multiscale_timings
+{
+  /// Finding each next landmark, the point farthest from those inserted.
+  double landmark_selection = 0;
+  /// Updating the witnesses' lists of nearest landmarks.
+  double nearest_landmark_lists = 0;
+  /// Updating the witness complex at the recorded steps, with their cone fractions.
+  double complex_updates = 0;
+  /// The recorded steps' Betti numbers.
+  double betti_numbers = 0;
+  /// Choosing the plateau after each step, and building the result's complex.
+  double plateau = 0;
+};
+
+/*!
+\ingroup PkgWitnessComplexRef
 What `multiscale_witness_reconstruction()` and `Multiscale_witness_reconstruction::result()` return.
 */
 struct Multiscale_result
@@ -91,6 +111,8 @@ struct Multiscale_result
   std::vector<std::size_t> landmarks;
   /// Whether the callback stopped the insertions before `max_landmarks`.
   bool stopped = false;
+  /// Where the time went.
+  Multiscale_timings timings;
 };
 
 } // namespace Witness_complex

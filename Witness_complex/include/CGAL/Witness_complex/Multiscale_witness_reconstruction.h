@@ -21,6 +21,7 @@
 #include <CGAL/tags.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -151,21 +152,31 @@ public:
   /// plateau and runner-up, their warnings, the plateau's complex and the landmarks.
   Multiscale_result result() const&
   {
+    const auto start = Clock::now();
     Multiscale_result r = result_without_complex();
     r.complex = plateau_complex(r.plateau);
+    r.timings.plateau += seconds_since(start);
     return r;
   }
 
   /// The same, from an object about to go: its kept complex is moved, not copied.
   Multiscale_result result() &&
   {
+    const auto start = Clock::now();
     Multiscale_result r = result_without_complex();
     if(kept_step_ == r.plateau.last_step && !steps_.empty() && kept_as_complex_) r.complex = std::move(kept_complex_);
     else r.complex = plateau_complex(r.plateau);
+    r.timings.plateau += seconds_since(start);
     return r;
   }
 
+  /// Where the time of the insertions so far went (the result's complex not included).
+  const Multiscale_timings& timings() const { return timings_; }
+
 private:
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
   Multiscale_result result_without_complex() const
   {
     Multiscale_result r;
@@ -175,6 +186,7 @@ private:
     r.warnings = plateau_warnings(steps_, r.plateau, r.runner_up, max_dimension_, metric_.number_of_points(), rule_);
     r.landmarks = landmarks();
     r.stopped = stopped_;
+    r.timings = timings_;
     return r;
   }
 
@@ -201,13 +213,17 @@ private:
     if(!(radius_ > 0)) return false;
     const double chosen_radius = radius_;
     const std::uint32_t position = std::uint32_t(number_of_landmarks());
+    auto start = Clock::now();
     table_.insert(next_, [&](std::size_t w, const std::vector<Landmark_distance>& before, const std::vector<Landmark_distance>& after) {
       if(!counting_ || contributions_.marked(w)) return;
       const double d = std::find_if(after.begin(), after.end(), [&](const Landmark_distance& e) { return e.landmark == position; })->distance;
       if(d <= internal::multiscale_reach(before, table_.list_size(), max_dimension_, options_, value_now_)) contributions_.mark(w);
     });
     landmark_vertices_.push_back(Vertex(renumbered_.original(next_)));
+    timings_.nearest_landmark_lists += seconds_since(start);
+    start = Clock::now();
     std::tie(next_, radius_) = table_.farthest();
+    timings_.landmark_selection += seconds_since(start);
     const std::size_t n = metric_.number_of_points(), m = number_of_landmarks();
     if(position == 0 && n > 1 && radius_ <= 0)
       throw std::invalid_argument("all " + std::to_string(n) + " points are at distance 0 from each other (identical, or "
@@ -220,6 +236,7 @@ private:
   // The step just reached, of insertion radius `chosen_radius`.
   void record_step(double chosen_radius)
   {
+    const auto start = Clock::now();
     const std::size_t n = metric_.number_of_points(), m = number_of_landmarks();
     const double value = std::isfinite(chosen_radius) ? options_.relaxation * chosen_radius : 0.;
     value_now_ = value;
@@ -230,8 +247,12 @@ private:
     };
     if(m <= few_) {
       Complex c = few_landmarks_complex_.template complex<ConcurrencyTag>(n, m, list, enumerate, landmark_vertices_);
-      record({m, chosen_radius, c.number_of_simplices(), Simplicial_complex_d::betti_numbers(c),
-              internal::cone_fraction(max_dimension_, c)}, c, true);
+      const double cone = internal::cone_fraction(max_dimension_, c);
+      timings_.complex_updates += seconds_since(start);
+      const auto betti_start = Clock::now();
+      std::vector<std::size_t> betti = Simplicial_complex_d::betti_numbers(c);
+      timings_.betti_numbers += seconds_since(betti_start);
+      record({m, chosen_radius, c.number_of_simplices(), std::move(betti), cone}, c, true);
       return;
     }
     if(!counting_) {  // every witness gives its part of the counts
@@ -239,6 +260,7 @@ private:
       for(std::size_t w = 0; w < n; ++w) contributions_.mark(w);
     }
     finish_pending();
+    const auto update_start = Clock::now();
     auto vertex_of = [&](std::uint32_t p) { return Vertex(renumbered_.original(table_.landmarks()[p])); };
     contributions_.template shrink<ConcurrencyTag>(value, counts_);
     contributions_.template redo_marked<ConcurrencyTag>(list, vertex_of,
@@ -247,14 +269,22 @@ private:
     const bool lazy = options_.complex == Multiscale_complex::lazy;
     if(lazy || options_.on_step) {
       Complex c = internal::multiscale_complex_of(counts_, landmark_vertices_, max_dimension_, options_);
-      record({m, chosen_radius, lazy ? c.number_of_simplices() : counts_.number_of_simplices(),
-              lazy ? Simplicial_complex_d::betti_numbers(c) : counts_.betti_numbers(),
-              internal::cone_fraction(max_dimension_, c)}, c);
+      const double cone = internal::cone_fraction(max_dimension_, c);
+      timings_.complex_updates += seconds_since(update_start);
+      const auto betti_start = Clock::now();
+      std::vector<std::size_t> betti = lazy ? Simplicial_complex_d::betti_numbers(c) : counts_.betti_numbers();
+      timings_.betti_numbers += seconds_since(betti_start);
+      record({m, chosen_radius, lazy ? c.number_of_simplices() : counts_.number_of_simplices(), std::move(betti), cone}, c);
     } else {
       pending_ = {m, chosen_radius, counts_.number_of_simplices(), {},
                   internal::cone_fraction(max_dimension_, [&](auto f) { counts_.for_each_member(f); })};
       has_pending_ = true;
-      betti_task_.run([this] { pending_.betti_numbers = counts_.betti_numbers(); });
+      timings_.complex_updates += seconds_since(update_start);
+      betti_task_.run([this] {
+        const auto betti_start = Clock::now();
+        pending_.betti_numbers = counts_.betti_numbers();
+        pending_betti_seconds_ = seconds_since(betti_start);
+      });
     }
   }
 
@@ -265,6 +295,7 @@ private:
     step.betti_numbers.resize(std::size_t(max_dimension_), 0);
     steps_.push_back(std::move(step));
     if(options_.on_step) options_.on_step(steps_.back(), c);
+    const auto start = Clock::now();
     // The last step of the longest plateau so far is the final plateau's
     // last step, if that plateau ends here: keep this complex.
     if(plateau().last_step == steps_.size() - 1) {
@@ -273,12 +304,14 @@ private:
       if(kept_as_complex_) kept_complex_ = std::move(c);
       else kept_members_ = counts_.members();
     }
+    timings_.plateau += seconds_since(start);
   }
 
   void finish_pending()
   {
     if(!has_pending_) return;
     betti_task_.wait();
+    timings_.betti_numbers += pending_betti_seconds_;
     has_pending_ = false;
     Complex unused;
     record(std::move(pending_), unused);
@@ -309,6 +342,8 @@ private:
   double value_now_ = std::numeric_limits<double>::infinity();  // relaxation of the last recorded step
   Scale_step pending_;
   bool has_pending_ = false;
+  double pending_betti_seconds_ = 0;  // the pending Betti numbers' time, written by their task
+  Multiscale_timings timings_;
   Simplicial_complex_d::internal::Background_task<ConcurrencyTag> betti_task_;  // destroyed (waited for) first
 };
 
