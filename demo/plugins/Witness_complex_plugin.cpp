@@ -138,7 +138,7 @@ private:
     if(!runner_up_warning.empty()) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(runner_up_warning));
     if(rims && WC::closed_manifold_betti_numbers(result_.plateau.betti_numbers) && rims->chains.size() >= manifold_tools::chains_that_say_holes)
       messages_->warning("witness complex of " + name_ + ": " +
-                         QString::fromStdString(manifold_tools::closed_over_holes_warning(*rims, result_.plateau.betti_numbers)));
+                         QString::fromStdString(manifold_tools::closed_over_holes_warning(*rims, result_.plateau.betti_numbers, manifold_tools::witness_closed_holes)));
     if(surface) show_surface(surface->surface);
     show_plot();
   }

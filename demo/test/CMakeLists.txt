@@ -91,7 +91,7 @@ lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
 # A sphere without 12 small caps: the plateau is the closed sphere's, and the
 # warning the tool gives says that the sample shows the rims of holes.
 lab_run_test(lab_witness_closed_over_holes witness ${PROJECT_SOURCE_DIR}/test/Witness_complex/data/sphere_12_holes_3000.txt
-  "plateau Z/2 Betti numbers 1 0 1 from .*warning: witness complex of sphere_12_holes_3000.txt: the reconstruction is closed \\(Betti numbers 1 0 1\\) but the sample shows the rims of holes: 7 chains of boundary points")
+  "plateau Z/2 Betti numbers 1 0 1 from .*warning: witness complex of sphere_12_holes_3000.txt: the reconstruction is closed \\(Betti numbers 1 0 1\\) but the sample shows the rims of holes \\(7 chains of boundary points")
 lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
   "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 1 0 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers, the finer taken, 43% as long as the coarser: 1 2 1 \\(landmarks 73 to 113, length 0.26\\) and 1 1 0 \\(landmarks 12 to 47, length 0.61\\).*surface of tore3D_1307.off at the plateau's [0-9]+ landmarks: f-vector [0-9 ]+, Z/2 Betti numbers 1 2 1, a combinatorial 2-manifold, boundary: none")
 

@@ -11,6 +11,7 @@
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
 #include <CGAL/Simplicial_complex_d/Sparse_sample.h>
 
+#include "../common/boundary_evidence.h"
 #include "../common/estimated_dimension.h"
 #include "../common/intrinsic_dimension_option.h"
 #include "../common/cut_out_json.h"
@@ -158,6 +159,16 @@ int run(const Options& o, const SC::Point_cloud_d& input, const SC::Point_cloud_
   malloc_trim(0);  // the stars' many small blocks back to the system, not kept beside the checks' arrays
 #endif
   SC::Manifold_report m = SC::manifold_report<Concurrency>(complex, k);
+  // A closed surface from a sample whose points show the rims of holes (unless --closed).
+  report["sample_boundary"] = nullptr;
+  std::vector<std::string> hole_warnings;
+  if(k == 2 && !o.closed && m.is_manifold() && !m.has_boundary()) {
+    const SC::Boundary_point_chains rims = SC::boundary_point_chains(input, SC::Neighbor_search_d(input));
+    report["sample_boundary"] = manifold_tools::boundary_chains_json(rims);
+    if(rims.chains.size() >= manifold_tools::chains_that_say_holes)
+      hole_warnings.push_back(manifold_tools::closed_over_holes_warning(
+          rims, m.betti_numbers, "holes a few spacings across may have been filled (a denser sample may resolve them)"));
+  }
   bar.done();
   clock.lap("homology_and_checks");
   report["strategy"] = o.strategy;
@@ -221,6 +232,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, const SC::Point_cloud_
   manifold_tools::add_smoothing_warnings(smoothing, warnings);
   manifold_tools::add_dimension_warning(report, warnings);
   if(part.long_simplices_cut > 0) warnings.push_back(manifold_tools::long_cut_warning(part));
+  warnings.insert(warnings.end(), hole_warnings.begin(), hole_warnings.end());
   if(!part.complete) warnings.insert(warnings.begin(), manifold_tools::partial_warning(part));
   report["warnings"] = warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();

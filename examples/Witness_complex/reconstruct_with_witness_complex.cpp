@@ -273,7 +273,7 @@ int main(int argc, char** argv)
       const SC::Boundary_point_chains chains = SC::boundary_point_chains(points, SC::Neighbor_search_d(points));
       report["sample_boundary"] = manifold_tools::boundary_chains_json(chains);
       if(chains.chains.size() >= manifold_tools::chains_that_say_holes)
-        warnings.push_back(manifold_tools::closed_over_holes_warning(chains, betti));
+        warnings.push_back(manifold_tools::closed_over_holes_warning(chains, betti, manifold_tools::witness_closed_holes));
     }
     const double evidence_seconds = since(evidence_start);
     report["warnings"] = warnings;

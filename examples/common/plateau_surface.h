@@ -11,8 +11,9 @@
 #include <CGAL/Witness_complex/Weighted_witness_complex.h>
 #include <CGAL/Witness_complex/Witness_surface.h>
 
-#include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
 #include <CGAL/Simplicial_complex_d/Manifold_report.h>
+
+#include "boundary_evidence.h"
 
 #include <nlohmann/json.hpp>
 
@@ -200,31 +201,9 @@ inline std::string plateau_surface_warning(const Plateau_surface& p, const std::
          surface_betti_text(p.tried[0]) + " and " + surface_betti_text(p.tried[1]) + tail;
 }
 
-// A closed reconstruction (k = 2) of a sample whose points show the rims of
-// holes: at least this many chains of boundary points (closed surfaces
-// sampled by area show 0 or 1, spheres with holes 9 or more).
-constexpr std::size_t chains_that_say_holes = 3;
-
-// The sample's boundary evidence (report key "sample_boundary").
-inline nlohmann::json boundary_chains_json(const CGAL::Simplicial_complex_d::Boundary_point_chains& c)
-{
-  return {{"boundary_points", c.boundary_points}, {"chains", c.chains.size()}, {"chain_sizes", c.chains},
-          {"method", "16 nearest neighbors leaving an angular gap over 120 degrees in their plane; chains of at least "
-                     "12 such points among each other's 8 nearest"}};
-}
-
-// The warning when a closed reconstruction meets `chains_that_say_holes` chains or more.
-inline std::string closed_over_holes_warning(const CGAL::Simplicial_complex_d::Boundary_point_chains& c,
-                                             const std::vector<std::size_t>& betti)
-{
-  std::string sizes;
-  for(std::size_t i = 0; i < c.chains.size() && i < 3; ++i) sizes += (i ? ", " : "") + std::to_string(c.chains[i]);
-  return "the reconstruction is closed (Betti numbers " + CGAL::Witness_complex::internal::betti_text(betti) +
-         ") but the sample shows the rims of holes: " + std::to_string(c.chains.size()) +
-         " chains of boundary points (the largest of " + sizes +
-         " points), points whose nearest neighbors leave an angular gap on one side; holes narrower than the landmarks' "
-         "spacing may have been closed (a denser sample may resolve them)";
-}
+// How the witness complex closes holes (closed_over_holes_warning()).
+inline const std::string witness_closed_holes =
+    "holes narrower than the landmarks' spacing may have been closed (a denser sample may resolve them)";
 
 } // namespace manifold_tools
 

@@ -45,7 +45,7 @@ wc_tool_report(witness_tool_dimension_capped FAST
 # but the rims of the holes are chains of boundary points, and a warning says so.
 wc_tool_report(witness_tool_closed_over_holes FAST
   INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/sphere_12_holes_3000.txt
-  CHECKS "reconstruction/betti_numbers_z2=[1,0,1]" "sample_boundary/chains=7" "sample_boundary/chain_sizes/0=22" "warnings/0=thereconstructionisclosed(Bettinumbers101)butthesampleshowstherimsofholes:7chainsofboundarypoints(thelargestof22,18,17points),pointswhosenearestneighborsleaveanangulargapononeside;holesnarrowerthanthelandmarks'spacingmayhavebeenclosed(adensersamplemayresolvethem)")
+  CHECKS "reconstruction/betti_numbers_z2=[1,0,1]" "sample_boundary/chains=7" "sample_boundary/chain_sizes/0=22" "warnings/0=thereconstructionisclosed(Bettinumbers101)butthesampleshowstherimsofholes(7chainsofboundarypoints,thelargestof22,18,17points,whosenearestneighborsleaveanangulargapononeside):holesnarrowerthanthelandmarks'spacingmayhavebeenclosed(adensersamplemayresolvethem)")
 # A closed torus: its sample shows no rim, no such warning (sample_boundary/chains 0).
 wc_tool_report(witness_tool_closed_without_rims FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
