@@ -67,7 +67,7 @@ def expected(t, n, resolved, unresolved):
 def resolved_betti(pts, spacing, unresolved=2.5, sure=6.0):
     """What of the shape's homology the sample resolves, from the persistence of its alpha filtration (the union
     of balls about the points; GUDHI's Python module, None without it): per dimension the range [lo, hi] of
-    Betti numbers, lo counting the classes born under 2 spacings (features of the surface, not voids made
+    Betti numbers, lo counting the classes born under 2.5 spacings (features of the surface, not voids made
     where parts of it meet) that die after `sure` spacings (radii), hi those that die after `unresolved`
     (sampling noise dies by 2.4). A witness complex's landmarks are a few spacings apart at best: a handle
     thinner than that is no handle to it."""
@@ -80,7 +80,7 @@ def resolved_betti(pts, spacing, unresolved=2.5, sure=6.0):
     ranges = []
     for d in range(pts.shape[1]):
         iv = np.sqrt(np.maximum(st.persistence_intervals_in_dimension(d), 0)) / spacing if d < 3 else np.zeros((0, 2))
-        born = [b for a, b in iv.reshape(-1, 2) if a < 2.0]
+        born = [b for a, b in iv.reshape(-1, 2) if a < 2.5]
         ranges.append([sum(1 for b in born if b > sure), sum(1 for b in born if b > unresolved)])
     return ranges
 
