@@ -83,7 +83,7 @@ private:
     auto metric = std::make_unique<WC::Euclidean_metric>(*input);
     std::unique_ptr<Reconstruction> reconstruction;
     std::optional<manifold_tools::Surface_choice> surface;
-    std::optional<SC::Boundary_point_chains> rims;  // for k = 2: the sample's evidence of holes
+    std::optional<SC::Boundary_point_chains> rims;  // for a closed k = 2 answer: the sample's evidence of holes
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
@@ -99,7 +99,11 @@ private:
           return weights;
         });
       }
-      if(s.k == 2) rims = SC::boundary_point_chains(*input, SC::Neighbor_search_d(*input));
+      // Only a closed answer needs the evidence (the plateau taken: the runner-up when two surfaces confirm it).
+      const std::vector<std::size_t>& taken =
+          surface && surface->runner_up_taken ? r.runner_up.betti_numbers : r.plateau.betti_numbers;
+      if(s.k == 2 && WC::closed_manifold_betti_numbers(taken))
+        rims = SC::boundary_point_chains(*input, SC::Neighbor_search_d(*input));
     });
     if(!error.isEmpty()) {
       messages_->error("witness complex of " + item->name() + ": " + error);
@@ -136,7 +140,7 @@ private:
       messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(estimated.warning));
     for(const std::string& w : result_.warnings) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(w));
     if(!runner_up_warning.empty()) messages_->warning("witness complex of " + name_ + ": " + QString::fromStdString(runner_up_warning));
-    if(rims && WC::closed_manifold_betti_numbers(result_.plateau.betti_numbers) && rims->chains.size() >= manifold_tools::chains_that_say_holes)
+    if(rims && rims->chains.size() >= manifold_tools::chains_that_say_holes)
       messages_->warning("witness complex of " + name_ + ": " +
                          QString::fromStdString(manifold_tools::closed_over_holes_warning(*rims, result_.plateau.betti_numbers, manifold_tools::witness_closed_holes)));
     if(surface) show_surface(surface->surface);

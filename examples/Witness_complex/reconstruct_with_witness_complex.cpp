@@ -144,7 +144,7 @@ int main(int argc, char** argv)
                             .closed_manifold(closed)
                             .lazy_nu(lazy_nu)
                             .coarse_cone_fraction(coarse_cone_fraction)
-                            .finest_plateau_fraction(plateau_choice == "finest" ? 0.4 : 1.)
+                            .finest_plateau_fraction(plateau_choice == "finest" ? WC::Plateau_rule().finest_fraction : 1.)
                             .callback(limited);
     const manifold_tools::Thread_limit limit(threads);
     report["threads"] = limit.threads();

@@ -14,7 +14,8 @@
 namespace manifold_tools {
 
 // At least this many chains of boundary points say holes: closed surfaces
-// sampled by area show 0 or 1, spheres with holes 7 or more.
+// sampled by area show 0 or 1, spheres with holes of 2.8 spacings in radius
+// or more 7 or more (holes under 2.5 spacings: 1 to 3, not always warned).
 constexpr std::size_t chains_that_say_holes = 3;
 
 // The report key "sample_boundary".

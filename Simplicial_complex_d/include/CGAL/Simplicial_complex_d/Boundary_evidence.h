@@ -39,12 +39,15 @@ chains of at least `min_chain` points are kept. The rim of a hole a few
 spacings across is such a chain; on a closed surface sampled uniformly a
 few isolated points have such a gap, and chains of them are rare.
 
-Measured on 2026-12-24 (10^4 points by area, the defaults): 0 or 1 chain on
-closed meshes and seeded closed surfaces (CGAL's elephant, femur, helmet,
-pipe; chains of tori, two linked tori, a knotted tube), 9 to 10 on spheres
-with 4 to 20 holes of 4 to 12 spacings in radius, 9 to 14 on meshes with
-boundary loops (CGAL's lion, polygon_mesh, blobby_3cc), 5 to 6 where a thin
-part looks like an edge (CGAL's cheese and elk).
+Measured on 2026-12-24 (the defaults; 10^4 points by area unless said):
+0 or 1 chain on closed meshes and seeded closed surfaces (CGAL's elephant,
+femur, helmet, pipe; chains of tori, two linked tori, a knotted tube), 9 to
+10 on spheres with 4 to 20 holes of 4 to 12 spacings in radius, 7 on 3000
+points of a sphere with 12 holes of 2.8 spacings, but 1 to 3 on samples
+whose holes are 2.2 to 2.5 spacings in radius (their rims are too short to
+be told from isolated gaps), 9 to 14 on meshes with boundary loops (CGAL's
+lion, polygon_mesh, blobby_3cc), 5 to 6 where a thin part looks like an
+edge (CGAL's cheese and elk).
 
 Returns no chain when there are at most `neighbors` points.
 */

@@ -137,7 +137,7 @@ public:
 
   /*!
   The witness complex at recorded step `step`: kept when it is the last step
-  of the longest plateau, else computed from scratch from the step's
+  of the plateau, else computed from scratch from the step's
   landmarks and relaxation.
   \pre `step < steps().size()`.
   */
@@ -296,8 +296,8 @@ private:
     steps_.push_back(std::move(step));
     if(options_.on_step) options_.on_step(steps_.back(), c);
     const auto start = Clock::now();
-    // The last step of the longest plateau so far is the final plateau's
-    // last step, if that plateau ends here: keep this complex.
+    // The last step of the plateau so far is the final plateau's last
+    // step, if that plateau ends here: keep this complex.
     if(plateau().last_step == steps_.size() - 1) {
       kept_step_ = steps_.size() - 1;
       kept_as_complex_ = options_.complex == Multiscale_complex::lazy || scratch;
@@ -332,7 +332,7 @@ private:
   bool counting_ = false, stopped_ = false;
   std::vector<Scale_step> steps_;
   std::vector<Vertex> landmark_vertices_;
-  // The complex at the last step of the longest plateau so far (kept, not rebuilt).
+  // The complex at the last step of the plateau so far (kept, not rebuilt).
   std::size_t kept_step_ = std::size_t(-1);
   internal::Witness_counts::Members kept_members_;
   Complex kept_complex_;

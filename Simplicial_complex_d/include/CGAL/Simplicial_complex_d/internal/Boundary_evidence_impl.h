@@ -7,13 +7,12 @@
 // Definitions of Simplicial_complex_d/Boundary_evidence.h (see internal/Compiled_functions.h).
 #include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
 #include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
+#include <CGAL/Simplicial_complex_d/internal/Union_find.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <numeric>
 
 namespace CGAL {
 namespace Simplicial_complex_d {
@@ -47,23 +46,18 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Boundary_point_chains boundary_point_chains(con
     boundary[i] = gap > max_gap;
   }
   // Chains: boundary points joined to the boundary points among their 8 nearest neighbors.
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  const std::function<std::size_t(std::size_t)> root = [&](std::size_t x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  internal::Union_find<std::size_t> chains(n);
   for(std::size_t i = 0; i < n; ++i) {
     if(!boundary[i]) continue;
     ++result.boundary_points;
     for(const Neighbor& q : search.nearest_neighbors(i, (std::min)(std::size_t(8), n - 1)))
-      if(boundary[q.index]) parent[root(i)] = root(q.index);
+      if(boundary[q.index]) chains.unite(i, q.index);
   }
   std::vector<std::size_t> size(n, 0);
   for(std::size_t i = 0; i < n; ++i)
-    if(boundary[i]) ++size[root(i)];
+    if(boundary[i]) ++size[chains.root(i)];
   for(std::size_t s : size)
-    if(s >= min_chain && s > 0) result.chains.push_back(s);
+    if(s > 0 && s >= min_chain) result.chains.push_back(s);
   std::sort(result.chains.rbegin(), result.chains.rend());
   return result;
 }
