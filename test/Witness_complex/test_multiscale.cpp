@@ -571,4 +571,12 @@ TEST(Multiscale, DegenerateInput)
   } catch(const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "the intrinsic dimension k must be in [1, 27], got 0");
   }
+  for(const double share : {0., 1.5}) {
+    try {
+      WC::multiscale_witness_reconstruction(WC::Euclidean_metric(one), 10, 2, WC::parameters::finest_plateau_fraction(share));
+      FAIL();
+    } catch(const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "finest_plateau_fraction must be in (0, 1], got " + std::to_string(share));
+    }
+  }
 }

@@ -106,6 +106,8 @@ inline Multiscale_settings checked(const Multiscale_settings& given, int max_dim
     throw std::invalid_argument("the strong witness complex needs a relaxation above 0 (without one it has only vertices)");
   if(o.lazy_nu < 0 || o.lazy_nu > 2)
     throw std::invalid_argument("the lazy witness complex takes nu = 0, 1 or 2, got " + std::to_string(o.lazy_nu));
+  if(!(o.finest_plateau_fraction > 0 && o.finest_plateau_fraction <= 1))
+    throw std::invalid_argument("finest_plateau_fraction must be in (0, 1], got " + std::to_string(o.finest_plateau_fraction));
   if(o.few_landmarks > Witnessed_landmark_sets::max_landmarks)
     throw std::invalid_argument("few_landmarks goes up to " + std::to_string(Witnessed_landmark_sets::max_landmarks) +
                                 ", got " + std::to_string(o.few_landmarks));
