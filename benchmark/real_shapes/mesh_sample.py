@@ -140,6 +140,61 @@ def components_touch(points, component, spacing):
     return False
 
 
+def unresolved_points(v, tris, points, of_triangle, spacing, close=2.0, ball=2.5):
+    """The sample points that have another within `close` spacings which the
+    mesh does not join to them within `ball` spacings (plus the longest edge
+    of the point's triangle, so that coarse triangles still join): two sheets (a thin
+    part, a fold, a gap between components, a bend sharper than the
+    spacing) that the sample cannot tell apart, since a local method sees
+    both as neighbors. Returns a boolean mask."""
+    from scipy.spatial import cKDTree
+    edges = defaultdict(set)
+    for a, b, c in tris:
+        for x, y in ((a, b), (b, c), (c, a)):
+            edges[int(x)].add(int(y)); edges[int(y)].add(int(x))
+    vtree, ptree = cKDTree(v), cKDTree(points)
+    near = ptree.query_ball_point(points, close * spacing)
+    bad = np.zeros(len(points), dtype=bool)
+    for i, others in enumerate(near):
+        mine = {int(x) for x in tris[of_triangle[i]]}
+        pending = [j for j in others if j != i and not (mine & {int(x) for x in tris[of_triangle[j]]})]
+        if not pending:
+            continue
+        corners = v[tris[of_triangle[i]]]
+        longest = max(np.linalg.norm(corners[a] - corners[b]) for a, b in ((0, 1), (1, 2), (2, 0)))
+        allowed = set(int(x) for x in vtree.query_ball_point(points[i], ball * spacing + longest))
+        for j in pending: allowed.update(int(x) for x in tris[of_triangle[j]])
+        allowed.update(mine)
+        seen, stack = set(mine), list(mine)  # the mesh's part within the ball that holds point i
+        while stack:
+            x = stack.pop()
+            for y in edges[x]:
+                if y in allowed and y not in seen:
+                    seen.add(y); stack.append(y)
+        if any(not (seen & {int(x) for x in tris[of_triangle[j]]}) for j in pending):
+            bad[i] = True
+    return bad
+
+
+def sharp_points(v, tris, points, of_triangle, spacing, close=1.5):
+    """The sample points that have another within `close` spacings whose
+    triangle's normal is more than 90 degrees from theirs: the surface bends
+    back (an ear's rim, a fin, a crease sharper than a right angle, folded
+    triangles) within about a spacing, where its reach is below the
+    spacing and no sample of that density resolves it. Returns a boolean mask."""
+    from scipy.spatial import cKDTree
+    a, b, c = v[tris[:, 0]], v[tris[:, 1]], v[tris[:, 2]]
+    face = np.cross(b - a, c - a)
+    face /= np.maximum(np.linalg.norm(face, axis=1), 1e-300)[:, None]
+    normal = face[of_triangle]
+    pairs = cKDTree(points).query_pairs(close * spacing, output_type='ndarray')
+    sharp = np.zeros(len(points), dtype=bool)
+    if len(pairs):
+        back = np.einsum('ij,ij->i', normal[pairs[:, 0]], normal[pairs[:, 1]]) < 0
+        sharp[pairs[back].ravel()] = True
+    return sharp
+
+
 def main():
     import argparse
     p = argparse.ArgumentParser(description=__doc__)

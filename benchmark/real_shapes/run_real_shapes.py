@@ -9,6 +9,12 @@ answer is right. A run is
   right    : a manifold, complete (no inconsistent simplex left, nothing cut
              out), with the mesh's Betti numbers and boundary loops;
   partial  : said so (not a manifold, inconsistencies left or regions cut out);
+  partial, unresolved there: partial, and every region cut out holds
+             points where the sample does not resolve the mesh
+             (mesh_sample.sharp_points(): the surface bends back within 1.5
+             spacings; mesh_sample.unresolved_points(): two sheets within 2
+             spacings that the mesh joins only farther than 2.5): the
+             honest answer where no local method can be right;
   unresolved: the mesh's components touch or cross (closer than half a
              spacing), so the sample is of no manifold; `said` when the
              answer is partial or not a manifold;
@@ -112,7 +118,7 @@ def witness_verdict(row, r, answers, touch, resolved):
 def run_one(tool, name, mesh, args):
     if name.startswith('seeded:'):  # a surface of our own (seeded_shapes.py), its truth known
         pts, t = seeded_shapes.make(name[len('seeded:'):], args.points or 10000, args.seed)
-        touch, v = False, None
+        touch, v, unresolved = False, None, None
         name = name.replace(':', '_')
     else:
         v, tris = mesh_sample.read_off(mesh)
@@ -121,11 +127,13 @@ def run_one(tool, name, mesh, args):
         pass
     elif args.points == 0:
         pts = v[np.unique(tris)]
-        touch = False
+        touch, unresolved = False, None
     else:
         pts, t_of = mesh_sample.sample(v, tris, args.points, args.seed, with_triangles=True)
-        touch = mesh_sample.components_touch(pts, mesh_sample.triangle_components(tris)[t_of],
-                                             math.sqrt(t['area'] / len(pts)))
+        spacing = math.sqrt(t['area'] / len(pts))
+        touch = mesh_sample.components_touch(pts, mesh_sample.triangle_components(tris)[t_of], spacing)
+        unresolved = (mesh_sample.sharp_points(v, tris, pts, t_of, spacing)
+                      | mesh_sample.unresolved_points(v, tris, pts, t_of, spacing))
     n = len(pts)
     os.makedirs(args.work, exist_ok=True)
     xyz = os.path.join(args.work, f'{name}_{args.points}_{args.seed}.xyz')
@@ -138,6 +146,17 @@ def run_one(tool, name, mesh, args):
             vertex = np.zeros_like(v)
             for j in range(3): np.add.at(vertex, tris[:, j], face)
             nrm = vertex[np.unique(tris)]
+        elif args.normals == 'smooth':  # area-weighted vertex normals, interpolated barycentrically
+            vertex = np.zeros_like(v)
+            for j in range(3): np.add.at(vertex, tris[:, j], face)
+            vertex /= np.maximum(np.linalg.norm(vertex, axis=1), 1e-300)[:, None]
+            T = tris[t_of]
+            e1, e2, d = v[T[:, 1]] - v[T[:, 0]], v[T[:, 2]] - v[T[:, 0]], pts - v[T[:, 0]]
+            g = np.einsum('ij,ij->i', e1, e1), np.einsum('ij,ij->i', e1, e2), np.einsum('ij,ij->i', e2, e2)
+            r = np.einsum('ij,ij->i', d, e1), np.einsum('ij,ij->i', d, e2)
+            det = np.maximum(g[0] * g[2] - g[1] ** 2, 1e-300)
+            u, w = (g[2] * r[0] - g[1] * r[1]) / det, (g[0] * r[1] - g[1] * r[0]) / det
+            nrm = (1 - u - w)[:, None] * vertex[T[:, 0]] + u[:, None] * vertex[T[:, 1]] + w[:, None] * vertex[T[:, 2]]
         else:
             nrm = face[t_of]
         nrm = nrm / np.maximum(np.linalg.norm(nrm, axis=1), 1e-300)[:, None]
@@ -157,7 +176,8 @@ def run_one(tool, name, mesh, args):
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
     seconds = time.time() - start
     loops = [l / math.sqrt(t['area'] / n) for l in t['boundary_loop_lengths']]
-    row = {'shape': name, 'points': n, 'truth': t['betti_numbers_z2'], 'truth_loops': t['boundary_loops'],
+    row = {'shape': name, 'points': n,
+           'unresolved_points': int(unresolved.sum()) if unresolved is not None else None, 'truth': t['betti_numbers_z2'], 'truth_loops': t['boundary_loops'],
            'loops_in_spacings': [round(l, 1) for l in loops], 'mesh_manifold': t['manifold'],
            'seconds': round(seconds, 2), 'components_touch': touch}
     if p.returncode != 0 or not os.path.exists(rep):
@@ -179,6 +199,13 @@ def run_one(tool, name, mesh, args):
         row['verdict'] = 'right'
     elif not r['is_manifold'] or not complete:
         row['verdict'] = 'partial'
+        cut = r.get('cut_out', {})
+        regions = cut.get('largest_regions', [])
+        if unresolved is not None and unresolved.any() and regions and len(regions) == cut.get('regions'):
+            from scipy.spatial import cKDTree
+            spots, spacing = cKDTree(pts[unresolved]), math.sqrt(t['area'] / n)
+            if r['is_manifold'] and all(spots.query_ball_point(g['center'], g['radius'] + spacing) for g in regions):
+                row['verdict'] = 'partial, unresolved there'
     else:
         row['verdict'] = 'wrong, warned' if r['warnings'] else 'wrong'
     row['expected'] = answers
@@ -212,7 +239,8 @@ def main():
     p.add_argument('--gudhi-time-limit', type=float, default=30)
     p.add_argument('--normals', default='none',
                    help="none (3 columns), faces (x y z nx ny nz, each point its triangle's normal; the mesh vertices: "
-                        "area-weighted), tilted=DEG (those turned by Gaussian angles of DEG degrees)")
+                        "area-weighted), tilted=DEG (those turned by Gaussian angles of DEG degrees), "
+                        "smooth (area-weighted vertex normals interpolated over the triangle)")
     p.add_argument('shapes', nargs='*')
     args, extra = p.parse_known_args()
     args.extra = extra
