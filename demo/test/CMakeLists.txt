@@ -68,10 +68,11 @@ lab_pixel_test(lab_pixels_disk ${tc_data}/hemisphere_2000.txt "0 inconsistent si
 # A torus with a hole 13 spacings across: inconsistencies are left on its rim.
 lab_pixel_test(lab_pixels_punctured_torus ${tc_data}/punctured_torus_3000.txt
   "[1-9][0-9]* inconsistent simplices .*boundary: [0-9]+ facets.*1 region where the stars disagree \\(simplices each: [0-9]+\\), the largest around" "red;blue")
-# The bunny keeps 3 inconsistent simplices over its ears, a few pixels in
-# the whole view: framed, they fill the picture. Shown alone over the faded
-# rest, the punctured torus's are seen through the surface.
-lab_pixel_test(lab_pixels_bunny_framed ${data}/bunny_5000.off "[1-9][0-9]* inconsistent simplices" "red;problems" --frame-problems)
+# The punctured torus keeps inconsistent simplices on its hole's rim, a few
+# pixels in the whole view: framed, they fill the picture. Shown alone over
+# the faded rest, they are seen through the surface.
+lab_pixel_test(lab_pixels_problems_framed ${tc_data}/punctured_torus_3000.txt "[1-9][0-9]* inconsistent simplices" "red;problems"
+  --frame-problems)
 lab_pixel_test(lab_pixels_only_problems ${tc_data}/punctured_torus_3000.txt "[1-9][0-9]* inconsistent simplices" "red;blue;problems"
   --only-problems)
 # A mesh opens as its vertices, and is sampled by area on request.

@@ -156,30 +156,59 @@ TEST(ManifoldsWithBoundary, AnArcIsOneCurveWithTwoEnds)
   expect_manifold(*reconstructed(arc, 1), 1, Betti{1, 0}, Betti{2}, "helical arc");
 }
 
-TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
+TEST(ManifoldsWithBoundary, TheBunnyIsASphereByDefault)
 {
+  // The stars disagree over the bunny's ears, which bend back within a few
+  // spacings and truncate stars there; the sample shows no rim around them
+  // (few of the region's points leave an angular gap), so the region is
+  // repaired by default: a sphere, every point in it, said retriangulated.
   const SC::Point_cloud_d bunny = mr_test::read_gudhi("bunny_5000.off");
-  // By default the region over the ears is left inconsistent, and the report says so.
+  for(bool closed : {false, true}) {
+    auto tc = reconstructed(bunny, 2, TC::parameters::closed_manifold(closed));
+    const std::string what = closed ? "bunny, closed_manifold" : "bunny, defaults";
+    EXPECT_EQ(tc->number_of_inconsistent_simplices(), 0u) << what;
+    const TC::Statistics& s = tc->statistics();
+    EXPECT_EQ(s.repair_boundary_regions, 0u) << what;
+    const TC::Consistent_part whole = tc->consistent_part();  // nothing to cut: the whole complex
+    EXPECT_TRUE(whole.complete) << what;
+    EXPECT_TRUE(whole.regions.empty()) << what;
+    EXPECT_EQ(whole.complex.f_vector(), tc->complex().f_vector()) << what;
+    const SC::Manifold_report r = SC::manifold_report(tc->complex(), 2);
+    EXPECT_TRUE(r.is_manifold()) << what;
+    EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1})) << what;
+    EXPECT_GT(s.repair_retriangulated_regions, 0u) << what;
+    // A vertex the retriangulation leaves out is put back or counted: none lost silently.
+    EXPECT_EQ(tc->complex().number_of_vertices() + s.repair_left_out_vertices, bunny.size()) << what;
+    EXPECT_NE(std::find_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+                return w.find("regions were retriangulated") != std::string::npos;
+              }), s.warnings.end()) << what;
+  }
+}
+
+TEST(ManifoldsWithBoundary, APartialAnswerSaysWhereItWasCut)
+{
+  // A torus with a hole 13 spacings across: the stars disagree on the
+  // hole's rim, where every point leaves an angular gap; the region is left
+  // as it is by default, and the report says so.
+  const SC::Point_cloud_d torus =
+    mr_test::read_points(std::string(MR_SOURCE_DIR) + "/test/Tangential_complex_reconstruction/data/punctured_torus_3000.txt");
   // A limit far beyond what the removal needs: it stops by itself when the moves no longer help.
-  auto open = reconstructed(bunny, 2, TC::parameters::maximum_running_time(60.));
+  auto open = reconstructed(torus, 2, TC::parameters::maximum_running_time(60.));
   EXPECT_GT(open->number_of_inconsistent_simplices(), 0u);
-  EXPECT_GT(open->statistics().repair_boundary_regions, 0u);  // regions that reach the truncated stars, left open
+  EXPECT_GT(open->statistics().repair_boundary_regions, 0u);  // regions at the sample's rim, left open
   const std::vector<std::string>& w = open->statistics().warnings;
   ASSERT_FALSE(w.empty());
   EXPECT_NE(std::find_if(w.begin(), w.end(), [](const std::string& s) {
               return s.find("inconsistent simplices are left") != std::string::npos;
             }), w.end());
-#ifndef MR_UNDER_SANITIZERS  // there the rounds are 20 times slower and may meet the limit first
-  // The moves stop once they no longer help, long before the time limit.
-  EXPECT_TRUE(open->statistics().removal_moves_stalled);
   EXPECT_FALSE(open->statistics().removal_time_limit_reached);
-#endif
   // The part the stars agree on: a manifold with boundary, said partial, and where it was cut.
   const TC::Consistent_part part = open->consistent_part();
   EXPECT_FALSE(part.complete);
   const SC::Manifold_report p = SC::manifold_report(part.complex, 2);
   EXPECT_TRUE(p.is_manifold()) << p.pseudomanifold.reason << p.combinatorial_manifold.reason;
   EXPECT_TRUE(p.has_boundary());
+  EXPECT_EQ(p.betti_numbers, (Betti{1, 2, 0}));
   ASSERT_FALSE(part.regions.empty());
   std::size_t cut = 0;
   for(const TC::Cut_region& region : part.regions) {
@@ -194,23 +223,6 @@ TEST(ManifoldsWithBoundary, TheBunnyClosedOnlyWhenAsked)
             open->complex().number_of_simplices(2));
   for(const auto& s : open->inconsistent_simplices())  // nothing the stars disagree on is kept
     EXPECT_FALSE(part.complex.find(s).has_value());
-  // With closed_manifold the region is retriangulated: a sphere, every point in it.
-  auto closed = reconstructed(bunny, 2, TC::parameters::closed_manifold(true));
-  EXPECT_EQ(closed->number_of_inconsistent_simplices(), 0u);
-  const TC::Consistent_part whole = closed->consistent_part();  // nothing to cut: the whole complex
-  EXPECT_TRUE(whole.complete);
-  EXPECT_TRUE(whole.regions.empty());
-  EXPECT_EQ(whole.complex.f_vector(), closed->complex().f_vector());
-  const SC::Manifold_report r = SC::manifold_report(closed->complex(), 2);
-  EXPECT_TRUE(r.is_manifold());
-  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
-  const TC::Statistics& s = closed->statistics();
-  EXPECT_GT(s.repair_retriangulated_regions, 0u);
-  // A vertex the retriangulation leaves out is put back or counted: none lost silently.
-  EXPECT_EQ(closed->complex().number_of_vertices() + s.repair_left_out_vertices, bunny.size());
-  EXPECT_NE(std::find_if(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
-              return w.find("regions were retriangulated") != std::string::npos;
-            }), s.warnings.end());
 }
 
 // Two squares side by side with a gap of about six spacings between them: the

@@ -6,6 +6,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Patch_orientability.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
@@ -158,6 +159,35 @@ TEST(HoleFilling, LeftOutVertex)
   TC::internal::Hole_filler lenient(hole, 100, options);
   ASSERT_TRUE(lenient.solve());
   EXPECT_EQ(lenient.chosen(), (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(HoleFilling, AFillingWithACrossCapIsNotOrientable)
+{
+  using TC::internal::is_orientable_patch;
+  using Key = std::vector<std::uint32_t>;
+  // A hexagon 0..5 around a hole: the ring of six triangles to an outer hexagon 6..11.
+  std::vector<Key> ring;
+  for(std::uint32_t i = 0; i < 6; ++i) {
+    const std::uint32_t j = (i + 1) % 6;
+    Key a{i, j, 6 + i}, b{j, 6 + i, 6 + j};
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ring.push_back(a);
+    ring.push_back(b);
+  }
+  // A fan from the center 12 closes it into a disk.
+  std::vector<Key> disk;
+  for(std::uint32_t i = 0; i < 6; ++i) {
+    Key t{i, (i + 1) % 6, 12};
+    std::sort(t.begin(), t.end());
+    disk.push_back(t);
+  }
+  EXPECT_TRUE(is_orientable_patch(ring, disk));
+  // A cross-cap glued in place of the disk: the 5-vertex Moebius band
+  // (i, i+1, i+2 mod 5), whose boundary is one cycle, is not orientable.
+  EXPECT_FALSE(is_orientable_patch({}, {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {0, 3, 4}, {0, 1, 4}})) << "Moebius band";
+  EXPECT_TRUE(is_orientable_patch({}, {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {3, 4, 5}})) << "a strip";
+  EXPECT_FALSE(is_orientable_patch({}, {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}})) << "an edge in three triangles";
 }
 
 TEST(LocalDelaunayFaces, TetrahedronAndItsCenterInR5)

@@ -6,10 +6,8 @@
 
 // Definitions of Simplicial_complex_d/Boundary_evidence.h (see internal/Compiled_functions.h).
 #include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
-#include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
+#include <CGAL/Simplicial_complex_d/internal/Angular_gap.h>
 #include <CGAL/Simplicial_complex_d/internal/Union_find.h>
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -25,26 +23,11 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Boundary_point_chains boundary_point_chains(con
   Boundary_point_chains result;
   const std::size_t n = points.size(), D = points.dimension();
   if(n <= neighbors || neighbors < 3 || D < 2) return result;
-  const double pi = std::acos(-1.), max_gap = gap_degrees * pi / 180;
-  std::vector<char> boundary(n, 0);
-  Eigen::MatrixXd X{Eigen::Index(neighbors), Eigen::Index(D)};
-  internal::Principal_axes pca;
-  std::vector<double> angles(neighbors);
-  for(std::size_t i = 0; i < n; ++i) {
-    const std::vector<Neighbor> nn = search.nearest_neighbors(i, neighbors);
-    const Eigen::Map<const Eigen::RowVectorXd> p(points.point(i), Eigen::Index(D));
-    for(std::size_t r = 0; r < neighbors; ++r)
-      X.row(Eigen::Index(r)) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[r].index), Eigen::Index(D)) - p;
-    const Eigen::MatrixXd centered = X.rowwise() - X.colwise().mean();
-    internal::principal_axes_of_rows(centered, pca, 2);
-    if(pca.axes.cols() < 2) continue;  // a degenerate neighborhood says nothing
-    const Eigen::MatrixXd plane = X * pca.axes.leftCols(2);  // about the point itself
-    for(std::size_t r = 0; r < neighbors; ++r) angles[r] = std::atan2(plane(Eigen::Index(r), 1), plane(Eigen::Index(r), 0));
-    std::sort(angles.begin(), angles.end());
-    double gap = angles.front() + 2 * pi - angles.back();
-    for(std::size_t r = 1; r < neighbors; ++r) gap = (std::max)(gap, angles[r] - angles[r - 1]);
-    boundary[i] = gap > max_gap;
-  }
+  const double max_gap = gap_degrees * std::acos(-1.) / 180;
+  std::vector<char>& boundary = result.is_boundary_point;
+  boundary.assign(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    boundary[i] = internal::neighbors_leave_angular_gap(points, i, search.nearest_neighbors(i, neighbors), max_gap);
   // Chains: boundary points joined to the boundary points among their 8 nearest neighbors.
   internal::Union_find<std::size_t> chains(n);
   for(std::size_t i = 0; i < n; ++i) {

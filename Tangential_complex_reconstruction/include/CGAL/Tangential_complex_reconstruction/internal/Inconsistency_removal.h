@@ -21,6 +21,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Touched_stars.h>
 
+#include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
@@ -114,8 +115,15 @@ private:
                                  ? Rim_resolution()
                                  : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
     // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
+    // Which regions reach the sample's boundary (k = 2): where its points look like boundary points.
+    const std::vector<char> boundary_points =
+      s_.k == 2 && !settings_.closed_manifold
+        ? Simplicial_complex_d::boundary_point_chains(s_.points, *search_).is_boundary_point
+        : std::vector<char>();
+    Repair_settings repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing};
+    repair_settings.boundary_points = &boundary_points;
     Star_repair repairer(s_.points, stars, s_.k, [this, in_time] { return progress_.poll() && in_time(); }, in_time,
-                         Repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing});
+                         repair_settings);
     Repair_outcome result = repairer.run<ConcurrencyTag>(inconsistent);
     outcome.repair_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     if(!progress_.poll()) throw Simplicial_complex_d::Cancelled("inconsistencies");

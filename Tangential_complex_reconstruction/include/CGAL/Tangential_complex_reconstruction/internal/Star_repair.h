@@ -28,6 +28,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_candidates.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Patch_orientability.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
@@ -64,6 +65,9 @@ struct Repair_settings
   // (Statistics::long_simplex_factor): a band around a tube, not a bridge
   // between two sheets.
   const std::vector<double>* squared_spacing = nullptr;
+  // For k = 2, the points that look like boundary points (the core's
+  // boundary_point_chains()); nullptr: every truncated star is at the boundary.
+  const std::vector<char>* boundary_points = nullptr;
 };
 
 class Star_repair
@@ -281,7 +285,8 @@ private:
       if(!filler.solve()) continue;
       std::vector<Simplex_key> chosen;
       for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
-      if(!is_planar_filling(chosen, k_) || (last && !settings_.closed_manifold && !is_local_annulus_or_disks(chosen))) {
+      if(!is_planar_filling(chosen, k_) || !is_orientable_patch(hole.kept, chosen) ||
+         (last && !settings_.closed_manifold && !is_local_annulus_or_disks(chosen))) {
         ++outcome.refused_fillings;
         continue;
       }
@@ -372,13 +377,25 @@ private:
     return true;
   }
 
-  // Whether a vertex of the hole has a truncated star (the hole reaches the
-  // boundary of the sample).
+  // Whether the hole reaches the boundary of the sample: a vertex of the hole
+  // has a truncated star and, when the boundary points are known, at least
+  // half the hole's vertices are such points. A star is truncated at the
+  // boundary (its cells outside left out) but also where the surface bends
+  // back within a few spacings (a flange's edge, an ear's rim), seen
+  // foreshortened from T_p. Measured on CGAL's meshes (10^4 points by area):
+  // the regions at such bends of the elephant, the pipe and the diplodocus
+  // have a quarter to two fifths of their vertices on an angular gap, and
+  // were left unrepaired (partial); the rim of a punctured torus's hole, all.
   bool at_sample_boundary(const Hole& hole) const
   {
     if(!settings_.truncated) return false;
-    return std::any_of(hole.vertices.begin(), hole.vertices.end(),
-                       [&](std::uint32_t v) { return (*settings_.truncated)[v] != 0; });
+    if(std::none_of(hole.vertices.begin(), hole.vertices.end(),
+                    [&](std::uint32_t v) { return (*settings_.truncated)[v] != 0; }))
+      return false;
+    if(!settings_.boundary_points || settings_.boundary_points->empty()) return true;
+    const auto on_gap = std::count_if(hole.vertices.begin(), hole.vertices.end(),
+                                      [&](std::uint32_t v) { return (*settings_.boundary_points)[v] != 0; });
+    return 2 * std::size_t(on_gap) >= hole.vertices.size();
   }
 
   // Candidates from the stars: the most votes first, then the smallest circumradius.

@@ -1,0 +1,60 @@
+// Copyright (c) 2026 The Manifold Reconstruction contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The largest angular gap about a point between the directions to its
+// neighbors on their plane of largest variance (k = 2): over 120 degrees,
+// the point looks like a boundary point (Boundary_evidence.h).
+
+#ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_ANGULAR_GAP_H
+#define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_ANGULAR_GAP_H
+
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Principal_axes.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Simplicial_complex_d {
+namespace internal {
+
+// `angles`: the directions (radians, as std::atan2 gives them), reordered. 2 pi when empty.
+inline double largest_angular_gap(std::vector<double>& angles)
+{
+  const double two_pi = 2 * std::acos(-1.);
+  if(angles.empty()) return two_pi;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + two_pi - angles.back();
+  for(std::size_t r = 1; r < angles.size(); ++r) gap = (std::max)(gap, angles[r] - angles[r - 1]);
+  return gap;
+}
+
+// Whether the neighbors `nn` of point i leave a gap of more than `max_gap`
+// radians about it on their plane; false for a degenerate neighborhood.
+inline bool neighbors_leave_angular_gap(const Point_cloud_d& points, std::size_t i, const std::vector<Neighbor>& nn,
+                                        double max_gap)
+{
+  const Eigen::Index D = Eigen::Index(points.dimension()), m = Eigen::Index(nn.size());
+  if(m < 3 || D < 2) return false;
+  Eigen::MatrixXd X(m, D);
+  const Eigen::Map<const Eigen::RowVectorXd> p(points.point(i), D);
+  for(Eigen::Index r = 0; r < m; ++r)
+    X.row(r) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[std::size_t(r)].index), D) - p;
+  Principal_axes pca;
+  principal_axes_of_rows(X.rowwise() - X.colwise().mean(), pca, 2);
+  if(pca.axes.cols() < 2) return false;
+  const Eigen::MatrixXd plane = X * pca.axes.leftCols(2);  // about the point itself
+  std::vector<double> angles(static_cast<std::size_t>(m));
+  for(Eigen::Index r = 0; r < m; ++r) angles[std::size_t(r)] = std::atan2(plane(r, 1), plane(r, 0));
+  return largest_angular_gap(angles) > max_gap;
+}
+
+} // namespace internal
+} // namespace Simplicial_complex_d
+} // namespace CGAL
+
+#endif // CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_ANGULAR_GAP_H
