@@ -17,13 +17,16 @@ tc_tool_report(torus_report
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;--output;${tc_out}/torus.off"
   "betti_numbers_z2=[1,2,1];is_manifold=ON;is_pseudomanifold=ON;inconsistent_simplices=0;input/points=1307;input/ambient_dimension=3;intrinsic_dimension/source=given;f_vector/0=1307"
   ${tc_out}/torus.off)
-# A sphere without 12 caps 2.8 spacings in radius: the stars close them into a
-# sphere (1 0 1), but the rims are chains of boundary points and a warning
-# says so; the closed torus shows none (sample_boundary/chains 0), and with
-# --closed nothing is looked for (sample_boundary null).
+# A sphere without 12 caps 2.8 spacings in radius (3000 points, rims about
+# 18 spacings long): the stars close them all; the simplices across 3 of
+# them, every vertex on a rim and longer than 3 local spacings, are cut
+# (until 2026-12-25 the answer was a closed sphere, warned of by the rims
+# the sample shows, which a closed answer still is). The closed torus shows
+# none (sample_boundary/chains 0), and with --closed nothing is looked for
+# (sample_boundary null).
 tc_tool_report(closed_over_holes
   "--input;${PROJECT_SOURCE_DIR}/test/Witness_complex/data/sphere_12_holes_3000.txt"
-  "betti_numbers_z2=[1,0,1];is_manifold=ON;has_boundary=OFF;sample_boundary/chains=7;warnings/0=thereconstructionisclosed(Bettinumbers101)butthesampleshowstherimsofholes(7chainsofboundarypoints,thelargestof22,18,17points,whosenearestneighborsleaveanangulargapononeside):holesafewspacingsacrossmayhavebeenfilled(adensersamplemayresolvethem)"
+  "betti_numbers_z2=[1,3,0];is_manifold=ON;has_boundary=ON;boundary/components=4;long_simplices=0;cut_out/long_simplices=10"
   "")
 tc_tool_report(torus_without_rims
   "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off"

@@ -243,7 +243,8 @@ TEST(ManifoldsWithBoundary, LongSimplicesAcrossAGapAreCutOut)
   const TC::Consistent_part kept = tc->consistent_part(true), cut = tc->consistent_part();
   EXPECT_EQ(kept.long_simplices_cut, 0u);
   EXPECT_EQ(kept.complex.f_vector(), tc->complex().f_vector());
-  EXPECT_EQ(cut.long_simplices_cut, tc->statistics().long_simplices);
+  // The long ones, and the shorter ones across the gap with every vertex on its rims.
+  EXPECT_GE(cut.long_simplices_cut, tc->statistics().long_simplices);
   const SC::Manifold_report whole = SC::manifold_report(kept.complex, 2), holed = SC::manifold_report(cut.complex, 2);
   EXPECT_EQ(whole.betti_numbers, (Betti{1, 0, 0}));  // the gap filled over: one disk
   EXPECT_TRUE(holed.is_manifold()) << holed.pseudomanifold.reason << holed.combinatorial_manifold.reason;

@@ -356,18 +356,15 @@ public:
     return c;
   }
 
-  /// The part the stars agree on: without inconsistency, the whole complex less its long simplices (holes they
-  /// would span stay boundary; kept with `keep_long_simplices`); otherwise, not `complete`, a manifold with boundary
+  /// The part the stars agree on: without inconsistency, the whole complex less its long simplices and, for
+  /// `k = 2`, those that span a hole's rim (holes they would span stay boundary; kept with `keep_long_simplices`); otherwise, not `complete`, a manifold with boundary
   /// without the simplices at the inconsistent ones' vertices and at the pinches left, and the regions cut out.
   Consistent_part consistent_part(bool keep_long_simplices = false) const
   {
     CGAL_precondition(computed_);
     const std::size_t w = set_.width();
     std::vector<std::uint32_t> all = internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false);
-    std::vector<char> is_long;
-    if(!keep_long_simplices)
-      for(const std::uint32_t* s : internal::Flat_simplices(all, w))
-        is_long.push_back(internal::is_long_simplex(set_.points, set_.squared_spacing, s, w, Statistics::long_simplex_factor));
+    const std::vector<char> is_long = keep_long_simplices ? std::vector<char>() : internal::cut_simplex_flags(set_, all);
     return internal::consistent_part_of<ConcurrencyTag>(all, set_.inconsistent, w, set_.original(), is_long);
   }
 

@@ -4,11 +4,19 @@
 // Whether a simplex is long: an edge longer than `factor` times the local
 // spacing of its vertices (the largest of their distances to their m-th
 // nearest neighbor, Star_set::squared_spacing). The warnings count them;
-// the repair refuses a retriangulation that joins two rims with them.
+// the repair refuses a retriangulation that joins two rims with them; the
+// consistent part cuts them out, with (k = 2) the shorter ones that span a
+// hole: every vertex on its rim (spanning_simplex_flags()).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LONG_SIMPLEX_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LONG_SIMPLEX_H
 
+#include <CGAL/Tangential_complex_reconstruction/Statistics.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
+
+#include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
+#include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
 #include <algorithm>
@@ -36,6 +44,35 @@ inline bool is_long_simplex(const Simplicial_complex_d::Point_cloud_d& points, c
     }
   }
   return longest2 > factor * factor * spacing2;
+}
+
+// A simplex of a surface (k = 2) spans a hole when its edges reach over
+// this many local spacings and all its vertices look like boundary points
+// (the core's boundary evidence: their neighbors leave an angular gap).
+// The stars of a hole's rim span a hole up to about 8 spacings across with
+// simplices shorter than Statistics::long_simplex_factor: a sphere without
+// 20 caps 4 spacings in radius (10^4 points) kept 7 of them filled.
+constexpr double hole_spanning_factor = 3.;
+
+// For each simplex of `flat` (width k + 1), whether the consistent part
+// cuts it: long, or spanning a hole (see above).
+inline std::vector<char> cut_simplex_flags(const Star_set& set, const std::vector<std::uint32_t>& flat)
+{
+  const std::size_t w = set.width();
+  std::vector<char> rim;
+  if(set.k == 2 && set.size() > 16) {
+    const Simplicial_complex_d::Neighbor_search_d search(set.original());
+    rim = Simplicial_complex_d::boundary_point_chains(set.original(), search).is_boundary_point;
+  }
+  std::vector<char> cut;
+  cut.reserve(flat.size() / w);
+  for(const std::uint32_t* s : Flat_simplices(flat, w)) {
+    bool on_rim = !rim.empty();
+    for(std::size_t a = 0; a < w && on_rim; ++a) on_rim = rim[s[a]] != 0;
+    cut.push_back(is_long_simplex(set.points, set.squared_spacing, s, w,
+                                  on_rim ? hole_spanning_factor : Statistics::long_simplex_factor));
+  }
+  return cut;
 }
 
 } // namespace internal
