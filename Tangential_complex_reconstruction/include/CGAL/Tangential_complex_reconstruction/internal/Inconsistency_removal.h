@@ -116,8 +116,10 @@ private:
                                  : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
     // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     // Which regions reach the sample's boundary (k = 2): where its points look like boundary points.
+    // Only truncated stars ask (at_sample_boundary()): none, no evidence computed.
+    const bool any_truncated = std::find(s_.truncated.begin(), s_.truncated.end(), char(1)) != s_.truncated.end();
     const std::vector<char> boundary_points =
-      s_.k == 2 && !settings_.closed_manifold
+      s_.k == 2 && !settings_.closed_manifold && any_truncated
         ? Simplicial_complex_d::boundary_point_chains(s_.points, *search_).is_boundary_point
         : std::vector<char>();
     Repair_settings repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing};

@@ -59,8 +59,13 @@ constexpr double hole_spanning_factor = 3.;
 inline std::vector<char> cut_simplex_flags(const Star_set& set, const std::vector<std::uint32_t>& flat)
 {
   const std::size_t w = set.width();
+  // The evidence only when some simplex is long enough to span a hole (its cost: about 40 ms for 10^4 points).
+  bool any_spanning = false;
+  if(set.k == 2)
+    for(const std::uint32_t* s : Flat_simplices(flat, w))
+      if(is_long_simplex(set.points, set.squared_spacing, s, w, hole_spanning_factor)) { any_spanning = true; break; }
   std::vector<char> rim;
-  if(set.k == 2 && set.size() > 16) {
+  if(any_spanning && set.size() > 16) {
     const Simplicial_complex_d::Neighbor_search_d search(set.original());
     rim = Simplicial_complex_d::boundary_point_chains(set.original(), search).is_boundary_point;
   }
