@@ -18,6 +18,10 @@ answer is right. A run is
   unresolved: the mesh's components touch or cross (closer than half a
              spacing), so the sample is of no manifold; `said` when the
              answer is partial or not a manifold;
+  right as resolved: a manifold, said complete, with other Betti numbers,
+             but within what the sample resolves (resolved_betti(), as for
+             the witness tool: polygon_mesh's 24 handles and loops die
+             within 2.5 spacings at 10^4 points);
   wrong    : a manifold, said complete, with other Betti numbers or loops
              (`wrong, warned` when a warning comes with it).
 With --peers build/bin/benchmark_real_shape_peers the same sample goes to
@@ -206,8 +210,13 @@ def run_one(tool, name, mesh, args):
             spots, spacing = cKDTree(pts[unresolved]), math.sqrt(t['area'] / n)
             if r['is_manifold'] and all(spots.query_ball_point(g['center'], g['radius'] + spacing) for g in regions):
                 row['verdict'] = 'partial, unresolved there'
-    else:
-        row['verdict'] = 'wrong, warned' if r['warnings'] else 'wrong'
+    else:  # a complete manifold with other Betti numbers: maybe all the sample resolves (as for the witness tool)
+        resolved = resolved_betti(pts, math.sqrt(t['area'] / n))
+        row['resolved'] = resolved
+        if resolved is not None and all(lo <= g <= hi for g, (lo, hi) in zip(r['betti_numbers_z2'], resolved)):
+            row['verdict'] = 'right as resolved'
+        else:
+            row['verdict'] = 'wrong, warned' if r['warnings'] else 'wrong'
     row['expected'] = answers
     if args.peers:
         q = subprocess.run([args.peers, xyz, '--gudhi-time-limit', str(args.gudhi_time_limit)], capture_output=True,
