@@ -114,7 +114,6 @@ private:
     const Rim_resolution rim = settings_.closed_manifold
                                  ? Rim_resolution()
                                  : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
-    // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     // Which regions reach the sample's boundary (k = 2): where its points look like boundary points.
     // Only truncated stars ask (at_sample_boundary()): none, no evidence computed.
     const bool any_truncated = std::find(s_.truncated.begin(), s_.truncated.end(), char(1)) != s_.truncated.end();
@@ -124,6 +123,7 @@ private:
         : std::vector<char>();
     Repair_settings repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing};
     repair_settings.boundary_points = &boundary_points;
+    // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     Star_repair repairer(s_.points, stars, s_.k, [this, in_time] { return progress_.poll() && in_time(); }, in_time,
                          repair_settings);
     Repair_outcome result = repairer.run<ConcurrencyTag>(inconsistent);

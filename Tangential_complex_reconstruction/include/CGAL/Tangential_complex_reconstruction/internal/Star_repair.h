@@ -28,9 +28,9 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_candidates.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
-#include <CGAL/Tangential_complex_reconstruction/internal/Patch_orientability.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Inconsistent_regions.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Patch_orientability.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
