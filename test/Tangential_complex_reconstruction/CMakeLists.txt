@@ -196,8 +196,12 @@ tc_tool_report(crease_normals_left "--input;${tc_cube_normals}"
 tc_tool_report(normals_retried "--input;${CMAKE_CURRENT_SOURCE_DIR}/data/cube_pca15_normals_2000.xyz"
   "tangent_spaces/source=pca;tangent_spaces/retried=ON;tangent_spaces/inconsistent_simplices_left/pca=0;betti_numbers_z2=[1,0,1];is_manifold=ON;complete=ON"
   "" "tangent_spaces/inconsistent_simplices/normals<tangent_spaces/inconsistent_simplices/pca;0<tangent_spaces/inconsistent_simplices_left/normals")
+# Forced, the face normals are used whatever they leave; whether their last
+# region is repaired depends on where the moves stop, which is timed (fail
+# fast: 4 s without progress), so complete or partial depends on the
+# machine's speed (partial here, complete under the sanitizers): not checked.
 tc_tool_report(crease_normals_forced "--input;${tc_cube_normals};--normals;use"
-  "tangent_spaces/source=normals;tangent_spaces/normals_mode=use;complete=OFF" "")
+  "tangent_spaces/source=normals;tangent_spaces/normals_mode=use;tangent_spaces/retried=OFF;is_manifold=ON" "")
 tc_tool_report(normals_ignored "--input;${tc_torus_normals};--normals;ignore"
   "input/normals=ON;tangent_spaces/source=pca;tangent_spaces/why=--normalsignore;betti_numbers_z2=[1,2,1]" "")
 tc_tool_report(no_normals_in_the_file "--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off"
