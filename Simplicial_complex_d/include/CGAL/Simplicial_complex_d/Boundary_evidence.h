@@ -25,8 +25,6 @@ struct Boundary_point_chains
   std::size_t boundary_points = 0;
   /// The sizes of the chains of at least `min_chain` such points, largest first.
   std::vector<std::size_t> chains;
-  /// For each point, whether it is a boundary point (empty when there are at most `neighbors` points).
-  std::vector<char> is_boundary_point;
 };
 
 /*!

@@ -357,8 +357,9 @@ public:
   }
 
   /// The part the stars agree on: without inconsistency, the whole complex less its long simplices and, for
-  /// `k = 2`, those that span a hole's rim (holes they would span stay boundary; kept with `keep_long_simplices`); otherwise, not `complete`, a manifold with boundary
-  /// without the simplices at the inconsistent ones' vertices and at the pinches left, and the regions cut out.
+  /// `k = 2`, those that span a hole's rim (holes they would span stay boundary; kept with `keep_long_simplices`);
+  /// otherwise, not `complete`, a manifold with boundary without the simplices at the inconsistent ones' vertices
+  /// and at the pinches left, and the regions cut out.
   Consistent_part consistent_part(bool keep_long_simplices = false) const
   {
     CGAL_precondition(computed_);

@@ -3,7 +3,8 @@
 //
 // The largest angular gap about a point between the directions to its
 // neighbors on their plane of largest variance (k = 2): over 120 degrees,
-// the point looks like a boundary point (Boundary_evidence.h).
+// the point looks like a boundary point (Boundary_evidence.h; the
+// tangential repair and consistent part ask it of a few points only).
 
 #ifndef CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_ANGULAR_GAP_H
 #define CGAL_SIMPLICIAL_COMPLEX_D_INTERNAL_ANGULAR_GAP_H
@@ -51,6 +52,14 @@ inline bool neighbors_leave_angular_gap(const Point_cloud_d& points, std::size_t
   std::vector<double> angles(static_cast<std::size_t>(m));
   for(Eigen::Index r = 0; r < m; ++r) angles[std::size_t(r)] = std::atan2(plane(r, 1), plane(r, 0));
   return largest_angular_gap(angles) > max_gap;
+}
+
+// Whether point i looks like a boundary point with boundary_point_chains()'s
+// defaults: its 16 nearest neighbors leave a gap of more than 120 degrees.
+inline bool looks_like_boundary_point(const Point_cloud_d& points, const Neighbor_search_d& search, std::size_t i)
+{
+  if(points.size() <= 16) return false;  // as boundary_point_chains(): too few points say nothing
+  return neighbors_leave_angular_gap(points, i, search.nearest_neighbors(i, 16), 120 * std::acos(-1.) / 180);
 }
 
 } // namespace internal

@@ -24,8 +24,7 @@ CGAL_SIMPLICIAL_COMPLEX_D_INLINE Boundary_point_chains boundary_point_chains(con
   const std::size_t n = points.size(), D = points.dimension();
   if(n <= neighbors || neighbors < 3 || D < 2) return result;
   const double max_gap = gap_degrees * std::acos(-1.) / 180;
-  std::vector<char>& boundary = result.is_boundary_point;
-  boundary.assign(n, 0);
+  std::vector<char> boundary(n, 0);
   for(std::size_t i = 0; i < n; ++i)
     boundary[i] = internal::neighbors_leave_angular_gap(points, i, search.nearest_neighbors(i, neighbors), max_gap);
   // Chains: boundary points joined to the boundary points among their 8 nearest neighbors.

@@ -21,9 +21,9 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Touched_stars.h>
 
-#include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
 #include <CGAL/Simplicial_complex_d/Progress.h>
+#include <CGAL/Simplicial_complex_d/internal/Angular_gap.h>
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
 #include <CGAL/Simplicial_complex_d/internal/Random_source.h>
 
@@ -115,14 +115,11 @@ private:
                                  ? Rim_resolution()
                                  : resolve_rim_inconsistencies(stars, s_.truncated, std::size_t(s_.k) + 1, inconsistent);
     // Which regions reach the sample's boundary (k = 2): where its points look like boundary points.
-    // Only truncated stars ask (at_sample_boundary()): none, no evidence computed.
-    const bool any_truncated = std::find(s_.truncated.begin(), s_.truncated.end(), char(1)) != s_.truncated.end();
-    const std::vector<char> boundary_points =
-      s_.k == 2 && !settings_.closed_manifold && any_truncated
-        ? Simplicial_complex_d::boundary_point_chains(s_.points, *search_).is_boundary_point
-        : std::vector<char>();
     Repair_settings repair_settings{settings_.closed_manifold, &s_.truncated, keep_partial, &s_.squared_spacing};
-    repair_settings.boundary_points = &boundary_points;
+    if(s_.k == 2)
+      repair_settings.looks_like_boundary = [this](std::uint32_t v) {
+        return Simplicial_complex_d::internal::looks_like_boundary_point(s_.points, *search_, v);
+      };
     // Regions, and retriangulations (the repair's costly last try), stop at the deadline.
     Star_repair repairer(s_.points, stars, s_.k, [this, in_time] { return progress_.poll() && in_time(); }, in_time,
                          repair_settings);

@@ -6,7 +6,7 @@
 // nearest neighbor, Star_set::squared_spacing). The warnings count them;
 // the repair refuses a retriangulation that joins two rims with them; the
 // consistent part cuts them out, with (k = 2) the shorter ones that span a
-// hole: every vertex on its rim (spanning_simplex_flags()).
+// hole: every vertex on its rim (cut_simplex_flags()).
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LONG_SIMPLEX_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_LONG_SIMPLEX_H
@@ -15,11 +15,12 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
-#include <CGAL/Simplicial_complex_d/Boundary_evidence.h>
 #include <CGAL/Simplicial_complex_d/Neighbor_search_d.h>
+#include <CGAL/Simplicial_complex_d/internal/Angular_gap.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
 #include <algorithm>
+#include <memory>
 #include <cstdint>
 #include <vector>
 
@@ -59,23 +60,22 @@ constexpr double hole_spanning_factor = 3.;
 inline std::vector<char> cut_simplex_flags(const Star_set& set, const std::vector<std::uint32_t>& flat)
 {
   const std::size_t w = set.width();
-  // The evidence only when some simplex is long enough to span a hole (its cost: about 40 ms for 10^4 points).
-  bool any_spanning = false;
-  if(set.k == 2)
-    for(const std::uint32_t* s : Flat_simplices(flat, w))
-      if(is_long_simplex(set.points, set.squared_spacing, s, w, hole_spanning_factor)) { any_spanning = true; break; }
-  std::vector<char> rim;
-  if(any_spanning && set.size() > 16) {
-    const Simplicial_complex_d::Neighbor_search_d search(set.original());
-    rim = Simplicial_complex_d::boundary_point_chains(set.original(), search).is_boundary_point;
-  }
   std::vector<char> cut;
   cut.reserve(flat.size() / w);
+  // The angular gap is asked of the vertices of simplices long enough to span a hole, once each.
+  std::unique_ptr<Simplicial_complex_d::Neighbor_search_d> search;
+  std::vector<signed char> on_rim(set.k == 2 ? set.size() : 0, -1);
+  auto rim = [&](std::uint32_t v) {
+    if(on_rim[v] < 0) {
+      if(!search) search = std::make_unique<Simplicial_complex_d::Neighbor_search_d>(set.original());
+      on_rim[v] = Simplicial_complex_d::internal::looks_like_boundary_point(set.original(), *search, v) ? 1 : 0;
+    }
+    return on_rim[v] == 1;
+  };
   for(const std::uint32_t* s : Flat_simplices(flat, w)) {
-    bool on_rim = !rim.empty();
-    for(std::size_t a = 0; a < w && on_rim; ++a) on_rim = rim[s[a]] != 0;
-    cut.push_back(is_long_simplex(set.points, set.squared_spacing, s, w,
-                                  on_rim ? hole_spanning_factor : Statistics::long_simplex_factor));
+    bool spans = set.k == 2 && is_long_simplex(set.points, set.squared_spacing, s, w, hole_spanning_factor);
+    for(std::size_t a = 0; a < w && spans; ++a) spans = rim(s[a]);
+    cut.push_back(spans || is_long_simplex(set.points, set.squared_spacing, s, w, Statistics::long_simplex_factor));
   }
   return cut;
 }

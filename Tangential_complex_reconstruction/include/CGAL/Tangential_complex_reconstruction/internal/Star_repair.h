@@ -65,9 +65,10 @@ struct Repair_settings
   // (Statistics::long_simplex_factor): a band around a tube, not a bridge
   // between two sheets.
   const std::vector<double>* squared_spacing = nullptr;
-  // For k = 2, the points that look like boundary points (the core's
-  // boundary_point_chains()); nullptr: every truncated star is at the boundary.
-  const std::vector<char>* boundary_points = nullptr;
+  // For k = 2, whether a point looks like a boundary point (the core's
+  // angular gap, internal/Angular_gap.h), asked of the vertices of holes
+  // with a truncated star only; empty: every truncated star is at the boundary.
+  std::function<bool(std::uint32_t)> looks_like_boundary;
 };
 
 class Star_repair
@@ -392,9 +393,8 @@ private:
     if(std::none_of(hole.vertices.begin(), hole.vertices.end(),
                     [&](std::uint32_t v) { return (*settings_.truncated)[v] != 0; }))
       return false;
-    if(!settings_.boundary_points || settings_.boundary_points->empty()) return true;
-    const auto on_gap = std::count_if(hole.vertices.begin(), hole.vertices.end(),
-                                      [&](std::uint32_t v) { return (*settings_.boundary_points)[v] != 0; });
+    if(!settings_.looks_like_boundary) return true;
+    const auto on_gap = std::count_if(hole.vertices.begin(), hole.vertices.end(), settings_.looks_like_boundary);
     return 2 * std::size_t(on_gap) >= hole.vertices.size();
   }
 
