@@ -26,7 +26,6 @@
 #include <boost/container/small_vector.hpp>
 
 #include <algorithm>
-#include <bitset>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -149,7 +148,20 @@ private:
       if(gone) changes.dropped.push_back({std::uint32_t(popcount(g->positions)), g->index});
       else kept.push_back({now, g->index});
     }
-    std::sort(kept.begin(), kept.end());
+    // The kept simplex of some positions: for lists of up to 8 landmarks
+    // (most), a direct table of the 256 sets; else a binary search.
+    const bool direct = list_size_ <= 8;
+    std::uint8_t kept_of[256];  // 1 + the rank of the kept simplex of a set, 0 for none
+    if(direct) {
+      std::fill(kept_of, kept_of + 256, std::uint8_t(0));
+      for(std::size_t r = 0; r < kept.size(); ++r) kept_of[kept[r].first] = std::uint8_t(r + 1);
+    }
+    else std::sort(kept.begin(), kept.end());
+    auto find_kept = [&](std::uint32_t positions) -> std::size_t {
+      if(direct) return std::size_t(kept_of[positions]) - 1;
+      const auto it = std::lower_bound(kept.begin(), kept.end(), std::make_pair(positions, Witness_counts::Index(0)));
+      return it != kept.end() && it->first == positions ? std::size_t(it - kept.begin()) : npos_kept;
+    };
     boost::container::small_vector<char, 64> reused(kept.size(), 0);
     boost::container::small_vector<Given, 64> given;
     bool gives_new = false;
@@ -157,10 +169,10 @@ private:
       std::uint32_t positions = 0;
       for(std::size_t i = 0; i < size; ++i) positions |= std::uint32_t(1) << p[i];
       if(!(positions & fresh)) {
-        const auto it = std::lower_bound(kept.begin(), kept.end(), std::make_pair(positions, Witness_counts::Index(0)));
-        if(it != kept.end() && it->first == positions && !reused[std::size_t(it - kept.begin())]) {
-          reused[std::size_t(it - kept.begin())] = 1;
-          given.push_back({it->second, positions, value});
+        const std::size_t r = find_kept(positions);
+        if(r != npos_kept && !reused[r]) {
+          reused[r] = 1;
+          given.push_back({kept[r].second, positions, value});
           return;
         }
       }
@@ -171,7 +183,8 @@ private:
       if(!reused[r]) changes.dropped.push_back({std::uint32_t(popcount(kept[r].first)), kept[r].second});
     for(std::size_t k = 0; k < list_size_; ++k) seen[k] = k < list.size() ? list[k].landmark : none;
     std::sort(given.begin(), given.end(), [](const Given& a, const Given& b) { return a.value < b.value; });
-    std::copy(given.begin(), given.end(), resize_row(w, given.size()));
+    Given* row = resize_row(w, given.size());
+    for(std::size_t e = 0; e < given.size(); ++e) row[e] = given[e];  // a few entries: no memmove call
     remember_largest(w);
     if(!gives_new) return;
     // The new simplices' sorted vertices, in the order of the row.
@@ -184,7 +197,7 @@ private:
       std::size_t size = 0;
       for(std::uint32_t b = given[e].positions; b; b &= b - 1) v[size++] = ids[count_trailing_zeros(b)];
       std::sort(v, v + size);
-      changes.vertices.insert(changes.vertices.end(), v, v + size);
+      for(std::size_t i = 0; i < size; ++i) changes.vertices.push_back(v[i]);
     }
   }
 
@@ -228,7 +241,14 @@ private:
     return long_[w].data();
   }
 
-  static std::size_t popcount(std::uint32_t b) { return std::bitset<32>(b).count(); }
+  // Bit tricks: std::bitset's count calls a library function unless the
+  // target has a popcount instruction.
+  static std::size_t popcount(std::uint32_t b)
+  {
+    b = b - ((b >> 1) & 0x55555555u);
+    b = (b & 0x33333333u) + ((b >> 2) & 0x33333333u);
+    return std::size_t((((b + (b >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
+  }
   // Of `b != 0`.
   static std::size_t count_trailing_zeros(std::uint32_t b)
   {
@@ -245,6 +265,7 @@ private:
   static constexpr std::size_t shrink_chunk_size = 4096;  // witnesses a task of the shrink scans
   static constexpr std::size_t row_width = 16;  // enough for 80% of the redos of the benchmark's flat torus
   static constexpr std::uint8_t in_long = 255;
+  static constexpr std::size_t npos_kept = ~std::size_t(0);
   std::vector<Given> rows_;
   std::vector<std::uint8_t> row_size_;
   std::vector<std::vector<Given>> long_;

@@ -48,7 +48,7 @@ public:
     std::uint64_t h = 0;
     for(std::size_t k = 0; k < size; ++k) h = (h + v[k]) * 0x9E3779B97F4A7C15ull;
     Index& recent = level.recent[std::size_t(h >> 52)];
-    if(recent != Table::npos && std::equal(v, v + size, level.table.vertices(recent))) return recent;
+    if(recent != Table::npos && same_vertices(v, level.table.vertices(recent), size)) return recent;
     const auto inserted = level.table.insert(v);
     recent = inserted.first;
     if(!inserted.second) return inserted.first;
@@ -186,6 +186,14 @@ public:
   }
 
 private:
+  // A loop, not std::equal: that calls memcmp, slow for the few vertices of a simplex.
+  static bool same_vertices(const Vertex* a, const Vertex* b, std::size_t size)
+  {
+    for(std::size_t k = 0; k < size; ++k)
+      if(a[k] != b[k]) return false;
+    return true;
+  }
+
   struct Level
   {
     explicit Level(std::size_t width) : table(width), recent(std::size_t(1) << 12, Table::npos) {}
