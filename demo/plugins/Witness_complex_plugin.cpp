@@ -80,14 +80,19 @@ private:
       return;
     }
     WC::Multiscale_result r;
-    auto metric = std::make_unique<WC::Euclidean_metric>(*input);
+    std::unique_ptr<SC::Point_cloud_d> witnesses;
+    std::unique_ptr<WC::Euclidean_metric> metric;
     std::unique_ptr<Reconstruction> reconstruction;
     std::optional<manifold_tools::Surface_choice> surface;
     std::optional<SC::Boundary_point_chains> rims;  // for a closed k = 2 answer: the sample's evidence of holes
     QElapsedTimer timer;
     timer.start();
     const QString error = run_in_worker(main_window_, "Witness complex of " + item->name(), [&](const SC::Progress_callback& callback) {
-      reconstruction = std::make_unique<Reconstruction>(*metric, s.k + 1, parameters_of(s, callback));
+      // As the tool: witnesses added on the tangent planes, landmarks among the sample's points.
+      witnesses = std::make_unique<SC::Point_cloud_d>(WC::tangent_plane_witnesses<CGAL::Parallel_tag>(
+          *input, s.k, WC::default_tangent_plane_witnesses_per_point(n, std::size_t(s.landmarks))));
+      metric = std::make_unique<WC::Euclidean_metric>(*witnesses);
+      reconstruction = std::make_unique<Reconstruction>(*metric, s.k + 1, parameters_of(s, callback).landmark_candidates(n));
       reconstruction->insert_landmarks(std::size_t(s.landmarks));
       if(reconstruction->stopped()) throw SC::Cancelled("landmarks");
       r = reconstruction->result();
@@ -95,7 +100,8 @@ private:
         std::vector<double> weights;
         surface = manifold_tools::choose_surface(*metric, r, false, [&](const std::vector<std::size_t>& at, double radius)
                                                                        -> const std::vector<double>& {
-          weights = WC::weighted_witness_complex(*metric, at, 2, manifold_tools::plateau_weighting(s.relaxation, radius, callback).parameters()).weights;
+          weights = WC::weighted_witness_complex(WC::Euclidean_metric(*input), at, 2,
+                                                 manifold_tools::plateau_weighting(s.relaxation, radius, callback).parameters()).weights;
           return weights;
         });
       }
@@ -121,6 +127,7 @@ private:
     result_ = std::move(r);
     reconstruction_ = std::move(reconstruction);  // before its metric: it refers to it
     metric_ = std::move(metric);
+    witnesses_ = std::move(witnesses);  // after the metric that refers to them
     name_ = item->name();
     item->set_visible(false);  // the landmarks and the complex show it
     scene_->item_changed(scene_->main_selection_index());
@@ -236,6 +243,7 @@ private:
   WC::Multiscale_result result_;
   // The run the steps come from (it finds the complex of any step); it refers to metric_.
   std::unique_ptr<WC::Euclidean_metric> metric_;
+  std::unique_ptr<SC::Point_cloud_d> witnesses_;  // the metric's points: the sample's and the added witnesses
   std::unique_ptr<Reconstruction> reconstruction_;
   QString name_;
   // The complex and landmark items shown (the scene owns them).

@@ -84,17 +84,17 @@ set_tests_properties(lab_sample_mesh_by_area PROPERTIES
 
 # For k = 2 the surface at the plateau's landmarks is shown, as the tool writes it.
 lab_run_test(lab_witness_sphere witness ${data}/sphere3D_2646.off
-  "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from.*surface of sphere3D_2646.off at the plateau's 119 landmarks: f-vector 119 351 234, Z/2 Betti numbers 1 0 1, a combinatorial 2-manifold, boundary: none")
+  "witness complex of sphere3D_2646.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 0 1 from.*surface of sphere3D_2646.off at the plateau's 200 landmarks: f-vector 200 594 396, Z/2 Betti numbers 1 0 1, a combinatorial 2-manifold, boundary: none")
 # tore3D_1307 (tube radius 0.3, 1307 points): the longest run is the coarse
-# 1 1 0 (the solid torus's), the finer torus 1 2 1 less than half as long; the
-# demo takes the finest long plateau, as the tool does, says so, and shows
-# the torus's surface.
+# 1 1 0 (the solid torus's), the finer torus 1 2 1 60% as long; the demo
+# takes the finest long plateau, as the tool does, says so, and shows the
+# torus's surface.
 # A sphere without 12 small caps: the plateau is the closed sphere's, and the
 # warning the tool gives says that the sample shows the rims of holes.
 lab_run_test(lab_witness_closed_over_holes witness ${PROJECT_SOURCE_DIR}/test/Witness_complex/data/sphere_12_holes_3000.txt
   "plateau Z/2 Betti numbers 1 0 1 from .*warning: witness complex of sphere_12_holes_3000.txt: the reconstruction is closed \\(Betti numbers 1 0 1\\) but the sample shows the rims of holes \\(7 chains of boundary points")
 lab_run_test(lab_witness_torus witness ${data}/tore3D_1307.off
-  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 1 0 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers, the finer taken, 43% as long as the coarser: 1 2 1 \\(landmarks 73 to 113, length 0.26\\) and 1 1 0 \\(landmarks 12 to 47, length 0.61\\).*surface of tore3D_1307.off at the plateau's [0-9]+ landmarks: f-vector [0-9 ]+, Z/2 Betti numbers 1 2 1, a combinatorial 2-manifold, boundary: none")
+  "witness complex of tore3D_1307.off: weak, k = 2, 200 landmarks, [0-9]+ scales recorded, plateau Z/2 Betti numbers 1 2 1 from [0-9]+ to [0-9]+ landmarks \\(length [0-9.]+ in log scale\\), runner-up 1 1 0 from .*warning: witness complex of tore3D_1307.off: two plateaus with different Betti numbers, the finer taken, 60% as long as the coarser: 1 2 1 \\(landmarks 93 to 200, length 0.40\\) and 1 1 0 \\(landmarks 10 to 55, length 0.67\\).*surface of tore3D_1307.off at the plateau's [0-9]+ landmarks: f-vector [0-9 ]+, Z/2 Betti numbers 1 2 1, a combinatorial 2-manifold, boundary: none")
 
 # A band 0.02 wide: k = 1 is estimated and the dimension warning shown, as in
 # the tools (no screenshot check: a curve's complex is not shaded).

@@ -233,7 +233,7 @@ private Q_SLOTS:
     QCOMPARE(window.scene().number_of_items(), 4);
     QVERIFY(window.scene().item(2)->name().endsWith("landmarks (plateau)"));
     QVERIFY(!window.scene().item(2)->visible());
-    QCOMPARE(window.scene().item(3)->name(), QString("surface of sphere3D_2646.off at the plateau's 119 landmarks"));
+    QCOMPARE(window.scene().item(3)->name(), QString("surface of sphere3D_2646.off at the plateau's 200 landmarks"));
     QVERIFY(window.scene().item(3)->visible());
     plot->resize(600, 200);
     QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, QPoint(42, 100));  // the left end: the first step

@@ -19,6 +19,7 @@
 #include "../common/plateau_surface.h"
 #include "../common/seconds_since.h"
 #include "../common/thread_limit.h"
+#include "../common/whole_number.h"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -43,7 +44,8 @@ using manifold_tools::since;
 
 int main(int argc, char** argv)
 {
-  std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output, plateau_choice = "finest";
+  std::string input, dimension, complex_kind = "weak", report_path, plot, csv, output, plateau_choice = "finest",
+              added_witnesses = "auto";
   std::size_t max_landmarks = 1000;
   double relaxation = -1, growth = 0, time_limit = 0;
   int threads = 0;
@@ -61,6 +63,7 @@ int main(int argc, char** argv)
     ("growth", po::value(&growth), "record the Betti numbers each time the landmarks grow by this fraction (default 0: every insertion)")
     ("closed", po::bool_switch(&closed), "a hint, not needed for a right answer: the manifold has no boundary, so the plateau is chosen among the runs whose Betti numbers satisfy Z/2 Poincare duality (b_i = b_(k-i), b_0 >= 1)")
     ("plateau", po::value(&plateau_choice), "finest (default: the finest run at least 40% as long as the longest, the manifold's own homology; coarser runs are its offsets') or longest")
+    ("added-witnesses", po::value(&added_witnesses), "witnesses added per point on its local tangent plane, landmarks staying sample points: 'auto' (default: enough for 100 witnesses per landmark, at most 9) or a number (0: the sample alone)")
     ("time-limit", po::value(&time_limit), "stop inserting landmarks (and weighting them) after this many seconds, checked at each percent of the work; the steps so far give the plateau (default 0: none)")
     ("weighted", po::bool_switch(&weighted), "reconstruct with sliver-removing weights at the plateau's landmarks: for k = 2 the surface from the weighted witness filtration, otherwise the weighted witness complex (--complex weak only)")
     ("report,r", po::value(&report_path), "write a JSON report")
@@ -92,6 +95,8 @@ int main(int argc, char** argv)
     if(!(growth >= 0)) throw po::error("--growth must be at least 0");
     if(vm.count("threads") && threads < 1) throw po::error("--threads must be at least 1");
     if(!(time_limit >= 0) || !std::isfinite(time_limit)) throw po::error("--time-limit must be a number of seconds, at least 0");
+    if(added_witnesses != "auto" && !(manifold_tools::whole_number(added_witnesses).value_or(-1) >= 0))
+      throw po::error("--added-witnesses must be 'auto' or a whole number at least 0, got '" + added_witnesses + "'");
   } catch(const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << " (see --help)\n";
     return 2;
@@ -123,7 +128,21 @@ int main(int argc, char** argv)
       max_landmarks = points.size();
     }
     auto t = std::chrono::steady_clock::now();
-    const WC::Euclidean_metric metric(points);
+    const manifold_tools::Thread_limit limit(threads);
+    report["threads"] = limit.threads();
+    // More witnesses than the sample's points, near the manifold: finer landmark sets are witnessed.
+    const std::size_t per_point = added_witnesses == "auto"
+                                    ? WC::default_tangent_plane_witnesses_per_point(points.size(), max_landmarks)
+                                    : std::size_t(*manifold_tools::whole_number(added_witnesses));
+    const SC::Point_cloud_d witnesses = [&] {
+#ifdef CGAL_LINKED_WITH_TBB
+      if(limit.threads() > 1) return WC::tangent_plane_witnesses<CGAL::Parallel_tag>(points, k, per_point);
+#endif
+      return WC::tangent_plane_witnesses(points, k, per_point);
+    }();
+    report["witnesses"] = {{"sample", points.size()}, {"added_per_point", per_point}, {"total", witnesses.size()},
+                           {"added", added_witnesses == "auto" ? "auto" : "given"}};
+    const WC::Euclidean_metric metric(witnesses), sample_metric(points);
     const WC::Multiscale_complex kind = complex_kind == "strong" ? WC::Multiscale_complex::strong
                                         : complex_kind == "lazy" ? WC::Multiscale_complex::lazy
                                                                  : WC::Multiscale_complex::weak;
@@ -145,9 +164,8 @@ int main(int argc, char** argv)
                             .lazy_nu(lazy_nu)
                             .coarse_cone_fraction(coarse_cone_fraction)
                             .finest_plateau_fraction(plateau_choice == "finest" ? WC::Plateau_rule().finest_fraction : 1.)
+                            .landmark_candidates(points.size())
                             .callback(limited);
-    const manifold_tools::Thread_limit limit(threads);
-    report["threads"] = limit.threads();
     WC::Multiscale_result r = [&] {
 #ifdef CGAL_LINKED_WITH_TBB
       if(limit.threads() > 1)
@@ -166,7 +184,9 @@ int main(int argc, char** argv)
     const auto weights_at = [&](const std::vector<std::size_t>& landmarks, double radius) -> const std::vector<double>& {
       if(weighted_landmarks != landmarks.size()) {  // landmarks are a prefix: their number tells them
         weighting = manifold_tools::plateau_weighting(relaxation, radius, limited);
-        w = WC::weighted_witness_complex(metric, landmarks, k, weighting.parameters());
+        // The sample's points witness the weights: the added ones make the search ten times longer (and
+        // on the 3-sphere of GUDHI's S3_in_R4_2k_uniform.off, at 93 landmarks, no better).
+        w = WC::weighted_witness_complex(sample_metric, landmarks, k, weighting.parameters());
         weighted_landmarks = landmarks.size();
       }
       return w.weights;

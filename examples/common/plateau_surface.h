@@ -28,6 +28,7 @@ namespace manifold_tools {
 struct Tried_surface
 {
   bool weighted = false;
+  std::size_t landmarks = 0;  // the plateau's step it was extracted at
   CGAL::Witness_complex::Witness_surface_result surface;
   CGAL::Simplicial_complex_d::Manifold_report checks;
 };
@@ -82,26 +83,66 @@ inline std::size_t betti_distance(std::vector<std::size_t> a, std::vector<std::s
 // the weighted surface is not tried.
 constexpr std::size_t weights_may_repair = 4;
 
-// `weights()` gives the landmarks' weights, computed only when needed;
-// `weighted_only`: the user asked for the weighted surface.
+// A scale to extract a surface at: the first landmarks of a step, and the
+// largest filtration value (squared units).
+struct Surface_scale
+{
+  std::size_t landmarks = 0;
+  double max_value = 0;
+};
+
+// The scales of a plateau's steps tried, in order: its last step, its first,
+// its middle one. Every step of a plateau has its Betti numbers, but its
+// surface need not: on a chain of five rings (tubes 3 spacings thick, 10^4
+// points and 9 tangent-plane witnesses each) the last step's surface has
+// one handle too many and the first step's is right.
+inline std::vector<Surface_scale> plateau_scales(const CGAL::Witness_complex::Multiscale_result& r,
+                                                 const CGAL::Witness_complex::Betti_plateau& p)
+{
+  std::vector<Surface_scale> scales;
+  for(std::size_t step : {p.last_step, p.first_step, (p.first_step + p.last_step) / 2}) {
+    if(step >= r.steps.size() || !std::isfinite(r.steps[step].radius) || r.steps[step].landmarks < 3) continue;
+    const Surface_scale s{r.steps[step].landmarks, 4 * r.steps[step].radius * r.steps[step].radius};
+    if(std::none_of(scales.begin(), scales.end(), [&](const Surface_scale& t) { return t.landmarks == s.landmarks; }))
+      scales.push_back(s);
+  }
+  return scales;
+}
+
+// The first surface that is a manifold with the plateau's Betti numbers
+// `betti`: extracted at each of `scales` in turn, then with weights at the
+// first; `weights(landmarks)` gives those landmarks' weights, computed only
+// when needed; `weighted_only`: the user asked for the weighted surface (at
+// the first scale). `landmarks`: all of them, in order.
 template <class Metric, class Weights>
-Plateau_surface plateau_surface(const Metric& metric, const std::vector<std::size_t>& landmarks, double max_value,
-                                const std::vector<std::size_t>& betti, bool weighted_only, const Weights& weights)
+Plateau_surface plateau_surface(const Metric& metric, const std::vector<std::size_t>& landmarks,
+                                const std::vector<Surface_scale>& scales, const std::vector<std::size_t>& betti,
+                                bool weighted_only, const Weights& weights)
 {
   namespace WC = CGAL::Witness_complex;
   Plateau_surface p;
-  for(bool weighted : {false, true}) {
-    if(weighted_only && !weighted) continue;
-    Tried_surface t;
-    t.weighted = weighted;
-    t.surface = weighted ? WC::weighted_witness_surface(metric, landmarks, weights(), max_value)
-                         : WC::witness_surface(metric, landmarks, max_value);
+  if(scales.empty()) return p;
+  auto first = [&](std::size_t m) { return std::vector<std::size_t>(landmarks.begin(), landmarks.begin() + std::ptrdiff_t(m)); };
+  auto tried = [&](Tried_surface t) {
     t.checks = CGAL::Simplicial_complex_d::manifold_report(t.surface.complex, 2);
     p.found = t.checks.is_manifold() && t.checks.betti_numbers == betti;
-    const bool hopeless = betti_distance(t.checks.betti_numbers, betti) > weights_may_repair;
     p.tried.push_back(std::move(t));
-    if(p.found || hopeless) break;
-  }
+    return p.found;
+  };
+  if(!weighted_only)
+    for(const Surface_scale& s : scales) {
+      Tried_surface t;
+      t.landmarks = s.landmarks;
+      t.surface = WC::witness_surface(metric, first(s.landmarks), s.max_value);
+      if(tried(std::move(t))) return p;
+    }
+  // The weights move triangles locally: from the first scale's surface, tried only when near.
+  if(!weighted_only && betti_distance(p.tried.front().checks.betti_numbers, betti) > weights_may_repair) return p;
+  Tried_surface t;
+  t.weighted = true;
+  t.landmarks = scales.front().landmarks;
+  t.surface = WC::weighted_witness_surface(metric, first(t.landmarks), weights(first(t.landmarks)), scales.front().max_value);
+  tried(std::move(t));
   return p;
 }
 
@@ -134,9 +175,10 @@ Surface_choice choose_surface(const Metric& metric, const CGAL::Witness_complex:
                               const WeightsAt& weights_at)
 {
   const auto at = [&](const CGAL::Witness_complex::Betti_plateau& p) {
-    const std::vector<std::size_t> landmarks(r.landmarks.begin(), r.landmarks.begin() + std::ptrdiff_t(p.landmarks_to));
-    return plateau_surface(metric, landmarks, 4 * p.radius_to * p.radius_to, p.betti_numbers, weighted_only,
-                           [&]() -> const std::vector<double>& { return weights_at(landmarks, p.radius_to); });
+    return plateau_surface(metric, r.landmarks, plateau_scales(r, p), p.betti_numbers, weighted_only,
+                           [&](const std::vector<std::size_t>& landmarks) -> const std::vector<double>& {
+                             return weights_at(landmarks, p.radius_to);
+                           });
   };
   Surface_choice c;
   c.surface = at(r.plateau);
@@ -171,7 +213,8 @@ inline nlohmann::json plateau_surface_json(const Plateau_surface& p)
   const Tried_surface& s = p.tried.back();
   nlohmann::json tried = nlohmann::json::array();
   for(const Tried_surface& t : p.tried)
-    tried.push_back({{"weighted", t.weighted}, {"betti_numbers_z2", t.checks.betti_numbers}, {"is_manifold", t.checks.is_manifold()}});
+    tried.push_back({{"weighted", t.weighted}, {"landmarks", t.landmarks}, {"betti_numbers_z2", t.checks.betti_numbers},
+                     {"is_manifold", t.checks.is_manifold()}});
   return {{"weighted", s.weighted}, {"f_vector", s.surface.complex.f_vector()}, {"betti_numbers_z2", s.checks.betti_numbers},
           {"is_manifold", s.checks.is_manifold()}, {"has_boundary", s.checks.has_boundary()},
           {"boundary_betti_numbers_z2", s.checks.boundary_betti_numbers}, {"candidates", s.surface.candidates},
@@ -196,9 +239,12 @@ inline std::string plateau_surface_warning(const Plateau_surface& p, const std::
   if(p.tried.size() == 1)
     return std::string("the surface extracted from the ") + (p.tried[0].weighted ? "weighted " : "") +
            "witness filtration at the plateau's landmarks has the Betti numbers " + surface_betti_text(p.tried[0]) + tail;
-  return "the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing "
-         "weights, have the Betti numbers " +
-         surface_betti_text(p.tried[0]) + " and " + surface_betti_text(p.tried[1]) + tail;
+  std::string each;
+  for(const Tried_surface& t : p.tried)
+    each += (each.empty() ? "" : ", ") + surface_betti_text(t) + " at " + std::to_string(t.landmarks) + " landmarks" +
+            (t.weighted ? " with weights" : "");
+  return "the surfaces extracted from the witness filtration at the plateau's steps (and with sliver-removing weights) "
+         "have the Betti numbers " + each + tail;
 }
 
 // How the witness complex closes holes (closed_over_holes_warning()).

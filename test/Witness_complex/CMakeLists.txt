@@ -1,6 +1,6 @@
 mr_add_gtest(test_witness_complex Witness_complex test_landmarks.cpp test_weak_witness_complex.cpp test_multiscale.cpp test_plateau.cpp
              test_witness_filtration.cpp
-             test_weighted_witness_complex.cpp test_witness_surface.cpp)
+             test_weighted_witness_complex.cpp test_witness_surface.cpp test_tangent_plane_witnesses.cpp)
 
 # The command-line tool: its JSON report, diagram files and errors.
 set(wc_tool $<TARGET_FILE:reconstruct_with_witness_complex>)
@@ -21,11 +21,13 @@ function(wc_tool_report name)
   endif()
 endfunction()
 # The sphere: the complex written is the surface extracted from the witness
-# filtration at the plateau's 119 landmarks, a closed 2-manifold (V - E + F = 2).
+# filtration at the plateau's 200 landmarks, a closed 2-manifold (V - E + F = 2).
+# (With the sample alone as witnesses the plateau ended at 119 landmarks: the
+# witnesses added on the tangent planes keep finer landmarks a sphere.)
 wc_tool_report(witness_tool_sphere_report
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
   ARGS -k 2 --max-landmarks 200 --growth 0.02 --betti-csv ${wc_out}/sphere.csv --betti-plot ${wc_out}/sphere.svg --output ${wc_out}/sphere.txt
-  CHECKS "plateau/betti_numbers_z2=[1,0,1]" "landmarks=200" "input/points=2646" "input/ambient_dimension=3" "intrinsic_dimension/source=given" "complex/kind=weak" "complex/relaxed=ON" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/f_vector=[119,351,234]" "surface/is_the_output=ON" "surface/unused_landmarks=0" "surface/has_boundary=OFF"
+  CHECKS "plateau/betti_numbers_z2=[1,0,1]" "landmarks=200" "input/points=2646" "input/ambient_dimension=3" "intrinsic_dimension/source=given" "complex/kind=weak" "complex/relaxed=ON" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/f_vector=[200,594,396]" "surface/is_the_output=ON" "surface/unused_landmarks=0" "surface/has_boundary=OFF" "witnesses/sample=2646" "witnesses/added_per_point=7" "witnesses/total=21168"
   FILES "${wc_out}/sphere.csv" "${wc_out}/sphere.svg" "${wc_out}/sphere.txt")
 # CGAL's .xyz with normals: points of R^3 (not R^6), the normals reported.
 wc_tool_report(witness_tool_xyz_with_normals FAST
@@ -63,44 +65,48 @@ wc_tool_report(witness_tool_dimension_warning FAST
   CHECKS "intrinsic_dimension/value=1" "intrinsic_dimension/by_neighbors/20=1" "warnings/0=theestimateddimensiondiffersbetweenscales:2with10neighbors,1with20,1with40(k=1,theestimateat20neighbors,isused)")
 # --weighted at the sphere's plateau: the weights remove slivers from the
 # weighted witness complex, and the file written is the surface from the
-# weighted witness filtration, a closed 2-manifold on the 119 landmarks.
+# weighted witness filtration, a closed 2-manifold on the 200 landmarks.
 wc_tool_report(witness_tool_sphere_weighted
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/sphere3D_2646.off
   ARGS -k 2 --max-landmarks 200 --growth 0.02 --weighted --output ${wc_out}/sphere_weighted.txt
-  CHECKS "plateau/betti_numbers_z2=[1,0,1]" "complex/weighted=ON" "weighted/passes=3" "plateau/landmarks_to=119" "weighted/landmarks=119" "reconstruction/f_vector/0=119" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/complex=surfacefromtheweightedwitnessfiltrationattheplateau'slandmarks" "surface/weighted=ON" "surface/is_the_output=ON" "surface/tried/0/weighted=ON"
+  CHECKS "plateau/betti_numbers_z2=[1,0,1]" "complex/weighted=ON" "weighted/passes=3" "plateau/landmarks_to=200" "weighted/landmarks=200" "reconstruction/f_vector/0=200" "reconstruction/betti_numbers_z2=[1,0,1]" "reconstruction/is_manifold=ON" "reconstruction/complex=surfacefromtheweightedwitnessfiltrationattheplateau'slandmarks" "surface/weighted=ON" "surface/is_the_output=ON" "surface/tried/0/weighted=ON"
   LESS "weighted/slivers<weighted/slivers_without_weights"
   FILES "${wc_out}/sphere_weighted.txt")
 # The planar grid's 12 landmarks give a closed pillow (1 0 1) for a disk:
 # the weighted surface disagrees with the plateau's 1 0 0, the tool warns
-# and hands out the plateau's complex.
+# and hands out the plateau's complex (the sample alone witnessing: with the
+# added witnesses the grid has a fine plateau, witness_tool_planar_grid_disk).
 add_test(NAME witness_tool_weighted_warns
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet;--weighted" -DEXPECTED_EXIT=0
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet;--weighted;--added-witnesses;0" -DEXPECTED_EXIT=0
           "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surface extracted from the weighted witness filtration at the plateau's landmarks has the Betti numbers 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 # GUDHI's tore3D_1307.off: the longest run is the solid torus's (1 1 0,
-# landmarks 12 to 47), the finer torus 1 2 1 (72 to 113) 43% as long: the
+# landmarks 10 to 55), the finer torus 1 2 1 (92 to 278) 83% as long: the
 # finest plateau is the torus, its surface handed out (a closed 2-manifold,
 # V - E + F = 0), the solid torus the runner-up, and a warning says so.
 wc_tool_report(witness_tool_torus_finest_plateau FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
   ARGS -k 2
-  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/rule=finest" "plateau/taken_by_surfaces=OFF" "plateau/landmarks_from=72" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/0=twoplateauswithdifferentBettinumbers,thefinertaken,45%aslongasthecoarser:121(landmarks72to113,length0.28)and110(landmarks12to47,length0.61)")
+  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/rule=finest" "plateau/taken_by_surfaces=OFF" "plateau/landmarks_from=92" "plateau/landmarks_to=278" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=55" "reconstruction/f_vector=[278,834,556]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/0=twoplateauswithdifferentBettinumbers,thefinertaken,83%aslongasthecoarser:121(landmarks92to278,length0.56)and110(landmarks10to55,length0.67)")
 # With --plateau longest the plateau is the solid torus's 1 1 0; the surfaces
 # at its landmarks and at the runner-up's are tori, so the runner-up 1 2 1 is
 # taken and its surface handed out; the report and a warning say so.
 wc_tool_report(witness_tool_torus_runner_up_taken FAST
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off
   ARGS -k 2 --plateau longest
-  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/taken_by_surfaces=ON" "plateau/landmarks_to=113" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=47" "reconstruction/f_vector=[113,339,226]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/1=thelongestplateau,110(landmarks12to47),isnoclosedsurface'sandhasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisaclosed2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(72to113),takenastheplateau")
+  CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/taken_by_surfaces=ON" "plateau/landmarks_to=278" "runner_up/betti_numbers_z2=[1,1,0]" "runner_up/landmarks_to=55" "reconstruction/f_vector=[278,834,556]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "warnings/1=thelongestplateau,110(landmarks10to55),isnoclosedsurface'sandhasnosurfacewithitsBettinumbers:thesurfaceatitslandmarksisaclosed2-manifoldwiththerunner-up's121,andsoistheoneattherunner-up'slandmarks(92to278),takenastheplateau")
 set_tests_properties(witness_tool_weighted_warns PROPERTIES LABELS fast)
 # For k = 3 --weighted hands out the weighted witness complex: on the
 # 3-sphere at the plateau's 26 landmarks it has the Betti numbers 1 0 0 1,
 # with fewer slivers than without weights but some left, and the warning
-# says that the witnesses are too few for the theory's guarantee.
+# says that the witnesses are too few for the theory's guarantee (the sample
+# alone witnessing: with the added witnesses the plateau runs to 93
+# landmarks, where the weighted complex, witnessed by the sample, fails and
+# a warning says so).
 wc_tool_report(witness_tool_three_sphere_weighted
   INPUT ${PROJECT_SOURCE_DIR}/data/gudhi/S3_in_R4_2k_uniform.off
-  ARGS -k 3 --max-landmarks 100 --weighted
+  ARGS -k 3 --max-landmarks 100 --weighted --added-witnesses 0
   CHECKS "plateau/betti_numbers_z2=[1,0,0,1]" "reconstruction/complex=weightedwitnesscomplexattheplateau'slandmarks" "reconstruction/betti_numbers_z2=[1,0,0,1]" "weighted/landmarks=26" "warnings/1=theweightedwitnesscomplexkeeps187ofthe292sliverstherearewithoutweights:theguaranteeofBoissonnat,GuibasandOudotneedswitnessesmuchdenserthanthe76perlandmarkhere"
   LESS "weighted/slivers<weighted/slivers_without_weights")
 # The strong and lazy complexes on the same sphere: the same plateau.
@@ -135,14 +141,21 @@ wc_tool_report(witness_tool_klein_bottle
   ARGS -k 2 --max-landmarks 6000 --growth 0.02 --relaxation 1
   CHECKS "plateau/betti_numbers_z2=[1,2,1]" "plateau/closed_manifold_betti=ON" "complex/closed=OFF" "input/ambient_dimension=5" "reconstruction/betti_numbers_z2=[1,2,1]"
   LESS "plateau/landmarks_from<plateau/landmarks_to")
-# The planar grid (64 points) has no fine plateau: the coarse start is the
-# plateau, and the warnings say so.
+# The planar grid (64 points), witnessed by its points alone, has no fine
+# plateau: the coarse start is the plateau, and the warnings say so.
 add_test(NAME witness_tool_warnings
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
-          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surfaces extracted from the witness filtration at the plateau's landmarks, without and with sliver-removing weights, have the Betti numbers 1 0 1 (a manifold) and 1 0 1 (a manifold), not the plateau's 1 0 0: the complex handed out is the plateau's\n"
+          "-DARGS=--input;${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off;-k;2;--quiet;--added-witnesses;0" -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: the plateau's complexes are nearly cones over one landmark (cone fraction at least 0.50), and the finer steps hold no plateau: the landmarks are too few to sample the manifold (allow more, or give a denser sample)\nreconstruct_with_witness_complex: warning: the plateau holds 12 landmarks only\nreconstruct_with_witness_complex: warning: the surfaces extracted from the witness filtration at the plateau's steps (and with sliver-removing weights) have the Betti numbers 1 0 1 (a manifold) at 12 landmarks, 1 0 1 (a manifold) at 7 landmarks, 1 0 1 (a manifold) at 12 landmarks with weights, not the plateau's 1 0 0: the complex handed out is the plateau's\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_warnings PROPERTIES LABELS fast)
+# With the default witnesses added on the tangent planes (9 a point) the
+# same grid has a fine plateau, a disk: the surface at its last step (40
+# landmarks) is no manifold, the one at its first (24) is the disk, handed out.
+wc_tool_report(witness_tool_planar_grid_disk FAST
+  INPUT ${PROJECT_SOURCE_DIR}/test/degenerate_input/planar_grid.off
+  ARGS -k 2
+  CHECKS "witnesses/added_per_point=9" "witnesses/total=640" "plateau/betti_numbers_z2=[1,0,0]" "plateau/landmarks_from=24" "plateau/landmarks_to=40" "reconstruction/betti_numbers_z2=[1,0,0]" "reconstruction/is_manifold=ON" "surface/is_the_output=ON" "surface/tried/0/landmarks=40" "surface/tried/0/is_manifold=OFF" "surface/tried/1/landmarks=24" "surface/has_boundary=ON")
 # Collinear points have no step with duality in dimension 2: a warning, and the longest run.
 add_test(NAME witness_tool_closed_without_dual_step
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
@@ -209,9 +222,11 @@ wc_tool_error(dimension_not_below_ambient "the intrinsic dimension k = 3 must be
 add_test(NAME witness_tool_more_landmarks_than_points
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${wc_tool}
           "-DARGS=--input;${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off;-k;2;-m;5000;--growth;0.05;--quiet" -DEXPECTED_EXIT=0
-          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: the longest plateau, 1 1 0 (landmarks 12 to 47), is no closed surface's and has no surface with its Betti numbers: the surface at its landmarks is a closed 2-manifold with the runner-up's 1 2 1, and so is the one at the runner-up's landmarks (74 to 108), taken as the plateau\n"
+          "-DEXPECTED_STDERR=reconstruct_with_witness_complex: warning: --max-landmarks 5000 is more than the 1307 points: at most 1307 landmarks\nreconstruct_with_witness_complex: warning: two plateaus with different Betti numbers, the finer taken, 83% as long as the coarser: 1 2 1 (landmarks 92 to 273, length 0.55) and 1 1 0 (landmarks 10 to 53, length 0.66)\n"
           -P ${PROJECT_SOURCE_DIR}/cmake/check_command_output.cmake)
 set_tests_properties(witness_tool_more_landmarks_than_points PROPERTIES LABELS fast)
+wc_tool_error(bad_added_witnesses "--added-witnesses must be 'auto' or a whole number at least 0, got '-1' (see --help)"
+              --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --added-witnesses -1)
 wc_tool_error(bad_time_limit "--time-limit must be a number of seconds, at least 0 (see --help)"
               --input ${PROJECT_SOURCE_DIR}/data/gudhi/tore3D_1307.off -k 2 --time-limit -1)
 # The time limit stops the insertions; the steps so far give the plateau and the files.

@@ -16,6 +16,7 @@
 #include <CGAL/Witness_complex/Multiscale_witness_reconstruction.h>
 #include <CGAL/Witness_complex/Nearest_landmarks.h>
 #include <CGAL/Witness_complex/Relaxed_witness_complex.h>
+#include <CGAL/Witness_complex/Tangent_plane_witnesses.h>
 #include <CGAL/Witness_complex/Weak_witness_complex.h>
 #include <CGAL/Witness_complex/Weighted_witness_complex.h>
 #include <CGAL/Witness_complex/Weighted_witness_filtration.h>

@@ -107,6 +107,14 @@ steps found from scratch share their pass over the witnesses by chunks of
     \cgalParamType{`std::size_t`, at most 20}
     \cgalParamDefault{16}
   \cgalParamNEnd
+  \cgalParamNBegin{landmark_candidates}
+    \cgalParamDescription{only the first `n` points may be landmarks: when a later point `i` is the farthest from
+      the landmarks, its source `i mod n` is inserted (the points `tangent_plane_witnesses()` adds after a
+      sample's), or the farthest of the first `n` when that one is a landmark already; a step's scale stays the
+      farthest point's distance}
+    \cgalParamType{`std::size_t`, at least 1}
+    \cgalParamDefault{all the points}
+  \cgalParamNEnd
   \cgalParamNBegin{callback}
     \cgalParamDescription{called with the progress of the phase `"landmarks"` (landmarks inserted, out of
       `max_landmarks`) about a hundred times; returning `false` stops the reconstruction, the steps so far kept

@@ -70,7 +70,12 @@ public:
       table_(renumbered_, internal::multiscale_list_size(max_dimension, options_)),
       contributions_(metric.number_of_points(), table_.list_size()),
       few_(options_.complex == Multiscale_complex::lazy ? 0 : options_.few_landmarks)
-  {}
+  {
+    if(options_.landmark_candidates < metric.number_of_points()) {
+      table_.set_landmark_candidates(options_.landmark_candidates);
+      is_landmark_.assign(metric.number_of_points(), 0);
+    }
+  }
 
   Multiscale_witness_reconstruction(const Multiscale_witness_reconstruction&) = delete;
   Multiscale_witness_reconstruction& operator=(const Multiscale_witness_reconstruction&) = delete;
@@ -183,7 +188,8 @@ private:
     r.steps = steps_;
     r.plateau = plateau();
     r.runner_up = runner_up_plateau(steps_, r.plateau, rule_);
-    r.warnings = plateau_warnings(steps_, r.plateau, r.runner_up, max_dimension_, metric_.number_of_points(), rule_);
+    r.warnings = plateau_warnings(steps_, r.plateau, r.runner_up, max_dimension_,
+                                  (std::min)(metric_.number_of_points(), options_.landmark_candidates), rule_);
     r.landmarks = landmarks();
     r.stopped = stopped_;
     r.timings = timings_;
@@ -223,14 +229,30 @@ private:
     timings_.nearest_landmark_lists += seconds_since(start);
     start = Clock::now();
     std::tie(next_, radius_) = table_.farthest();
+    if(!is_landmark_.empty() && radius_ > 0) next_candidate();
     timings_.landmark_selection += seconds_since(start);
     const std::size_t n = metric_.number_of_points(), m = number_of_landmarks();
-    if(position == 0 && n > 1 && radius_ <= 0)
-      throw std::invalid_argument("all " + std::to_string(n) + " points are at distance 0 from each other (identical, or "
+    if(position == 0 && n > 1 && radius_ == 0)  // (the points that may be landmarks: with witnesses added, the sample's)
+      throw std::invalid_argument("all " + std::to_string((std::min)(n, options_.landmark_candidates)) + " points are at distance 0 from each other (identical, or "
                                   "too close for squared distances in double precision): nothing to reconstruct");
     if(internal::growth_due(options_.growth, m, recorded_at_) || m == max_landmarks || radius_ <= 0)
       record_step(chosen_radius);
     return true;
+  }
+
+  // With `landmark_candidates`: the farthest point `next_` stands for its
+  // source, point `i mod n` of the `n` candidates (the layout of
+  // tangent_plane_witnesses()), unless that one is a landmark already: then
+  // the farthest candidate. The scale stays the farthest point's distance.
+  void next_candidate()
+  {
+    is_landmark_[table_.landmarks().back()] = 1;
+    const std::size_t n = options_.landmark_candidates, o = renumbered_.original(next_);
+    if(o >= n) next_ = renumbered_.renumbered(o % n);
+    if(!is_landmark_[next_]) return;
+    const std::pair<std::size_t, double> c = table_.farthest_candidate();
+    if(c.second > 0) next_ = c.first;
+    else radius_ = -1;  // every candidate is a landmark (or at distance 0 from one): no insertion left
   }
 
   // The step just reached, of insertion radius `chosen_radius`.
@@ -332,6 +354,7 @@ private:
   bool counting_ = false, stopped_ = false;
   std::vector<Scale_step> steps_;
   std::vector<Vertex> landmark_vertices_;
+  std::vector<char> is_landmark_;  // with `landmark_candidates` only
   // The complex at the last step of the plateau so far (kept, not rebuilt).
   std::size_t kept_step_ = std::size_t(-1);
   internal::Witness_counts::Members kept_members_;

@@ -21,6 +21,7 @@ enum closed_manifold_t { closed_manifold };
 enum coarse_cone_fraction_t { coarse_cone_fraction };
 enum finest_plateau_fraction_t { finest_plateau_fraction };
 enum few_landmarks_t { few_landmarks };
+enum landmark_candidates_t { landmark_candidates };
 enum step_callback_t { step_callback };
 enum max_relative_weight_t { max_relative_weight };
 enum sliver_bound_t { sliver_bound };
@@ -45,6 +46,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_SCD_CHAINED_PARAMETER(internal_np::coarse_cone_fraction_t, coarse_cone_fraction)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::finest_plateau_fraction_t, finest_plateau_fraction)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
+  CGAL_SCD_CHAINED_PARAMETER(internal_np::landmark_candidates_t, landmark_candidates)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::step_callback_t, step_callback)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::max_relative_weight_t, max_relative_weight)
   CGAL_SCD_CHAINED_PARAMETER(internal_np::sliver_bound_t, sliver_bound)
@@ -86,6 +88,11 @@ CGAL_SCD_NAMED_PARAMETER(internal_np::finest_plateau_fraction_t, finest_plateau_
 /// A `std::size_t` up to 20: up to this many landmarks, each recorded step's weak or strong complex is found
 /// from scratch, in one pass over the witnesses; the results do not depend on it.
 CGAL_SCD_NAMED_PARAMETER(internal_np::few_landmarks_t, few_landmarks)
+/// A `std::size_t` `n`, at least 1: only the first `n` points may be landmarks. When a later point `i` is the
+/// farthest from the landmarks, its source `i mod n` is inserted (the layout of `tangent_plane_witnesses()`),
+/// or the farthest of the first `n` when that one is a landmark already; the step's scale is the farthest
+/// point's distance. Default: all the points.
+CGAL_SCD_NAMED_PARAMETER(internal_np::landmark_candidates_t, landmark_candidates)
 /// Called at each recorded step with the step and its complex: a
 /// `std::function<void(const Scale_step&, const Simplicial_complex_d::Abstract_simplicial_complex&)>`.
 CGAL_SCD_NAMED_PARAMETER(internal_np::step_callback_t, step_callback)

@@ -130,6 +130,14 @@ public:
     return touched;
   }
 
+  /// Marks the points of index below `n` (in the metric's own numbering) as
+  /// the candidates of `farthest_candidate()`.
+  void set_landmark_candidates(std::size_t n)
+  {
+    candidates_ = n;
+    for(std::size_t l = 0; l < cells_.size(); ++l) update(l);
+  }
+
   /// The nearest landmarks of witness `w`, sorted.
   const std::vector<Landmark_distance>& nearest(std::size_t w) const { return lists_[w]; }
   /// Number of witnesses.
@@ -142,16 +150,11 @@ public:
   /// The witness farthest from the landmarks (the smallest index among
   /// equally far ones) and its distance to them; `{0, infinity}` before the
   /// first insertion.
-  std::pair<std::size_t, double> farthest() const
-  {
-    if(cells_.empty()) return {0, std::numeric_limits<double>::infinity()};
-    std::pair<std::size_t, double> best{0, -1.};
-    for(const Cell& cell : cells_)
-      if(!cell.members.empty() && (cell.far_distance > best.second ||
-                                   (cell.far_distance == best.second && earlier(cell.far_witness, best.first))))
-        best = {cell.far_witness, cell.far_distance};
-    return best;
-  }
+  std::pair<std::size_t, double> farthest() const { return farthest_of(false); }
+
+  /// The same among the candidates (`set_landmark_candidates()`, all the
+  /// points by default); `{0, -1}` when none is left.
+  std::pair<std::size_t, double> farthest_candidate() const { return farthest_of(true); }
 
   /// Distances evaluated so far (what the pruning saves shows here).
   std::size_t distance_evaluations() const { return distance_evaluations_; }
@@ -162,9 +165,22 @@ private:
   {
     std::vector<std::uint32_t> members;
     double reach = 0;            // max over members of d(w, l) + d(w, last entry); infinite while a list is short
-    double far_distance = -1;    // max over members of d(w, l)
-    std::size_t far_witness = 0; // the smallest member at that distance
+    // Over all the members [0], over the candidates [1]:
+    double far_distance[2] = {-1, -1};  // max of d(w, l) (-1: none)
+    std::size_t far_witness[2] = {0, 0};  // the smallest member at that distance
   };
+
+  std::pair<std::size_t, double> farthest_of(bool candidate) const
+  {
+    if(cells_.empty()) return {0, std::numeric_limits<double>::infinity()};
+    std::pair<std::size_t, double> best{0, -1.};
+    for(const Cell& cell : cells_) {
+      const double d = cell.far_distance[candidate];
+      const std::size_t w = cell.far_witness[candidate];
+      if(!cell.members.empty() && d >= 0 && (d > best.second || (d == best.second && earlier(w, best.first)))) best = {w, d};
+    }
+    return best;
+  }
 
   // Ties go to the smallest index the user gave.
   bool earlier(std::size_t v, std::size_t w) const { return internal::tie_index(metric_, v) < internal::tie_index(metric_, w); }
@@ -173,15 +189,21 @@ private:
   {
     Cell& cell = cells_[l];
     cell.reach = 0;
-    cell.far_distance = -1;
+    for(int c = 0; c < 2; ++c) {
+      cell.far_distance[c] = -1;
+      cell.far_witness[c] = 0;
+    }
     for(std::uint32_t w : cell.members) {
       const std::vector<Landmark_distance>& list = lists_[w];
       const double near = list.front().distance;
       cell.reach = (std::max)(cell.reach, list.size() < size_ ? std::numeric_limits<double>::infinity()
                                                                 : near + list.back().distance);
-      if(near > cell.far_distance || (near == cell.far_distance && earlier(w, cell.far_witness))) {
-        cell.far_distance = near;
-        cell.far_witness = w;
+      for(int c = 0; c < 2; ++c) {
+        if(c == 1 && internal::tie_index(metric_, w) >= candidates_) break;
+        if(near > cell.far_distance[c] || (near == cell.far_distance[c] && earlier(w, cell.far_witness[c]))) {
+          cell.far_distance[c] = near;
+          cell.far_witness[c] = w;
+        }
       }
     }
   }
@@ -192,6 +214,7 @@ private:
   std::vector<std::size_t> landmarks_;
   std::vector<Cell> cells_;
   bool prune_;
+  std::size_t candidates_ = std::numeric_limits<std::size_t>::max();  // points that may be landmarks
   std::size_t distance_evaluations_ = 0;
 };
 

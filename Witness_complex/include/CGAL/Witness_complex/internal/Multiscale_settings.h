@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 
 namespace CGAL {
 namespace Witness_complex {
@@ -54,6 +55,9 @@ struct Multiscale_settings
   // by witness. The results do not depend on it; 0 updates the counts from
   // the first landmark. The lazy complex always updates them.
   std::size_t few_landmarks = 16;
+  // Only the first this many points (in the metric's numbering) may be
+  // landmarks; the others only witness.
+  std::size_t landmark_candidates = std::numeric_limits<std::size_t>::max();
   // Called with the progress of the phase `"landmarks"` (landmarks
   // inserted, out of the maximum) about a hundred times; returning `false`
   // stops the reconstruction, the steps so far kept.
@@ -80,6 +84,7 @@ Multiscale_settings multiscale_settings(const NamedParameters& np)
   s.coarse_cone_fraction = rule.coarse_cone_fraction;
   s.finest_plateau_fraction = rule.finest_fraction;
   s.few_landmarks = choose_parameter(get_parameter(np, internal_np::few_landmarks), s.few_landmarks);
+  s.landmark_candidates = choose_parameter(get_parameter(np, internal_np::landmark_candidates), s.landmark_candidates);
   s.callback = choose_parameter(get_parameter(np, internal_np::progress_callback), Simplicial_complex_d::Progress_callback());
   s.on_step = choose_parameter(get_parameter(np, internal_np::step_callback), decltype(s.on_step)());
   return s;

@@ -112,6 +112,7 @@ inline Multiscale_settings checked(const Multiscale_settings& given, int max_dim
     throw std::invalid_argument("few_landmarks goes up to " + std::to_string(Witnessed_landmark_sets::max_landmarks) +
                                 ", got " + std::to_string(o.few_landmarks));
   if(n == 0) throw std::invalid_argument("multi-scale reconstruction needs at least one point");
+  if(o.landmark_candidates == 0) throw std::invalid_argument("landmark_candidates must be at least 1, got 0");
   if(multiscale_list_size(max_dimension, o) > 32)
     throw std::invalid_argument("multi-scale reconstruction goes up to max_dimension 28, got " + std::to_string(max_dimension));
   return o;

@@ -36,6 +36,7 @@ public:
   double distance(std::size_t i, std::size_t j) const { return metric_.distance(i, j); }
   bool satisfies_triangle_inequality() const { return internal::satisfies_triangle_inequality(metric_); }
   std::size_t original(std::size_t i) const { return i; }
+  std::size_t renumbered(std::size_t original) const { return original; }
 
 private:
   const Metric& metric_;
@@ -48,15 +49,24 @@ class Renumbered_metric<Euclidean_metric>
 {
 public:
   explicit Renumbered_metric(const Euclidean_metric& metric)
-    : original_(order_from_0(metric.points())), points_(copy_in_order(metric.points(), original_)), metric_(points_) {}
+    : original_(order_from_0(metric.points())), renumbered_(inverse(original_)), points_(copy_in_order(metric.points(), original_)),
+      metric_(points_) {}
   Renumbered_metric(const Renumbered_metric&) = delete;  // `metric_` refers to `points_`
   Renumbered_metric& operator=(const Renumbered_metric&) = delete;
 
   std::size_t number_of_points() const { return points_.size(); }
   double distance(std::size_t i, std::size_t j) const { return metric_.distance(i, j); }
   std::size_t original(std::size_t i) const { return original_[i]; }
+  std::size_t renumbered(std::size_t original) const { return renumbered_[original]; }
 
 private:
+  static std::vector<std::uint32_t> inverse(const std::vector<std::uint32_t>& order)
+  {
+    std::vector<std::uint32_t> inv(order.size());
+    for(std::size_t i = 0; i < order.size(); ++i) inv[order[i]] = std::uint32_t(i);
+    return inv;
+  }
+
   // The Hilbert order, turned to start at point 0.
   static std::vector<std::uint32_t> order_from_0(const Simplicial_complex_d::Point_cloud_d& points)
   {
@@ -76,7 +86,7 @@ private:
     return copy;
   }
 
-  std::vector<std::uint32_t> original_;
+  std::vector<std::uint32_t> original_, renumbered_;
   Simplicial_complex_d::Point_cloud_d points_;
   Euclidean_metric metric_;
 };
