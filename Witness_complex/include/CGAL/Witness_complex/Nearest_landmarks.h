@@ -154,7 +154,7 @@ public:
 
   /// The same among the candidates (`set_landmark_candidates()`, all the
   /// points by default); `{0, -1}` when none is left.
-  std::pair<std::size_t, double> farthest_candidate() const { return farthest_of(true); }
+  std::pair<std::size_t, double> farthest_candidate() const { return farthest_of(restricted()); }
 
   /// Distances evaluated so far (what the pruning saves shows here).
   std::size_t distance_evaluations() const { return distance_evaluations_; }
@@ -182,6 +182,8 @@ private:
     return best;
   }
 
+  bool restricted() const { return candidates_ != std::numeric_limits<std::size_t>::max(); }
+
   // Ties go to the smallest index the user gave.
   bool earlier(std::size_t v, std::size_t w) const { return internal::tie_index(metric_, v) < internal::tie_index(metric_, w); }
 
@@ -199,7 +201,7 @@ private:
       cell.reach = (std::max)(cell.reach, list.size() < size_ ? std::numeric_limits<double>::infinity()
                                                                 : near + list.back().distance);
       for(int c = 0; c < 2; ++c) {
-        if(c == 1 && internal::tie_index(metric_, w) >= candidates_) break;
+        if(c == 1 && (!restricted() || internal::tie_index(metric_, w) >= candidates_)) break;  // [1] only when restricted
         if(near > cell.far_distance[c] || (near == cell.far_distance[c] && earlier(w, cell.far_witness[c]))) {
           cell.far_distance[c] = near;
           cell.far_witness[c] = w;
