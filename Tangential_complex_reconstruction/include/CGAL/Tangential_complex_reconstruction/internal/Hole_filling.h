@@ -110,7 +110,7 @@ class Hole_filler
 public:
   Hole_filler(const Hole& hole, std::size_t node_limit, Hole_filling_options options = {})
     : hole_(hole), options_(options), node_limit_(node_limit), chosen_(hole.candidates.size(), 0),
-      facets_(hole.candidates.size())
+      links_close_(hole.candidates.size(), -1), facets_(hole.candidates.size())
   {
     for(const Simplex_key& s : hole.kept)
       for(const Simplex_key& f : facets_of(s))
@@ -164,10 +164,13 @@ private:
     for(const auto* f : facets_[c])
       if(f->second.degree >= 2) return false;
     if(!options_.check_links_on_choice) return true;
-    set_chosen(c, true);
-    const bool possible = links_can_close(c);
-    set_chosen(c, false);
-    return possible;
+    // Cached: only a choice at one of c's vertices changes the answer (see set_chosen()).
+    if(links_close_[c] < 0) {
+      set_chosen(c, true, false);
+      links_close_[c] = links_can_close(c) ? 1 : 0;
+      set_chosen(c, false, false);
+    }
+    return links_close_[c] == 1;
   }
 
   // Whether the links of c's vertices can still become spheres: a part of a
@@ -206,9 +209,14 @@ private:
     return true;
   }
 
-  void set_chosen(std::size_t c, bool on)
+  // With `forget`, the cached answers of links_can_close() at c's vertices
+  // are dropped (not for the trial choices of usable(), undone at once).
+  void set_chosen(std::size_t c, bool on, bool forget = true)
   {
     chosen_[c] = on;
+    if(forget && options_.check_links_on_choice)
+      for(std::uint32_t v : hole_.candidates[c])
+        for(std::size_t d : candidates_at_.at(v)) links_close_[d] = -1;
     for(auto* f : facets_[c]) {
       int& d = f->second.degree;
       d += on ? 1 : -1;
@@ -311,6 +319,7 @@ private:
   Hole_filling_options options_;
   std::size_t node_limit_, nodes_ = 0;
   std::vector<char> chosen_;
+  std::vector<signed char> links_close_;  // links_can_close() of each candidate: -1 not known
   std::map<Simplex_key, Face> faces_;  // the faces with all their vertices in the hole
   std::vector<std::vector<std::pair<const Simplex_key, Face>*>> facets_;  // of each candidate
   std::set<Simplex_key> open_;         // faces in exactly one k-simplex
