@@ -72,13 +72,7 @@ public:
   CGAL_SIMPLICIAL_COMPLEX_D_INLINE std::vector<std::uint32_t> spatial_order() const;
 
   /// Squared distance in R^D between points `i` and `j`.
-  double squared_distance(std::size_t i, std::size_t j) const
-  {
-    const double *a = points_.point(i), *b = points_.point(j);
-    double s = 0;
-    for(std::size_t c = 0; c < points_.dimension(); ++c) s += (a[c] - b[c]) * (a[c] - b[c]);
-    return s;
-  }
+  double squared_distance(std::size_t i, std::size_t j) const { return points_.squared_distance(i, j); }
 
 private:
   // CGAL's kd-tree and its searches, in Neighbor_search_d_impl.h: the units

@@ -47,6 +47,14 @@ public:
   double* point_data(std::size_t i) { return coordinates_.data() + i * dimension_; }
   /// Coordinate `j` of point `i`.
   double coordinate(std::size_t i, std::size_t j) const { return coordinates_[i * dimension_ + j]; }
+  /// Squared distance in R^D between points `i` and `j`.
+  double squared_distance(std::size_t i, std::size_t j) const
+  {
+    const double *a = point(i), *b = point(j);
+    double s = 0;
+    for(std::size_t c = 0; c < dimension_; ++c) s += (a[c] - b[c]) * (a[c] - b[c]);
+    return s;
+  }
   /// All coordinates, point after point.
   const std::vector<double>& coordinates() const { return coordinates_; }
 
