@@ -200,6 +200,7 @@ int run(const Options& o, const SC::Point_cloud_d& input, const SC::Point_cloud_
                       {"refused_fillings", s.repair_refused_fillings},
                       {"untried_regions", s.repair_untried_regions},
                       {"retriangulated_regions", s.repair_retriangulated_regions},
+                      {"chart_fillings", s.repair_chart_fillings},
                       {"reinserted_vertices", s.repair_reinserted_vertices},
                       {"left_out_vertices", s.repair_left_out_vertices},
                       {"seconds", s.repair_seconds}};

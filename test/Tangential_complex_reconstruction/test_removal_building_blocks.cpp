@@ -1,8 +1,9 @@
 // Building blocks of the inconsistency removal on hand-made or raw input:
-// the skyline, flip weights, hole filling, local Delaunay faces, simplex
+// the skyline, flip weights, hole filling (by search and from a chart), local Delaunay faces, simplex
 // shapes, epsilon-nets, and the repair's parallel run against its
 // sequential one. (The removal itself: test_inconsistency_removal.cpp.)
 #include <CGAL/Tangential_complex_reconstruction.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Chart_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flip_weight.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
@@ -22,6 +23,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace SC = CGAL::Simplicial_complex_d;
 namespace TC = CGAL::Tangential_complex_reconstruction;
@@ -190,6 +193,164 @@ TEST(HoleFilling, AFillingWithACrossCapIsNotOrientable)
   EXPECT_FALSE(is_orientable_patch({}, {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}})) << "an edge in three triangles";
 }
 
+namespace {
+
+// A sphere of radius 1 triangulated by latitude rings: the north pole 0,
+// `rings` rings of `m` points, the south pole last; each triangle sorted.
+struct Ring_sphere
+{
+  SC::Point_cloud_d points{3};
+  std::vector<TC::internal::Simplex_key> triangles;
+  std::vector<double> squared_spacing;  // the ring's spacing, squared
+  int rings, m;
+
+  Ring_sphere(int rings_, int m_) : rings(rings_), m(m_)
+  {
+    const double pi = 3.14159265358979323846;
+    points.push_back(std::vector<double>{0, 0, 1});
+    for(int r = 1; r <= rings; ++r)
+      for(int j = 0; j < m; ++j) {
+        const double theta = pi * r / (rings + 1), phi = 2 * pi * (j + 0.5 * (r % 2)) / m;
+        points.push_back(std::vector<double>{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
+      }
+    points.push_back(std::vector<double>{0, 0, -1});
+    const std::uint32_t south = std::uint32_t(rings * m + 1);
+    auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      TC::internal::Simplex_key t{a, b, c};
+      std::sort(t.begin(), t.end());
+      triangles.push_back(t);
+    };
+    for(int j = 0; j < m; ++j) {
+      add(0, at(1, j), at(1, j + 1));
+      add(south, at(rings, j), at(rings, j + 1));
+      for(int r = 1; r < rings; ++r) {
+        // Odd rings are turned by half a step: each quad split along its short diagonal.
+        if(r % 2) {
+          add(at(r, j), at(r + 1, j), at(r + 1, j + 1));
+          add(at(r, j), at(r, j + 1), at(r + 1, j + 1));
+        } else {
+          add(at(r, j), at(r + 1, j), at(r, j + 1));
+          add(at(r, j + 1), at(r + 1, j), at(r + 1, j + 1));
+        }
+      }
+    }
+    squared_spacing.assign(points.size(), std::pow(2 * pi / m, 2));
+  }
+  std::uint32_t at(int r, int j) const { return std::uint32_t(1 + (r - 1) * m + ((j % m) + m) % m); }
+};
+
+// The hole left by removing the triangles with a vertex in `cut` (into
+// `removed`, sorted), as the repair cuts one out: its vertices, the kept
+// triangles at them, the open edges.
+TC::internal::Hole hole_of(const Ring_sphere& s, const std::set<std::uint32_t>& cut, std::vector<TC::internal::Simplex_key>& removed)
+{
+  using Key = TC::internal::Simplex_key;
+  TC::internal::Hole hole;
+  hole.k = 2;
+  std::set<std::uint32_t> vertices;
+  for(const Key& t : s.triangles)
+    if(std::any_of(t.begin(), t.end(), [&](std::uint32_t v) { return cut.count(v) != 0; })) {
+      removed.push_back(t);
+      vertices.insert(t.begin(), t.end());
+    }
+  std::sort(removed.begin(), removed.end());
+  hole.vertices.assign(vertices.begin(), vertices.end());
+  std::map<Key, int> degree;
+  for(const Key& t : s.triangles)
+    if(!std::binary_search(removed.begin(), removed.end(), t) &&
+       std::any_of(t.begin(), t.end(), [&](std::uint32_t v) { return vertices.count(v) != 0; })) {
+      hole.kept.push_back(t);
+      for(const Key& e : TC::internal::facets_of(t)) ++degree[e];
+    }
+  for(const auto& e : degree)
+    if(e.second == 1 && vertices.count(e.first[0]) && vertices.count(e.first[1])) hole.open_faces.push_back(e.first);
+  return hole;
+}
+
+// The sphere with `removed` replaced by `filling`: its manifold report.
+SC::Manifold_report refilled(const Ring_sphere& s, const std::vector<TC::internal::Simplex_key>& removed,
+                             const std::vector<TC::internal::Simplex_key>& filling)
+{
+  SC::Abstract_simplicial_complex c;
+  for(const auto& t : s.triangles)
+    if(!std::binary_search(removed.begin(), removed.end(), t)) c.insert(t);
+  for(const auto& t : filling) c.insert(t);
+  return SC::manifold_report(c, 2);
+}
+
+} // namespace
+
+TEST(ChartFilling, CapWiderThanAHemisphereIsFilledAsADisk)
+{
+  // The cap of 8 of 11 rings: no plane projects it one to one, yet the
+  // chart fills it, every vertex in, no long simplex.
+  Ring_sphere s(11, 24);
+  EXPECT_EQ(refilled(s, {}, {}).betti_numbers, (Betti{1, 0, 1}));
+  std::set<std::uint32_t> cut{0};
+  for(int r = 1; r <= 7; ++r)
+    for(int j = 0; j < s.m; ++j) cut.insert(s.at(r, j));
+  std::vector<TC::internal::Simplex_key> removed;
+  TC::internal::Hole hole = hole_of(s, cut, removed);
+  TC::internal::Chart_filling chart(s.points, hole, removed, &s.squared_spacing);
+  ASSERT_EQ(chart.cycles().size(), 1u);
+  EXPECT_EQ(chart.cycles()[0].size(), std::size_t(s.m));
+  const std::vector<TC::internal::Simplex_key> filling = chart.fill();
+  ASSERT_FALSE(filling.empty());
+  const SC::Manifold_report r = refilled(s, removed, filling);
+  EXPECT_TRUE(r.is_manifold());
+  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+  std::set<std::uint32_t> covered;
+  for(const auto& t : filling) covered.insert(t.begin(), t.end());
+  EXPECT_TRUE(std::includes(covered.begin(), covered.end(), cut.begin(), cut.end()));
+  // Without edges to place them, the inner vertices are left out: the chart
+  // of the rim alone closes the hole with long chords, which are refused.
+  EXPECT_TRUE(TC::internal::Chart_filling(s.points, hole, {}, &s.squared_spacing).fill().empty());
+}
+
+TEST(ChartFilling, BandAroundTheSphereIsAnAnnulus)
+{
+  // Rings 4 to 8 cut out: two rim cycles, which only the band joins.
+  Ring_sphere s(11, 24);
+  std::set<std::uint32_t> cut;
+  for(int r = 4; r <= 8; ++r)
+    for(int j = 0; j < s.m; ++j) cut.insert(s.at(r, j));
+  std::vector<TC::internal::Simplex_key> removed;
+  TC::internal::Hole hole = hole_of(s, cut, removed);
+  TC::internal::Chart_filling chart(s.points, hole, removed, &s.squared_spacing);
+  ASSERT_EQ(chart.cycles().size(), 2u);
+  const std::vector<TC::internal::Simplex_key> filling = chart.fill();
+  ASSERT_FALSE(filling.empty());
+  EXPECT_TRUE(TC::internal::is_planar_filling(filling, 2));
+  EXPECT_FALSE(TC::internal::is_planar_filling(filling, 2, true)) << "an annulus, not disks";
+  const SC::Manifold_report r = refilled(s, removed, filling);
+  EXPECT_TRUE(r.is_manifold());
+  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+  // Filled apart, its cycles are too long to be small polygons.
+  EXPECT_TRUE(chart.fill(true).empty());
+}
+
+TEST(ChartFilling, LongStripIsFilledWithShortTriangles)
+{
+  // Two columns of 9 rings: a strip 2 spacings wide and 10 long, whose
+  // chart is a disk; its Delaunay triangles span it as long chords, which
+  // the flips shorten.
+  Ring_sphere s(11, 24);
+  std::set<std::uint32_t> cut;
+  for(int r = 2; r <= 10; ++r)
+    for(int j = 0; j < 2; ++j) cut.insert(s.at(r, j));
+  std::vector<TC::internal::Simplex_key> removed;
+  TC::internal::Hole hole = hole_of(s, cut, removed);
+  TC::internal::Chart_filling chart(s.points, hole, removed, &s.squared_spacing);
+  ASSERT_EQ(chart.cycles().size(), 1u);
+  const std::vector<TC::internal::Simplex_key> filling = chart.fill();
+  ASSERT_FALSE(filling.empty());
+  const SC::Manifold_report r = refilled(s, removed, filling);
+  EXPECT_TRUE(r.is_manifold());
+  EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
+  for(const auto& t : filling)
+    EXPECT_FALSE(TC::internal::is_long_simplex(s.points, s.squared_spacing, t.data(), 3, 2.));
+}
+
 TEST(LocalDelaunayFaces, TetrahedronAndItsCenterInR5)
 {
   // A tetrahedron and its center, in a 3-dimensional subspace of R^5: the
@@ -301,6 +462,7 @@ TEST(StarRepair, ParallelRunIsTheSequentialOne)
     EXPECT_EQ(a.removed_simplices, b.removed_simplices);
     EXPECT_EQ(a.boundary_regions, b.boundary_regions);
     EXPECT_EQ(a.retriangulated_regions, b.retriangulated_regions);
+    EXPECT_EQ(a.chart_fillings, b.chart_fillings);
     EXPECT_EQ(a.reinserted_vertices, b.reinserted_vertices);
     EXPECT_EQ(a.left_out_vertices, b.left_out_vertices);
     EXPECT_EQ(a.refused_fillings, b.refused_fillings);

@@ -45,8 +45,8 @@ template Removal_outcome remove_inconsistencies_of<CGAL::Sequential_tag>(
 template Removal_outcome remove_inconsistencies_of<CGAL::Parallel_tag>(
   Star_set&, const Removal_settings&, Simplicial_complex_d::internal::Progress_reporter&);
 #endif
-template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
-    const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);
+template std::vector<Simplex_key> delaunay_cells_of_rows_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
+    const Eigen::MatrixXd&, const std::vector<std::uint32_t>&);
 
 } // namespace internal
 } // namespace Tangential_complex_reconstruction

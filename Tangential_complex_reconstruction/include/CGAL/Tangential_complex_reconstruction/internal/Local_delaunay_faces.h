@@ -30,13 +30,49 @@ namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
-// The k-faces of that triangulation of the points `ids`, with all their
-// vertices in `allowed` (sorted); sorted, without repetitions. A template
+// The full cells of the Delaunay triangulation of the rows of `Y` (points
+// of R^d, d = Y.cols()), each as the sorted `ids` of its rows; empty when the
+// rows span less than R^d. A repeated row keeps its first id. A template
 // over the kernel so that it can be compiled once (see Star_pass_impl.h).
 template <class Kernel>
-std::vector<Simplex_key> local_delaunay_faces_in(const Simplicial_complex_d::Point_cloud_d& points,
-                                                 const std::vector<std::uint32_t>& ids, int k,
-                                                 const std::vector<std::uint32_t>& allowed)
+std::vector<Simplex_key> delaunay_cells_of_rows_in(const Eigen::MatrixXd& Y, const std::vector<std::uint32_t>& ids)
+{
+  const int d = int(Y.cols());
+  using Triangulation = CGAL::Delaunay_triangulation<Kernel>;
+  Triangulation dt(d);
+  std::map<typename Triangulation::Vertex_handle, std::uint32_t> id_of;
+  std::vector<double> c(static_cast<std::size_t>(d));
+  for(Eigen::Index r = 0; r < Y.rows(); ++r) {
+    for(int j = 0; j < d; ++j) c[std::size_t(j)] = Y(r, j);
+    id_of.emplace(dt.insert(typename Kernel::Point_d(c.begin(), c.end())), ids[std::size_t(r)]);
+  }
+  if(dt.current_dimension() != d) return {};
+  std::vector<Simplex_key> cells;
+  for(auto cell = dt.finite_full_cells_begin(); cell != dt.finite_full_cells_end(); ++cell) {
+    Simplex_key s;
+    for(int j = 0; j <= d; ++j) s.push_back(id_of.at(cell->vertex(j)));
+    std::sort(s.begin(), s.end());
+    cells.push_back(s);
+  }
+  return cells;
+}
+
+#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
+extern template std::vector<Simplex_key> delaunay_cells_of_rows_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
+    const Eigen::MatrixXd&, const std::vector<std::uint32_t>&);
+#endif
+
+inline std::vector<Simplex_key> delaunay_cells_of_rows(const Eigen::MatrixXd& Y, const std::vector<std::uint32_t>& ids)
+{
+  return delaunay_cells_of_rows_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(Y, ids);
+}
+
+// The k-faces of that triangulation of the points `ids` projected onto
+// their (k+1)-dimensional principal subspace, with all their vertices in
+// `allowed` (sorted); sorted, without repetitions.
+inline std::vector<Simplex_key> local_delaunay_faces(const Simplicial_complex_d::Point_cloud_d& points,
+                                                     const std::vector<std::uint32_t>& ids, int k,
+                                                     const std::vector<std::uint32_t>& allowed)
 {
   const int d = k + 1;
   if(ids.size() < std::size_t(d) + 1) return {};
@@ -53,40 +89,12 @@ std::vector<Simplex_key> local_delaunay_faces_in(const Simplicial_complex_d::Poi
     if(pca.axes.cols() < d) return {};
     Y = X * pca.axes.leftCols(d);
   }
-
-  using Triangulation = CGAL::Delaunay_triangulation<Kernel>;
-  Triangulation dt(d);
-  std::map<typename Triangulation::Vertex_handle, std::uint32_t> id_of;
-  for(Eigen::Index r = 0; r < n; ++r) {
-    std::vector<double> c(static_cast<std::size_t>(d));
-    for(int j = 0; j < d; ++j) c[std::size_t(j)] = Y(r, j);
-    id_of.emplace(dt.insert(typename Kernel::Point_d(c.begin(), c.end())), ids[std::size_t(r)]);  // a repeated point keeps its first id
-  }
-  if(dt.current_dimension() != d) return {};
-
   std::set<Simplex_key> faces;
-  for(auto cell = dt.finite_full_cells_begin(); cell != dt.finite_full_cells_end(); ++cell)
-    for(int skip = 0; skip <= d; ++skip) {
-      Simplex_key f;
-      for(int j = 0; j <= d; ++j)
-        if(j != skip) f.push_back(id_of.at(cell->vertex(j)));
-      std::sort(f.begin(), f.end());
+  for(const Simplex_key& cell : delaunay_cells_of_rows(Y, ids))
+    for(const Simplex_key& f : facets_of(cell))
       if(std::all_of(f.begin(), f.end(), [&](std::uint32_t v) { return std::binary_search(allowed.begin(), allowed.end(), v); }))
         faces.insert(f);
-    }
   return std::vector<Simplex_key>(faces.begin(), faces.end());
-}
-
-#ifdef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INSTANCES_COMPILED
-extern template std::vector<Simplex_key> local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(
-    const Simplicial_complex_d::Point_cloud_d&, const std::vector<std::uint32_t>&, int, const std::vector<std::uint32_t>&);
-#endif
-
-inline std::vector<Simplex_key> local_delaunay_faces(const Simplicial_complex_d::Point_cloud_d& points,
-                                                     const std::vector<std::uint32_t>& ids, int k,
-                                                     const std::vector<std::uint32_t>& allowed)
-{
-  return local_delaunay_faces_in<CGAL::Epick_d<CGAL::Dynamic_dimension_tag>>(points, ids, k, allowed);
 }
 
 } // namespace internal

@@ -33,6 +33,8 @@ struct Repair_outcome
   // Regions retriangulated (closed manifolds only), and the vertices that
   // went back in by subdividing a simplex they project into, or stayed out.
   std::size_t retriangulated_regions = 0, reinserted_vertices = 0, left_out_vertices = 0;
+  // Of those, the ones filled from a chart (internal/Chart_filling.h).
+  std::size_t chart_fillings = 0;
   // Fillings refused because they were not planar (k = 2: a handle or a cross-cap).
   std::size_t refused_fillings = 0;
   // Regions not tried: the repair stopped (its time limit) before them.
@@ -51,6 +53,7 @@ struct Repair_outcome
     removed_simplices += o.removed_simplices;
     boundary_regions += o.boundary_regions;
     retriangulated_regions += o.retriangulated_regions;
+    chart_fillings += o.chart_fillings;
     reinserted_vertices += o.reinserted_vertices;
     left_out_vertices += o.left_out_vertices;
     refused_fillings += o.refused_fillings;
@@ -102,6 +105,7 @@ inline void add_to_statistics(const Removal_outcome& outcome, Statistics& statis
   statistics.repair_removed_simplices = r.removed_simplices;
   statistics.repair_boundary_regions = r.boundary_regions;
   statistics.repair_retriangulated_regions = r.retriangulated_regions;
+  statistics.repair_chart_fillings = r.chart_fillings;
   statistics.repair_reinserted_vertices = r.reinserted_vertices;
   statistics.repair_left_out_vertices = r.left_out_vertices;
   statistics.repair_refused_fillings = r.refused_fillings;

@@ -25,6 +25,7 @@
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
 #define CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_STAR_REPAIR_H
 
+#include <CGAL/Tangential_complex_reconstruction/internal/Chart_filling.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_candidates.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
@@ -282,15 +283,23 @@ private:
       // Asked at every node and open face: one filling of a large hole (k = 4) can take minutes.
       options.go_on = go_on_;
       if(last) options.go_on = [this] { return (!go_on_ || go_on_()) && (!may_retriangulate_ || may_retriangulate_()); };
-      Hole_filler filler(hole, node_limit, options);
-      if(!filler.solve()) continue;
+      auto acceptable = [&](const std::vector<Simplex_key>& chosen) {
+        return is_planar_filling(chosen, k_) && is_orientable_patch(hole.kept, chosen) &&
+               (!last || settings_.closed_manifold || is_local_annulus_or_disks(chosen));
+      };
       std::vector<Simplex_key> chosen;
-      for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
-      if(!is_planar_filling(chosen, k_) || !is_orientable_patch(hole.kept, chosen) ||
-         (last && !settings_.closed_manifold && !is_local_annulus_or_disks(chosen))) {
-        ++outcome.refused_fillings;
-        continue;
+      if(last && k_ == 2) chosen = chart_filling(hole, from_stars, removed, outcome, acceptable);
+      if(chosen.empty()) {
+        Hole_filler filler(hole, node_limit, options);
+        if(filler.solve()) {
+          for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
+          if(!acceptable(chosen)) {
+            ++outcome.refused_fillings;
+            chosen.clear();
+          }
+        }
       }
+      if(chosen.empty()) continue;
       if(last) {
         cover_left_out_vertices(points_, hole, chosen, outcome);
         ++outcome.retriangulated_regions;
@@ -301,6 +310,90 @@ private:
     }
     return false;
   }
+
+  // The last try (k = 2): a filling from a chart of the hole (refused
+  // like the others by acceptable()), which the search then need not find;
+  // failing that, the charts' short triangles go first in the candidates.
+  template <class Acceptable>
+  std::vector<Simplex_key> chart_filling(Hole& hole, const std::vector<Simplex_key>& from_stars,
+                                         const std::set<Simplex_key>& removed, Repair_outcome& outcome,
+                                         const Acceptable& acceptable) const
+  {
+    const Chart_filling chart(points_, hole, from_stars, settings_.squared_spacing);
+    std::vector<Simplex_key> chosen;
+    if(!chart.cycles().empty()) chosen = chart.fill(chart.cycles().size() > 1 && !rims_apart(chart.cycles(), removed));
+    if(!chosen.empty() && acceptable(chosen)) {
+      ++outcome.chart_fillings;
+      return chosen;
+    }
+    if(!chosen.empty()) ++outcome.refused_fillings;
+    std::vector<Simplex_key> first = chart.short_triangles();
+    const std::set<Simplex_key> seen(first.begin(), first.end());
+    for(const Simplex_key& c : hole.candidates)
+      if(!seen.count(c)) first.push_back(c);
+    hole.candidates.swap(first);
+    return {};
+  }
+
+  // The vertices joined to cycle `c` of `cycles` by consistent simplices
+  // outside the hole (not `removed`), into `part`; false when the walk meets
+  // another cycle or more than `limit` vertices.
+  bool part_of_rim(const std::vector<std::vector<std::uint32_t>>& cycles, std::size_t c,
+                   const std::set<Simplex_key>& removed, std::size_t limit, std::set<std::uint32_t>& part) const
+  {
+    std::set<std::uint32_t> others;
+    for(std::size_t d = 0; d < cycles.size(); ++d)
+      if(d != c) others.insert(cycles[d].begin(), cycles[d].end());
+    part.clear();
+    part.insert(cycles[c].begin(), cycles[c].end());
+    std::vector<std::uint32_t> todo(cycles[c].begin(), cycles[c].end());
+    while(!todo.empty()) {
+      const std::uint32_t v = todo.back();
+      todo.pop_back();
+      if(others.count(v) || part.size() > limit) return false;
+      for(const std::uint32_t* s : Flat_simplices(stars_[v], width_)) {
+        const Simplex_key key(s, s + width_);
+        if(removed.count(key) || votes(key) != width_) continue;
+        for(std::uint32_t w : key)
+          if(part.insert(w).second) todo.push_back(w);
+      }
+    }
+    return true;
+  }
+
+  // Whether no two of the rim's `cycles` are joined by the consistent
+  // simplices outside the hole: a filling that joins them then joins parts
+  // (a band around a leg) and makes no handle.
+  bool rims_apart(const std::vector<std::vector<std::uint32_t>>& cycles, const std::set<Simplex_key>& removed) const
+  {
+    std::set<std::uint32_t> part;
+    for(std::size_t c = 0; c < cycles.size(); ++c)
+      if(!part_of_rim(cycles, c, removed, points_.size(), part)) return false;
+    return true;
+  }
+
+  // The last try (k = 2): the small parts that the hole encloses (a rim
+  // cycle, not the longest, whose consistent part is within island_vertices
+  // and meets no other cycle), whose stars agree inside a region, join the
+  // hole, so that it becomes a disk. Whether any did.
+  bool take_in_islands(const Hole& hole, std::set<std::uint32_t>& vertices, std::set<Simplex_key>& removed) const
+  {
+    const std::vector<std::vector<std::uint32_t>> cycles = rim_cycles(hole);
+    bool any = false;
+    std::set<std::uint32_t> part;
+    for(std::size_t c = 1; c < cycles.size(); ++c) {
+      if(!part_of_rim(cycles, c, removed, island_vertices, part)) continue;
+      for(std::uint32_t v : part)
+        for(const std::uint32_t* s : Flat_simplices(stars_[v], width_)) {
+          const Simplex_key key(s, s + width_);
+          if(std::all_of(key.begin(), key.end(), [&](std::uint32_t w) { return part.count(w) != 0; })) removed.insert(key);
+        }
+      vertices.insert(part.begin(), part.end());
+      any = true;
+    }
+    return any;
+  }
+  static constexpr std::size_t island_vertices = 100;
 
   // A retriangulation without the closed hint: disks, or planar parts with
   // no long simplex (see Repair_settings::squared_spacing).
@@ -371,6 +464,7 @@ private:
           hole.open_faces.push_back(f.first);
           for(std::uint32_t w : f.first) grew |= vertices.insert(w).second;
         }
+      if(!grew && drop_pinched && k_ == 2) grew = take_in_islands(hole, vertices, removed);
     }
     hole.k = k_;
     hole.vertices.assign(vertices.begin(), vertices.end());
