@@ -6,9 +6,11 @@
 // (internal/Hole_filling.h) with simplices that some of the stars proposed,
 // or, failing that, with new ones on the hole's vertices, or the region is
 // widened by a ring of simplices and tried again. The last try retriangulates
-// the region: the kept simplices at its pinched vertices go too, and the hole
-// is filled from the removed simplices and the local Delaunay faces
-// (internal/Local_delaunay_faces.h), smallest circumradius first. The stars of
+// the region: the kept simplices at its pinched vertices go too (and for
+// k = 2 the islands it encloses, internal/Rim_parts.h); for k = 2 the hole is
+// first filled from a chart (internal/Chart_filling.h), else from the
+// chart's short triangles, the removed simplices and the local Delaunay
+// faces (internal/Local_delaunay_faces.h), smallest circumradius first. The stars of
 // the hole's vertices become their stars in the filled complex, so they
 // agree, and the stars of all other points are untouched.
 //
@@ -33,6 +35,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Patch_orientability.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Removal_types.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Rim_parts.h>
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 #include <CGAL/Simplicial_complex_d/internal/Parallel_for.h>
@@ -321,7 +324,7 @@ private:
   {
     const Chart_filling chart(points_, hole, from_stars, settings_.squared_spacing);
     std::vector<Simplex_key> chosen;
-    if(!chart.cycles().empty()) chosen = chart.fill(chart.cycles().size() > 1 && !rims_apart(chart.cycles(), removed));
+    if(!chart.cycles().empty()) chosen = chart.fill(chart.cycles().size() > 1 && !rim_parts().apart(chart.cycles(), removed));
     if(!chosen.empty() && acceptable(chosen)) {
       ++outcome.chart_fillings;
       return chosen;
@@ -335,65 +338,12 @@ private:
     return {};
   }
 
-  // The vertices joined to cycle `c` of `cycles` by consistent simplices
-  // outside the hole (not `removed`), into `part`; false when the walk meets
-  // another cycle or more than `limit` vertices.
-  bool part_of_rim(const std::vector<std::vector<std::uint32_t>>& cycles, std::size_t c,
-                   const std::set<Simplex_key>& removed, std::size_t limit, std::set<std::uint32_t>& part) const
+  // The consistent simplices around a hole's rim (votes of all their vertices).
+  Rim_parts rim_parts() const
   {
-    std::set<std::uint32_t> others;
-    for(std::size_t d = 0; d < cycles.size(); ++d)
-      if(d != c) others.insert(cycles[d].begin(), cycles[d].end());
-    part.clear();
-    part.insert(cycles[c].begin(), cycles[c].end());
-    std::vector<std::uint32_t> todo(cycles[c].begin(), cycles[c].end());
-    while(!todo.empty()) {
-      const std::uint32_t v = todo.back();
-      todo.pop_back();
-      if(others.count(v) || part.size() > limit) return false;
-      for(const std::uint32_t* s : Flat_simplices(stars_[v], width_)) {
-        const Simplex_key key(s, s + width_);
-        if(removed.count(key) || votes(key) != width_) continue;
-        for(std::uint32_t w : key)
-          if(part.insert(w).second) todo.push_back(w);
-      }
-    }
-    return true;
+    return Rim_parts(stars_, width_, [this](const Simplex_key& s) { return votes(s) == width_; });
   }
 
-  // Whether no two of the rim's `cycles` are joined by the consistent
-  // simplices outside the hole: a filling that joins them then joins parts
-  // (a band around a leg) and makes no handle.
-  bool rims_apart(const std::vector<std::vector<std::uint32_t>>& cycles, const std::set<Simplex_key>& removed) const
-  {
-    std::set<std::uint32_t> part;
-    for(std::size_t c = 0; c < cycles.size(); ++c)
-      if(!part_of_rim(cycles, c, removed, points_.size(), part)) return false;
-    return true;
-  }
-
-  // The last try (k = 2): the small parts that the hole encloses (a rim
-  // cycle, not the longest, whose consistent part is within island_vertices
-  // and meets no other cycle), whose stars agree inside a region, join the
-  // hole, so that it becomes a disk. Whether any did.
-  bool take_in_islands(const Hole& hole, std::set<std::uint32_t>& vertices, std::set<Simplex_key>& removed) const
-  {
-    const std::vector<std::vector<std::uint32_t>> cycles = rim_cycles(hole);
-    bool any = false;
-    std::set<std::uint32_t> part;
-    for(std::size_t c = 1; c < cycles.size(); ++c) {
-      if(!part_of_rim(cycles, c, removed, island_vertices, part)) continue;
-      for(std::uint32_t v : part)
-        for(const std::uint32_t* s : Flat_simplices(stars_[v], width_)) {
-          const Simplex_key key(s, s + width_);
-          if(std::all_of(key.begin(), key.end(), [&](std::uint32_t w) { return part.count(w) != 0; })) removed.insert(key);
-        }
-      vertices.insert(part.begin(), part.end());
-      any = true;
-    }
-    return any;
-  }
-  static constexpr std::size_t island_vertices = 100;
 
   // A retriangulation without the closed hint: disks, or planar parts with
   // no long simplex (see Repair_settings::squared_spacing).
@@ -464,7 +414,7 @@ private:
           hole.open_faces.push_back(f.first);
           for(std::uint32_t w : f.first) grew |= vertices.insert(w).second;
         }
-      if(!grew && drop_pinched && k_ == 2) grew = take_in_islands(hole, vertices, removed);
+      if(!grew && drop_pinched && k_ == 2) grew = rim_parts().take_in_islands(hole, vertices, removed);
     }
     hole.k = k_;
     hole.vertices.assign(vertices.begin(), vertices.end());
