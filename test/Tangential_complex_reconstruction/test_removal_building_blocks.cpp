@@ -9,6 +9,7 @@
 #include <CGAL/Tangential_complex_reconstruction/internal/Local_delaunay_faces.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Patch_orientability.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Power_center.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Rim_parts.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_consistency.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Star_repair.h>
 #include <CGAL/Simplicial_complex_d/internal/Skyline.h>
@@ -349,6 +350,57 @@ TEST(ChartFilling, LongStripIsFilledWithShortTriangles)
   EXPECT_EQ(r.betti_numbers, (Betti{1, 0, 1}));
   for(const auto& t : filling)
     EXPECT_FALSE(TC::internal::is_long_simplex(s.points, s.squared_spacing, t.data(), 3, 2.));
+}
+
+TEST(RimParts, IslandsAreTakenInAndJoinedRimsAreNotApart)
+{
+  // Each vertex's star: its triangles of the ring sphere, all consistent.
+  Ring_sphere s(11, 24);
+  std::vector<std::vector<std::uint32_t>> stars(s.points.size());
+  for(const auto& t : s.triangles)
+    for(std::uint32_t v : t) stars[v].insert(stars[v].end(), t.begin(), t.end());
+  for(auto& star : stars) TC::internal::sort_flat_simplices(star, 3);
+  const TC::internal::Rim_parts parts(stars, 3, [](const TC::internal::Simplex_key&) { return true; });
+  auto ring = [&](int r, std::set<std::uint32_t>& cut) {
+    for(int j = 0; j < s.m; ++j) cut.insert(s.at(r, j));
+  };
+  {
+    // Rings 3 to 5 and a point of ring 6 cut out (the outer rim is then the
+    // longest cycle): the pole and rings 1 and 2 (49 points) are an island
+    // inside the hole, which it takes in; the rest of the sphere is not.
+    std::set<std::uint32_t> cut{s.at(6, 0)};
+    for(int r = 3; r <= 5; ++r) ring(r, cut);
+    std::vector<TC::internal::Simplex_key> removed;
+    const TC::internal::Hole hole = hole_of(s, cut, removed);
+    const auto cycles = TC::internal::rim_cycles(hole);
+    ASSERT_EQ(cycles.size(), 2u);
+    EXPECT_TRUE(parts.apart(cycles, std::set<TC::internal::Simplex_key>(removed.begin(), removed.end())));
+    std::set<std::uint32_t> vertices(hole.vertices.begin(), hole.vertices.end());
+    std::set<TC::internal::Simplex_key> removed_set(removed.begin(), removed.end());
+    ASSERT_TRUE(parts.take_in_islands(hole, vertices, removed_set));
+    EXPECT_TRUE(vertices.count(0)) << "the pole";
+    EXPECT_EQ(removed_set.size(), removed.size() + std::size_t(3 * s.m)) << "the island's triangles: the pole's fan and rings 1-2";
+  }
+  {
+    // Ring 6 cut out: both sides hold more than island_vertices points (121).
+    std::set<std::uint32_t> cut;
+    ring(6, cut);
+    std::vector<TC::internal::Simplex_key> removed;
+    const TC::internal::Hole hole = hole_of(s, cut, removed);
+    std::set<std::uint32_t> vertices(hole.vertices.begin(), hole.vertices.end());
+    std::set<TC::internal::Simplex_key> removed_set(removed.begin(), removed.end());
+    EXPECT_FALSE(parts.take_in_islands(hole, vertices, removed_set));
+    EXPECT_EQ(removed_set.size(), removed.size());
+  }
+  {
+    // Two small holes far apart, as one hole: the sphere joins their rims.
+    std::set<std::uint32_t> cut{s.at(3, 0), s.at(9, 12)};
+    std::vector<TC::internal::Simplex_key> removed;
+    const TC::internal::Hole hole = hole_of(s, cut, removed);
+    const auto cycles = TC::internal::rim_cycles(hole);
+    ASSERT_EQ(cycles.size(), 2u);
+    EXPECT_FALSE(parts.apart(cycles, std::set<TC::internal::Simplex_key>(removed.begin(), removed.end())));
+  }
 }
 
 TEST(LocalDelaunayFaces, TetrahedronAndItsCenterInR5)

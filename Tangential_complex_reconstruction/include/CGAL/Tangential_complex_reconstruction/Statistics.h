@@ -79,9 +79,9 @@ struct Statistics
   /// Regions the repair retriangulated: by the last repair, for `k = 2`, regions inside the sample
   /// into disks or bands of short simplices; with `closed_manifold`, any region.
   std::size_t repair_retriangulated_regions = 0;
-  /// Of those, the regions filled as a disk from a chart of the region (its rim on a circle, its
-  /// other points placed by a harmonic map, the chart's Delaunay triangles), when no filling
-  /// from the candidates was found.
+  /// Of those, for `k = 2`, the regions filled from a chart of the region (its rim cycles on
+  /// circles, its other points placed by a harmonic map, the chart's Delaunay triangles), tried
+  /// before the search over candidates.
   std::size_t repair_chart_fillings = 0;
   /// Vertices a retriangulation left out and put back by subdividing a simplex they project into.
   std::size_t repair_reinserted_vertices = 0;

@@ -199,11 +199,13 @@ private:
     if(apart)
       for(std::size_t j = 1; j < cycles_.size(); ++j) add_polygon_triangles(points_, cycles_[j], chosen);
     shorten_by_flips(points_, kept_on_, chosen);
-    for(const Simplex_key& t : chosen)
-      if(!is_long(t)) tried_.insert(t);
-    const bool closes = std::none_of(chosen.begin(), chosen.end(), [&](const Simplex_key& t) { return is_long(t); }) &&
-                        closes_hole(hole_, kept_on_, chosen);
-    return closes ? chosen : std::vector<Simplex_key>();
+    bool any_long = false;
+    for(const Simplex_key& t : chosen) {
+      const bool long_one = is_long(t);
+      any_long |= long_one;
+      if(!long_one) tried_.insert(t);
+    }
+    return !any_long && closes_hole(hole_, kept_on_, chosen) ? chosen : std::vector<Simplex_key>();
   }
 
   enum : char { free_vertex, fixed_vertex, left_vertex };

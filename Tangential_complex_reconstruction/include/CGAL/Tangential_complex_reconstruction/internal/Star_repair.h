@@ -344,7 +344,6 @@ private:
     return Rim_parts(stars_, width_, [this](const Simplex_key& s) { return votes(s) == width_; });
   }
 
-
   // A retriangulation without the closed hint: disks, or planar parts with
   // no long simplex (see Repair_settings::squared_spacing).
   bool is_local_annulus_or_disks(const std::vector<Simplex_key>& chosen) const
