@@ -3,6 +3,7 @@
 // numbers and the right boundary, nothing is closed over; closed samples keep
 // their result and have no boundary; fillings that add a handle are refused.
 #include <CGAL/Tangential_complex_reconstruction.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Consistent_part_extraction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
 
 #include <CGAL/Simplicial_complex_d.h>
@@ -249,6 +250,54 @@ TEST(ManifoldsWithBoundary, LongSimplicesAcrossAGapAreCutOut)
   EXPECT_EQ(whole.betti_numbers, (Betti{1, 0, 0}));  // the gap filled over: one disk
   EXPECT_TRUE(holed.is_manifold()) << holed.pseudomanifold.reason << holed.combinatorial_manifold.reason;
   EXPECT_GT(holed.boundary_components + holed.betti_numbers[0], 2u);  // the gap is boundary: a hole, or two squares
+}
+
+// A flat grid whose stars agree but for one long triangle that a single star
+// has (a fan across a crease, as the femur's): its vertices at the far ends,
+// whose own stars agree with their neighbors', are trusted, and the long
+// triangle is cut out as long; only the star that has it is cut out. Asked
+// to keep the long simplices, all three of its vertices are distrusted.
+TEST(ManifoldsWithBoundary, ALongInconsistentSimplexDistrustsOnlyTheStarsThatHaveIt)
+{
+  namespace TI = TC::internal;
+  constexpr std::uint32_t side = 12;
+  TI::Star_set set;
+  set.k = 2;
+  set.points = SC::Point_cloud_d(3);
+  for(std::uint32_t j = 0; j < side; ++j)
+    for(std::uint32_t i = 0; i < side; ++i) {
+      const double p[3] = {double(i), double(j), 0.};
+      set.points.push_back(p);
+    }
+  set.stars.assign(side * side, {});
+  auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    for(std::uint32_t v : {a, b, c}) set.stars[v].insert(set.stars[v].end(), {a, b, c});
+  };
+  for(std::uint32_t j = 0; j + 1 < side; ++j)
+    for(std::uint32_t i = 0; i + 1 < side; ++i) {
+      const std::uint32_t p = i + side * j;
+      add(p, p + 1, p + side + 1);
+      add(p, p + side, p + side + 1);
+    }
+  const std::uint32_t fan = 5 + side * 5, far1 = side - 1, far2 = side * side - 1;  // far1 < fan < far2
+  set.stars[fan].insert(set.stars[fan].end(), {far1, fan, far2});
+  for(auto& star : set.stars) TI::sort_flat_simplices(star, 3);
+  set.squared_spacing.assign(set.size(), 1.);
+  set.inconsistent = {far1, fan, far2};
+
+  EXPECT_EQ(TI::distrusted_vertices(set, false), (std::vector<std::uint32_t>{fan}));
+  EXPECT_EQ(TI::distrusted_vertices(set, true), (std::vector<std::uint32_t>{far1, fan, far2}));
+  const std::vector<std::uint32_t> all = TI::simplices_of_stars(set.stars, 3, false);
+  const TC::Consistent_part part = TI::consistent_part_of<CGAL::Sequential_tag>(
+      all, TI::distrusted_vertices(set, false), 3, set.original(), TI::cut_simplex_flags(set, all));
+  EXPECT_EQ(part.long_simplices_cut, 1u);
+  ASSERT_EQ(part.regions.size(), 1u);
+  EXPECT_EQ(part.regions[0].simplices, 6u);  // the grid triangles at the fan's vertex
+  EXPECT_EQ(part.cut_vertices, 1u);
+  const SC::Manifold_report report = SC::manifold_report(part.complex, 2);
+  EXPECT_TRUE(report.is_manifold());
+  EXPECT_EQ(report.betti_numbers, (Betti{1, 1, 0}));  // the grid with a hole at the fan's vertex
+  EXPECT_EQ(part.complex.number_of_simplices(2), 2 * (side - 1) * (side - 1) - 6);
 }
 
 TEST(ManifoldsWithBoundary, AFillingWithAHandleIsRefused)

@@ -366,7 +366,8 @@ public:
     const std::size_t w = set_.width();
     std::vector<std::uint32_t> all = internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false);
     const std::vector<char> is_long = keep_long_simplices ? std::vector<char>() : internal::cut_simplex_flags(set_, all);
-    return internal::consistent_part_of<ConcurrencyTag>(all, set_.inconsistent, w, set_.original(), is_long);
+    return internal::consistent_part_of<ConcurrencyTag>(all, internal::distrusted_vertices(set_, keep_long_simplices), w,
+                                                        set_.original(), is_long);
   }
 
   /// Number of inconsistent configurations: the (k+1)-simplices, each an

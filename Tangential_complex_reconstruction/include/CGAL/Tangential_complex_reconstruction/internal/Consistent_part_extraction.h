@@ -3,7 +3,8 @@
 //
 // The consistent part of a tangential complex: every simplex with a vertex
 // of an inconsistent simplex is cut out (the stars of those vertices
-// disagree, so none of their simplices is trusted), then, until the rest is
+// disagree, so none of their simplices is trusted; of a long one, cut out
+// anyway, only the vertices whose stars have it), then, until the rest is
 // a manifold with boundary, the simplices at the vertices whose link is
 // neither a sphere nor a ball and at the facets in more than two simplices
 // (pinches where two cuts nearly meet). The cut simplices are grouped into
@@ -14,6 +15,8 @@
 
 #include <CGAL/Tangential_complex_reconstruction/Consistent_part.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Flat_simplex_list.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Star_set.h>
 
 #include <CGAL/Simplicial_complex_d/Manifold_checks.h>
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
@@ -29,11 +32,32 @@ namespace CGAL {
 namespace Tangential_complex_reconstruction {
 namespace internal {
 
-// `all`: the simplices of the stars, each once, flat; `inconsistent`: those
-// of them missing from a vertex's star; `points`: the input positions.
+// The vertices whose stars are not trusted: those of the inconsistent
+// simplices of `set`, but, unless `keep_long_simplices`, of a long one (or
+// one that spans a hole, cut_simplex_flags()) only those whose stars have
+// it. A vertex at the end of another's fan of long triangles across a
+// crease (the femur's, 10^4 points) has a star of its own that agrees with
+// its neighbors': cutting it out made regions of 6 vertices around it.
+inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, bool keep_long_simplices)
+{
+  const std::size_t w = set.width();
+  const std::vector<std::uint32_t>& inconsistent = set.inconsistent;
+  if(keep_long_simplices) return inconsistent;
+  const std::vector<char> is_long = cut_simplex_flags(set, inconsistent);
+  std::vector<std::uint32_t> result;
+  for(std::size_t i = 0; i < is_long.size(); ++i) {
+    const std::uint32_t* s = inconsistent.data() + i * w;
+    for(std::size_t j = 0; j < w; ++j)
+      if(!is_long[i] || flat_contains(set.stars[s[j]], s, w)) result.push_back(s[j]);
+  }
+  return result;
+}
+
+// `all`: the simplices of the stars, each once, flat; `distrusted_ones`: the
+// vertices whose stars are not trusted (above); `points`: the input positions.
 // `is_long` (empty: none) flags the simplices of `all` that span holes: they are cut out too.
 template <class ConcurrencyTag>
-Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const std::vector<std::uint32_t>& inconsistent,
+Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const std::vector<std::uint32_t>& distrusted_ones,
                                    std::size_t width, const Simplicial_complex_d::Point_cloud_d& points,
                                    const std::vector<char>& is_long = {})
 {
@@ -51,12 +75,12 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
   std::vector<char> kept(count, 1);
   for(std::size_t i = 0; i < count; ++i)
     if(spans_hole(i)) { kept[i] = 0; ++part.long_simplices_cut; }
-  if(inconsistent.empty() && part.long_simplices_cut == 0) {
+  if(distrusted_ones.empty() && part.long_simplices_cut == 0) {
     part.complex = build(kept);
     return part;
   }
   std::vector<char> distrusted(n, 0);
-  for(std::uint32_t v : inconsistent) distrusted[v] = 1;
+  for(std::uint32_t v : distrusted_ones) distrusted[v] = 1;
   auto cut_at_distrusted = [&] {
     bool cut = false;
     for(std::size_t i = 0; i < count; ++i)
