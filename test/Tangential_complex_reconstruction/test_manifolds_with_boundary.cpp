@@ -300,6 +300,59 @@ TEST(ManifoldsWithBoundary, ALongInconsistentSimplexDistrustsOnlyTheStarsThatHav
   EXPECT_EQ(part.complex.number_of_simplices(2), 2 * (side - 1) * (side - 1) - 6);
 }
 
+// A grid with a hole whose span (3 x 3 squares) was cut out as long, and a
+// triangle of that span left hanging at a corner of its rim by one vertex:
+// the hanging triangle goes with the span, and the answer stays complete (a
+// sphere without 20 caps was said partial for such a pinch). Two triangles
+// hanging there are a fan of their own: that vertex is cut out (partial).
+TEST(ManifoldsWithBoundary, ATriangleHangingAtAHolesRimGoesWithItsSpan)
+{
+  namespace TI = TC::internal;
+  constexpr std::uint32_t side = 12;
+  SC::Point_cloud_d grid(3);
+  for(std::uint32_t j = 0; j < side; ++j)
+    for(std::uint32_t i = 0; i < side; ++i) {
+      const double p[3] = {double(i), double(j), 0.};
+      grid.push_back(p);
+    }
+  auto id = [&](std::uint32_t i, std::uint32_t j) { return i + side * j; };
+  std::vector<std::uint32_t> all;
+  std::vector<char> is_long;
+  auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, bool spans) {
+    std::uint32_t t[3] = {a, b, c};
+    std::sort(t, t + 3);
+    all.insert(all.end(), t, t + 3);
+    is_long.push_back(spans ? 1 : 0);
+  };
+  for(std::uint32_t j = 0; j + 1 < side; ++j)
+    for(std::uint32_t i = 0; i + 1 < side; ++i) {
+      const bool in_hole = i >= 4 && i < 7 && j >= 4 && j < 7;
+      add(id(i, j), id(i + 1, j), id(i + 1, j + 1), in_hole);
+      add(id(i, j), id(i, j + 1), id(i + 1, j + 1), in_hole);
+    }
+  const std::size_t grid_triangles = 2 * (side - 1) * (side - 1);
+  auto part_with = [&](std::size_t hanging) {
+    std::vector<std::uint32_t> a = all;
+    std::vector<char> l = is_long;
+    a.insert(a.end(), {id(4, 4), id(5, 5), id(6, 5)});
+    if(hanging == 2) a.insert(a.end(), {id(4, 4), id(6, 5), id(6, 6)});
+    l.resize(a.size() / 3, 0);
+    return TI::consistent_part_of<CGAL::Sequential_tag>(a, {}, 3, grid, l);
+  };
+  const TC::Consistent_part one = part_with(1);
+  EXPECT_TRUE(one.complete);
+  EXPECT_TRUE(one.regions.empty());
+  EXPECT_EQ(one.long_simplices_cut, 18u + 1u);
+  const SC::Manifold_report report = SC::manifold_report(one.complex, 2);
+  EXPECT_TRUE(report.is_manifold());
+  EXPECT_EQ(report.betti_numbers, (Betti{1, 1, 0}));
+  EXPECT_EQ(one.complex.number_of_simplices(2), grid_triangles - 18);
+  const TC::Consistent_part two = part_with(2);
+  EXPECT_FALSE(two.complete);
+  ASSERT_EQ(two.regions.size(), 1u);
+  EXPECT_EQ(two.long_simplices_cut, 18u);
+}
+
 TEST(ManifoldsWithBoundary, AFillingWithAHandleIsRefused)
 {
   // The 7-vertex torus with one triangle kept: the other 13 close every link

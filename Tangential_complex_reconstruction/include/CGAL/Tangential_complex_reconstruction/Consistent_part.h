@@ -45,7 +45,9 @@ struct Consistent_part
   /// `k`-simplices cut out, in all regions.
   std::size_t cut_simplices = 0;
   /// `k`-simplices cut out because they are long (an edge over `Statistics::long_simplex_factor`
-  /// local spacings): they would span holes of the sample. Not counted in `cut_simplices`.
+  /// local spacings, or, for `k = 2`, over 3 with every vertex on a hole's rim): they would span holes of the
+  /// sample; with them (`k = 2`), a triangle the cut leaves hanging at a rim vertex by that vertex alone.
+  /// Not counted in `cut_simplices`.
   std::size_t long_simplices_cut = 0;
   /// Points of the sample that are vertices of no kept simplex, though a star had them.
   std::size_t cut_vertices = 0;

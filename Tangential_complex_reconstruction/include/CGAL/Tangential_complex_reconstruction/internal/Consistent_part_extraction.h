@@ -7,7 +7,9 @@
 // anyway, only the vertices whose stars have it), then, until the rest is
 // a manifold with boundary, the simplices at the vertices whose link is
 // neither a sphere nor a ball and at the facets in more than two simplices
-// (pinches where two cuts nearly meet). The cut simplices are grouped into
+// (pinches where two cuts nearly meet), but a triangle left hanging at a
+// hole's rim by the cut of its span goes with the span (trim_hanging()).
+// The cut simplices are grouped into
 // regions joined by shared vertices, for the report.
 
 #ifndef CGAL_TANGENTIAL_COMPLEX_RECONSTRUCTION_INTERNAL_CONSISTENT_PART_EXTRACTION_H
@@ -53,6 +55,51 @@ inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, bool 
   return result;
 }
 
+// At the rim of a hole whose span was cut out (k = 2), a vertex `v` whose
+// kept triangles form one fan and, in other fans, at most two more, left
+// hanging there by the cut (a sphere without 20 caps, 10^4 points), keeps
+// the fan: the others go with the span (flagged 1 in `hanging`). False, and
+// nothing changed, for any other vertex.
+inline bool trim_hanging(const std::vector<std::uint32_t>& all, std::vector<char>& kept, std::size_t width,
+                         std::uint32_t v, std::vector<char>& hanging)
+{
+  if(width != 3) return false;
+  std::vector<std::size_t> at_v;
+  std::map<std::uint32_t, std::uint32_t> parent;  // union-find over the other vertices
+  auto root = [&](std::uint32_t a) {
+    while(parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for(std::size_t i = 0; i < kept.size(); ++i) {
+    const std::uint32_t* s = all.data() + i * width;
+    if(!kept[i] || (s[0] != v && s[1] != v && s[2] != v)) continue;
+    at_v.push_back(i);
+    std::uint32_t ends[2], e = 0;
+    for(std::size_t j = 0; j < width; ++j)
+      if(s[j] != v) ends[e++] = s[j];
+    for(std::uint32_t a : ends) parent.emplace(a, a);
+    parent[root(ends[0])] = root(ends[1]);
+  }
+  std::map<std::uint32_t, std::size_t> fan_size;
+  auto fan_of = [&](std::size_t i) {
+    const std::uint32_t* s = all.data() + i * width;
+    return root(s[0] != v ? s[0] : s[1]);
+  };
+  for(std::size_t i : at_v) ++fan_size[fan_of(i)];
+  if(fan_size.size() < 2) return false;
+  const auto largest = std::max_element(fan_size.begin(), fan_size.end(),
+                                        [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+  std::size_t others = 0;
+  for(const auto& f : fan_size) others += f.first == largest ? 0 : f.second;
+  if(others > 1 || fan_size[largest] <= others) return false;
+  for(std::size_t i : at_v)
+    if(fan_of(i) != largest) {
+      kept[i] = 0;
+      hanging[i] = 1;
+    }
+  return true;
+}
+
 // `all`: the simplices of the stars, each once, flat; `distrusted_ones`: the
 // vertices whose stars are not trusted (above); `points`: the input positions.
 // `is_long` (empty: none) flags the simplices of `all` that span holes: they are cut out too.
@@ -90,6 +137,10 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
     return cut;
   };
   cut_at_distrusted();
+  std::vector<char> at_span(n, 0), hanging(count, 0);
+  for(std::size_t i = 0; i < count; ++i)
+    if(spans_hole(i))
+      for(std::size_t j = 0; j < width; ++j) at_span[all[i * width + j]] = 1;
   // Each pass cuts a ring around the failures; a few passes settle it.
   for(int pass = 0; pass < 32; ++pass) {
     part.complex = build(kept);
@@ -98,10 +149,20 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
     const SC::Check_result links = SC::check_combinatorial_manifold<ConcurrencyTag>(part.complex, k);
     bool any = false;
     for(const SC::Check_result* r : {&pseudo, &links})
-      for(const auto& s : r->failing_simplices)
+      for(const auto& s : r->failing_simplices) {
+        if(r == &links && s.size() == 1 && at_span[std::size_t(s[0])] && !distrusted[std::size_t(s[0])] &&
+           trim_hanging(all, kept, width, std::uint32_t(s[0]), hanging)) {
+          any = true;
+          continue;
+        }
         for(auto v : s) { distrusted[std::size_t(v)] = 1; any = true; }
-    if(!any || !cut_at_distrusted()) break;
+      }
+    if(!any) break;
+    const bool cut = cut_at_distrusted();
+    if(!cut && std::none_of(hanging.begin(), hanging.end(), [](char h) { return h == 1; })) break;
+    std::replace(hanging.begin(), hanging.end(), char(1), char(2));  // trimmed before this pass
   }
+  for(std::size_t i = 0; i < count; ++i) part.long_simplices_cut += hanging[i] != 0 ? 1 : 0;
   // The regions: the cut simplices joined by shared vertices.
   SC::internal::Union_find<std::size_t> regions(n);
   std::vector<char> in_cut(n, 0), in_kept(n, 0);
@@ -111,7 +172,7 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
       for(std::size_t j = 0; j < width; ++j) in_kept[s[j]] = 1;
       continue;
     }
-    if(spans_hole(i)) continue;  // a hole's span, not a disagreement
+    if(spans_hole(i) || hanging[i]) continue;  // a hole's span, not a disagreement
     ++part.cut_simplices;
     for(std::size_t j = 0; j < width; ++j) {
       in_cut[s[j]] = 1;
@@ -129,7 +190,7 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
   }
   std::vector<std::size_t> simplices(vertices.size(), 0);
   for(std::size_t i = 0; i < count; ++i)
-    if(!kept[i] && !spans_hole(i)) ++simplices[index[regions.root(all[i * width])]];
+    if(!kept[i] && !spans_hole(i) && !hanging[i]) ++simplices[index[regions.root(all[i * width])]];
   const std::size_t D = points.dimension();
   for(std::size_t r = 0; r < vertices.size(); ++r) {
     Cut_region region;
