@@ -263,12 +263,7 @@ TEST(ManifoldsWithBoundary, ALongInconsistentSimplexDistrustsOnlyTheStarsThatHav
   constexpr std::uint32_t side = 12;
   TI::Star_set set;
   set.k = 2;
-  set.points = SC::Point_cloud_d(3);
-  for(std::uint32_t j = 0; j < side; ++j)
-    for(std::uint32_t i = 0; i < side; ++i) {
-      const double p[3] = {double(i), double(j), 0.};
-      set.points.push_back(p);
-    }
+  set.points = mr_test::flat_grid(side);
   set.stars.assign(side * side, {});
   auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     for(std::uint32_t v : {a, b, c}) set.stars[v].insert(set.stars[v].end(), {a, b, c});
@@ -309,12 +304,7 @@ TEST(ManifoldsWithBoundary, ATriangleHangingAtAHolesRimGoesWithItsSpan)
 {
   namespace TI = TC::internal;
   constexpr std::uint32_t side = 12;
-  SC::Point_cloud_d grid(3);
-  for(std::uint32_t j = 0; j < side; ++j)
-    for(std::uint32_t i = 0; i < side; ++i) {
-      const double p[3] = {double(i), double(j), 0.};
-      grid.push_back(p);
-    }
+  const SC::Point_cloud_d grid = mr_test::flat_grid(side);
   auto id = [&](std::uint32_t i, std::uint32_t j) { return i + side * j; };
   std::vector<std::uint32_t> all;
   std::vector<char> is_long;

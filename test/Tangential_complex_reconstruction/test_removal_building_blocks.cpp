@@ -529,3 +529,48 @@ TEST(StarRepair, ParallelRunIsTheSequentialOne)
     EXPECT_LT(10 * b.redone_regions, b.regions);
   }
 }
+
+// A flat grid whose stars agree but in two places 7 spacings apart: a square
+// whose diagonal two of its corners' stars flip, and one star with a long
+// triangle (a fan across a crease) to a corner of that square and a far
+// point. The long triangle brings only the vertex whose star has it: two
+// regions, each repaired, where one hole over both places was tried before.
+TEST(StarRepair, ALongTriangleDoesNotJoinFarRegions)
+{
+  constexpr std::uint32_t side = 14;
+  const SC::Point_cloud_d grid = mr_test::flat_grid(side);
+  auto id = [&](std::uint32_t i, std::uint32_t j) { return i + side * j; };
+  std::vector<std::vector<std::uint32_t>> stars(grid.size());
+  auto add = [&](std::vector<std::uint32_t> t, std::initializer_list<std::uint32_t> to) {
+    std::sort(t.begin(), t.end());
+    for(std::uint32_t v : to) stars[v].insert(stars[v].end(), t.begin(), t.end());
+  };
+  const std::uint32_t a = id(3, 3), b = id(4, 3), c = id(4, 4), d = id(3, 4);  // the flipped square
+  for(std::uint32_t j = 0; j + 1 < side; ++j)
+    for(std::uint32_t i = 0; i + 1 < side; ++i) {
+      const std::uint32_t p = id(i, j), q = id(i + 1, j), r = id(i + 1, j + 1), s = id(i, j + 1);
+      if(p == a) {  // a and c see the diagonal a-c, b and d the diagonal b-d
+        add({a, b, c}, {a, c});
+        add({a, c, d}, {a, c});
+        add({a, b, d}, {b, d});
+        add({b, c, d}, {b, d});
+        continue;
+      }
+      add({p, q, r}, {p, q, r});
+      add({p, r, s}, {p, r, s});
+    }
+  const std::uint32_t fan = id(10, 6), far = id(10, 12);
+  add({a, fan, far}, {fan});
+  for(auto& star : stars) TC::internal::sort_flat_simplices(star, 3);
+  const std::vector<std::uint32_t> inconsistent = TC::internal::inconsistent_simplices<CGAL::Sequential_tag>(stars, 3);
+  ASSERT_EQ(inconsistent.size(), 5u * 3u);
+  const std::vector<double> squared_spacing(grid.size(), 1.);
+  TC::internal::Repair_settings settings{false, nullptr};
+  settings.squared_spacing = &squared_spacing;
+  TC::internal::Star_repair repair(grid, stars, 2, {}, {}, settings);
+  const TC::internal::Repair_outcome outcome = repair.run<CGAL::Sequential_tag>(inconsistent);
+  EXPECT_EQ(outcome.regions, 2u);
+  EXPECT_EQ(outcome.repaired_regions, 2u);
+  EXPECT_TRUE(TC::internal::inconsistent_simplices<CGAL::Sequential_tag>(stars, 3).empty());
+  EXPECT_FALSE(TC::internal::flat_contains(stars[fan], std::vector<std::uint32_t>{a, fan, far}.data(), 3));
+}

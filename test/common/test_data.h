@@ -18,6 +18,18 @@
 
 namespace mr_test {
 
+// The points (i, j, 0) of a side x side grid, point i + side * j.
+inline CGAL::Simplicial_complex_d::Point_cloud_d flat_grid(unsigned side)
+{
+  CGAL::Simplicial_complex_d::Point_cloud_d grid(3);
+  for(unsigned j = 0; j < side; ++j)
+    for(unsigned i = 0; i < side; ++i) {
+      const double p[3] = {double(i), double(j), 0.};
+      grid.push_back(p);
+    }
+  return grid;
+}
+
 // The path of a point cloud of the project's data/gudhi/ folder.
 inline std::string gudhi_file(const std::string& name) { return std::string(MR_SOURCE_DIR) + "/data/gudhi/" + name; }
 

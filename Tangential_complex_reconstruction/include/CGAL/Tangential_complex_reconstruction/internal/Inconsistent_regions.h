@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -23,15 +24,22 @@ namespace internal {
 
 // The vertex sets of the simplices `inconsistent` (flat, `width` ids each,
 // over `points` points), each sorted, ordered by their smallest vertex (a
-// deterministic order).
-inline std::vector<std::vector<std::uint32_t>> inconsistent_regions(const std::vector<std::uint32_t>& inconsistent,
-                                                                    std::size_t width, std::size_t points)
+// deterministic order). With `in_region`, a simplex `s` brings only its
+// vertices `v` for which `in_region(s, v)`: the repair's long simplices,
+// only the vertices whose stars have them (internal/Star_repair.h).
+inline std::vector<std::vector<std::uint32_t>>
+inconsistent_regions(const std::vector<std::uint32_t>& inconsistent, std::size_t width, std::size_t points,
+                     const std::function<bool(const std::uint32_t*, std::uint32_t)>& in_region = {})
 {
   if(inconsistent.empty()) return {};
   Simplicial_complex_d::internal::Union_find<std::uint32_t> sets(points);
-  for(const std::uint32_t* s : Flat_simplices(inconsistent, width))
-    for(std::size_t j = 1; j < width; ++j) sets.unite(s[0], s[j]);
-  std::vector<std::uint32_t> vertices(inconsistent);
+  std::vector<std::uint32_t> vertices;
+  for(const std::uint32_t* s : Flat_simplices(inconsistent, width)) {
+    const std::size_t first = vertices.size();
+    for(std::size_t j = 0; j < width; ++j)
+      if(!in_region || in_region(s, s[j])) vertices.push_back(s[j]);
+    for(std::size_t j = first + 1; j < vertices.size(); ++j) sets.unite(vertices[first], vertices[j]);
+  }
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   std::vector<std::pair<std::uint32_t, std::uint32_t>> by_root;

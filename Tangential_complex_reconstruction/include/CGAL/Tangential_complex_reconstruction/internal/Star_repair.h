@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Repair of the inconsistencies the weights and moves leave: each region of
-// inconsistent simplices is cut out of the complex, and the hole is filled
+// inconsistent simplices (a long one joins only the vertices whose stars
+// have it, in_hole_of()) is cut out of the complex, and the hole is filled
 // (internal/Hole_filling.h) with simplices that some of the stars proposed,
 // or, failing that, with new ones on the hole's vertices, or the region is
 // widened by a ring of simplices and tried again. The last try retriangulates
@@ -92,7 +93,10 @@ public:
   Repair_outcome run(const std::vector<std::uint32_t>& inconsistent)
   {
     Repair_outcome outcome;
-    const std::vector<std::vector<std::uint32_t>> regions = inconsistent_regions(inconsistent, width_, points_.size());
+    const std::vector<std::vector<std::uint32_t>> regions =
+        inconsistent_regions(inconsistent, width_, points_.size(), [this](const std::uint32_t* s, std::uint32_t v) {
+          return in_hole_of(s, v);
+        });
     std::vector<char> handled(points_.size(), 0), rewritten;
     std::vector<Region_repair> ahead;  // found in parallel, on the stars as they were
     if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
@@ -338,6 +342,24 @@ private:
     return {};
   }
 
+  // Whether an inconsistent simplex `s` brings its vertex `v` into a region
+  // and its hole: not when `s` is long and the star of `v` lacks it. The far
+  // ends of a star's fan of long triangles (across a crease: the femur's and
+  // the man's, 10^4 points) agree with their neighbors; joined, a small
+  // region and a large one 10 to 25 spacings apart made one hole, never filled.
+  bool in_hole_of(const std::uint32_t* s, std::uint32_t v) const
+  {
+    if(!settings_.squared_spacing ||
+       !is_long_simplex(points_, *settings_.squared_spacing, s, width_, Statistics::long_simplex_factor))
+      return true;
+    const bool has = flat_contains(stars_[v], s, width_);
+    if(reads_) {
+      reads_->questions.push_back({v, std::uint32_t(reads_->simplices.size()), has});
+      reads_->simplices.insert(reads_->simplices.end(), s, s + width_);
+    }
+    return has;
+  }
+
   // The consistent simplices around a hole's rim (votes of all their vertices).
   Rim_parts rim_parts() const
   {
@@ -386,7 +408,8 @@ private:
             return;
           }
           removed.insert(s);
-          for(std::uint32_t w : s) grew |= vertices.insert(w).second;
+          for(std::uint32_t w : s)
+            if(in_hole_of(s.data(), w)) grew |= vertices.insert(w).second;
         });
       }
       if(drop_pinched) {  // before the open faces, which it changes
