@@ -209,6 +209,11 @@ private:
   // Fillings found on SO(3), the flat 3-torus and the bunny took at most 300
   // search nodes; a hole that needs more is rarely filled at all.
   static constexpr std::size_t node_limit = 2000;
+  // A widened hole has thousands of candidates, and its nodes cost more: on
+  // the dragon (10^4 points) the widened tries that failed took 4.9 of the
+  // repair's 6 s share, 146 regions were never tried, and the ones that
+  // succeeded took 10 ms each. With 200 nodes every region is tried.
+  static constexpr std::size_t widened_node_limit = 200;
   static constexpr std::size_t max_hole_vertices = 2000;
   // The bunny's ears are retriangulated as a hole of about 310 points; the
   // search's nodes cost more with the links checked, so larger holes are not tried.
@@ -297,7 +302,7 @@ private:
       std::vector<Simplex_key> chosen;
       if(last && k_ == 2) chosen = chart_filling(hole, from_stars, removed, outcome, acceptable);
       if(chosen.empty()) {
-        Hole_filler filler(hole, node_limit, options);
+        Hole_filler filler(hole, level >= 2 && !last ? widened_node_limit : node_limit, options);
         if(filler.solve()) {
           for(std::size_t c : filler.chosen()) chosen.push_back(hole.candidates[c]);
           if(!acceptable(chosen)) {
