@@ -56,12 +56,12 @@ inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, bool 
 }
 
 // At the rim of a hole whose span was cut out (k = 2), a vertex `v` whose
-// kept triangles form one fan and, in other fans, at most two more, left
-// hanging there by the cut (a sphere without 20 caps, 10^4 points), keeps
-// the fan: the others go with the span (flagged 1 in `hanging`). False, and
-// nothing changed, for any other vertex.
+// kept triangles form one fan and one more triangle, alone, left hanging
+// there by the cut (a sphere without 20 caps, 10^4 points), keeps the fan:
+// the other goes with the span (flagged 1 in `hanging`, its vertices in
+// `touched`). False, and nothing changed, for any other vertex.
 inline bool trim_hanging(const std::vector<std::uint32_t>& all, std::vector<char>& kept, std::size_t width,
-                         std::uint32_t v, std::vector<char>& hanging)
+                         std::uint32_t v, std::vector<char>& hanging, std::vector<char>& touched)
 {
   if(width != 3) return false;
   std::vector<std::size_t> at_v;
@@ -96,6 +96,7 @@ inline bool trim_hanging(const std::vector<std::uint32_t>& all, std::vector<char
     if(fan_of(i) != largest) {
       kept[i] = 0;
       hanging[i] = 1;
+      for(std::size_t j = 0; j < width; ++j) touched[all[i * width + j]] = 1;
     }
   return true;
 }
@@ -148,14 +149,17 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
     const SC::Check_result pseudo = SC::check_pseudomanifold(part.complex, k);
     const SC::Check_result links = SC::check_combinatorial_manifold<ConcurrencyTag>(part.complex, k);
     bool any = false;
+    std::vector<char> touched(n, 0);  // vertices of the triangles trimmed in this pass
     for(const SC::Check_result* r : {&pseudo, &links})
       for(const auto& s : r->failing_simplices) {
-        if(r == &links && s.size() == 1 && at_span[std::size_t(s[0])] && !distrusted[std::size_t(s[0])] &&
-           trim_hanging(all, kept, width, std::uint32_t(s[0]), hanging)) {
+        const std::size_t v = std::size_t(s[0]);
+        // A vertex whose star a trim of this pass changed is checked again in the next pass.
+        if(r == &links && s.size() == 1 &&
+           (touched[v] || (at_span[v] && !distrusted[v] && trim_hanging(all, kept, width, std::uint32_t(v), hanging, touched)))) {
           any = true;
           continue;
         }
-        for(auto v : s) { distrusted[std::size_t(v)] = 1; any = true; }
+        for(auto w : s) { distrusted[std::size_t(w)] = 1; any = true; }
       }
     if(!any) break;
     const bool cut = cut_at_distrusted();

@@ -278,7 +278,11 @@ private:
       // returned above) is retriangulated only for k = 2, into disks or bands
       // of short simplices (is_local_annulus_or_disks()).
       if(last && !settings_.closed_manifold && (k_ != 2 || !settings_.retriangulate_inside)) break;
-      std::vector<Simplex_key> from_stars(removed.begin(), removed.end());
+      // The removed simplices within the hole (a long one whose far ends stay
+      // out, in_hole_of(), is only taken away): the candidates' vertices are the hole's.
+      std::vector<Simplex_key> from_stars;
+      for(const Simplex_key& s : removed)
+        if(std::all_of(s.begin(), s.end(), [&](std::uint32_t v) { return vertices.count(v) != 0; })) from_stars.push_back(s);
       if(last) {
         hole.candidates = by_circumradius(points_, from_stars);
         std::vector<Simplex_key> made = delaunay_candidates(points_, hole, removed);
@@ -384,8 +388,9 @@ private:
 
   // The hole around `vertices`: the simplices of their stars that are
   // inconsistent, or in `rings` rings around them, are removed, and the
-  // vertices grow until every open face and every removed simplex has all
-  // its vertices in the hole. With `drop_pinched`, so do the kept simplices
+  // vertices grow until every open face and every removed simplex (but a
+  // long one, in_hole_of()) has all its vertices in the hole. With
+  // `drop_pinched`, so do the kept simplices
   // of a hole vertex where they form several parts (a pinch: at most one
   // part can be right). False when the hole grows too large.
   bool cut_out(std::set<std::uint32_t>& vertices, std::set<Simplex_key>& removed, int rings, bool drop_pinched,
