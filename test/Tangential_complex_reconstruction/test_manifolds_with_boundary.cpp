@@ -280,11 +280,12 @@ TEST(ManifoldsWithBoundary, ALongInconsistentSimplexDistrustsOnlyTheStarsThatHav
   set.squared_spacing.assign(set.size(), 1.);
   set.inconsistent = {far1, fan, far2};
 
-  EXPECT_EQ(TI::distrusted_vertices(set, false), (std::vector<std::uint32_t>{fan}));
-  EXPECT_EQ(TI::distrusted_vertices(set, true), (std::vector<std::uint32_t>{far1, fan, far2}));
   const std::vector<std::uint32_t> all = TI::simplices_of_stars(set.stars, 3, false);
-  const TC::Consistent_part part = TI::consistent_part_of<CGAL::Sequential_tag>(
-      all, TI::distrusted_vertices(set, false), 3, set.original(), TI::cut_simplex_flags(set, all));
+  const std::vector<char> is_long = TI::cut_simplex_flags(set, all);
+  EXPECT_EQ(TI::distrusted_vertices(set, all, is_long), (std::vector<std::uint32_t>{fan}));
+  EXPECT_EQ(TI::distrusted_vertices(set, all, {}), (std::vector<std::uint32_t>{far1, fan, far2}));
+  const TC::Consistent_part part =
+      TI::consistent_part_of<CGAL::Sequential_tag>(all, TI::distrusted_vertices(set, all, is_long), 3, set.original(), is_long);
   EXPECT_EQ(part.long_simplices_cut, 1u);
   ASSERT_EQ(part.regions.size(), 1u);
   EXPECT_EQ(part.regions[0].simplices, 6u);  // the grid triangles at the fan's vertex

@@ -366,7 +366,7 @@ public:
     const std::size_t w = set_.width();
     std::vector<std::uint32_t> all = internal::simplices_of_stars<ConcurrencyTag>(set_.stars, w, false);
     const std::vector<char> is_long = keep_long_simplices ? std::vector<char>() : internal::cut_simplex_flags(set_, all);
-    return internal::consistent_part_of<ConcurrencyTag>(all, internal::distrusted_vertices(set_, keep_long_simplices), w,
+    return internal::consistent_part_of<ConcurrencyTag>(all, internal::distrusted_vertices(set_, all, is_long), w,
                                                         set_.original(), is_long);
   }
 

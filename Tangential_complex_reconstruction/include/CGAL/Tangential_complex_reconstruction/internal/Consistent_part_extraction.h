@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <vector>
 
 namespace CGAL {
@@ -35,22 +36,23 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 // The vertices whose stars are not trusted: those of the inconsistent
-// simplices of `set`, but, unless `keep_long_simplices`, of a long one (or
-// one that spans a hole, cut_simplex_flags()) only those whose stars have
-// it. A vertex at the end of another's fan of long triangles across a
+// simplices of `set`, but, of one that `is_long` flags in `all` (long, or
+// spanning a hole: cut_simplex_flags(); empty: none), only those whose stars
+// have it. A vertex at the end of another's fan of long triangles across a
 // crease (the femur's, 10^4 points) has a star of its own that agrees with
 // its neighbors': cutting it out made regions of 6 vertices around it.
-inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, bool keep_long_simplices)
+inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, const std::vector<std::uint32_t>& all,
+                                                      const std::vector<char>& is_long)
 {
   const std::size_t w = set.width();
-  const std::vector<std::uint32_t>& inconsistent = set.inconsistent;
-  if(keep_long_simplices) return inconsistent;
-  const std::vector<char> is_long = cut_simplex_flags(set, inconsistent);
+  std::set<std::vector<std::uint32_t>> long_ones;
+  for(std::size_t i = 0; i < is_long.size(); ++i)
+    if(is_long[i]) long_ones.emplace(all.data() + i * w, all.data() + (i + 1) * w);
   std::vector<std::uint32_t> result;
-  for(std::size_t i = 0; i < is_long.size(); ++i) {
-    const std::uint32_t* s = inconsistent.data() + i * w;
+  for(const std::uint32_t* s : Flat_simplices(set.inconsistent, w)) {
+    const bool long_one = !long_ones.empty() && long_ones.count(std::vector<std::uint32_t>(s, s + w)) != 0;
     for(std::size_t j = 0; j < w; ++j)
-      if(!is_long[i] || flat_contains(set.stars[s[j]], s, w)) result.push_back(s[j]);
+      if(!long_one || flat_contains(set.stars[s[j]], s, w)) result.push_back(s[j]);
   }
   return result;
 }
@@ -58,7 +60,7 @@ inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, bool 
 // At the rim of a hole whose span was cut out (k = 2), a vertex `v` whose
 // kept triangles form one fan and one more triangle, alone, left hanging
 // there by the cut (a sphere without 20 caps, 10^4 points), keeps the fan:
-// the other goes with the span (flagged 1 in `hanging`, its vertices in
+// the other goes with the span (flagged in `hanging`, its vertices in
 // `touched`). False, and nothing changed, for any other vertex.
 inline bool trim_hanging(const std::vector<std::uint32_t>& all, std::vector<char>& kept, std::size_t width,
                          std::uint32_t v, std::vector<char>& hanging, std::vector<char>& touched)
@@ -150,21 +152,20 @@ Consistent_part consistent_part_of(const std::vector<std::uint32_t>& all, const 
     const SC::Check_result links = SC::check_combinatorial_manifold<ConcurrencyTag>(part.complex, k);
     bool any = false;
     std::vector<char> touched(n, 0);  // vertices of the triangles trimmed in this pass
+    bool trimmed = false;
     for(const SC::Check_result* r : {&pseudo, &links})
       for(const auto& s : r->failing_simplices) {
         const std::size_t v = std::size_t(s[0]);
         // A vertex whose star a trim of this pass changed is checked again in the next pass.
         if(r == &links && s.size() == 1 &&
            (touched[v] || (at_span[v] && !distrusted[v] && trim_hanging(all, kept, width, std::uint32_t(v), hanging, touched)))) {
-          any = true;
+          any = trimmed = true;
           continue;
         }
         for(auto w : s) { distrusted[std::size_t(w)] = 1; any = true; }
       }
     if(!any) break;
-    const bool cut = cut_at_distrusted();
-    if(!cut && std::none_of(hanging.begin(), hanging.end(), [](char h) { return h == 1; })) break;
-    std::replace(hanging.begin(), hanging.end(), char(1), char(2));  // trimmed before this pass
+    if(!cut_at_distrusted() && !trimmed) break;
   }
   for(std::size_t i = 0; i < count; ++i) part.long_simplices_cut += hanging[i] != 0 ? 1 : 0;
   // The regions: the cut simplices joined by shared vertices.
