@@ -5,6 +5,7 @@
 #include <CGAL/Tangential_complex_reconstruction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Consistent_part_extraction.h>
 #include <CGAL/Tangential_complex_reconstruction/internal/Hole_filling.h>
+#include <CGAL/Tangential_complex_reconstruction/internal/Long_simplex.h>
 
 #include <CGAL/Simplicial_complex_d.h>
 #include <CGAL/Simplicial_complex_d/Manifold_samples_with_boundary.h>
@@ -250,6 +251,62 @@ TEST(ManifoldsWithBoundary, LongSimplicesAcrossAGapAreCutOut)
   EXPECT_EQ(whole.betti_numbers, (Betti{1, 0, 0}));  // the gap filled over: one disk
   EXPECT_TRUE(holed.is_manifold()) << holed.pseudomanifold.reason << holed.combinatorial_manifold.reason;
   EXPECT_GT(holed.boundary_components + holed.betti_numbers[0], 2u);  // the gap is boundary: a hole, or two squares
+}
+
+// A square with a slot four to six spacings wide: the stars span the slot with
+// triangles of 1.5 to 3 local spacings, shorter than those cut as long or
+// as spanning a hole, and one such bridge made the slot two holes. The
+// triangles whose edges leave the sample at both ends on its rims are cut
+// too: the slot is one hole.
+TEST(ManifoldsWithBoundary, TrianglesAcrossASlotAreCutOut)
+{
+  for(const double half_width : {0.075, 0.09}) {  // a bridge across each without the cut (1 2 0)
+    SC::Point_cloud_d slotted(3);
+    SC::internal::Random_source random(3);
+    while(slotted.size() < 1900) {
+      const double p[3] = {2 * random.uniform(), random.uniform(), 0.};
+      if(std::abs(p[0] - 1) > half_width || p[1] < 0.2 || p[1] > 0.8) slotted.push_back(p);
+    }
+    auto tc = reconstructed(slotted, 2);
+    EXPECT_EQ(tc->number_of_inconsistent_simplices(), 0u) << half_width;
+    const TC::Consistent_part part = tc->consistent_part();
+    EXPECT_TRUE(part.complete) << half_width;
+    const SC::Manifold_report report = SC::manifold_report(part.complex, 2);
+    EXPECT_TRUE(report.is_manifold()) << report.pseudomanifold.reason << report.combinatorial_manifold.reason;
+    EXPECT_EQ(report.betti_numbers, (Betti{1, 1, 0})) << half_width;
+    EXPECT_EQ(report.boundary_components, 2u) << half_width;
+  }
+}
+
+// Of the triangles across gaps, only those reached from the boundary of the
+// complex or from another cut triangle are cut: on a grid, a strip of
+// candidates from the border inwards, and a lone candidate inside (a void of
+// the sample beside a rim) that would open a new hole.
+TEST(ManifoldsWithBoundary, OnlyGapsReachedFromTheBoundaryAreCut)
+{
+  constexpr std::uint32_t side = 8;
+  auto id = [&](std::uint32_t i, std::uint32_t j) { return i + side * j; };
+  std::vector<std::uint32_t> flat;
+  std::vector<char> cut, candidate;
+  for(std::uint32_t j = 0; j + 1 < side; ++j)
+    for(std::uint32_t i = 0; i + 1 < side; ++i)
+      for(const std::uint32_t c : {id(i + 1, j), id(i, j + 1)}) {
+        std::uint32_t t[3] = {id(i, j), c, id(i + 1, j + 1)};
+        std::sort(t, t + 3);
+        flat.insert(flat.end(), t, t + 3);
+        candidate.push_back((i == 1 && j < 3) || (i == 5 && j == 5));  // a strip from the border, a lone square
+        cut.push_back(i == 1 && j == 3 && c == id(i + 1, j));         // a triangle already cut
+      }
+  const std::vector<char> reached = TC::internal::reached_from_boundary(flat, cut, candidate);
+  std::size_t strip = 0, lone = 0;
+  for(std::size_t t = 0; t < reached.size(); ++t) {
+    const std::uint32_t i = flat[3 * t] % side, j = flat[3 * t] / side;
+    if(reached[t]) EXPECT_TRUE(candidate[t]) << t;
+    strip += reached[t] && i == 1;
+    lone += reached[t] && i == 5;
+  }
+  EXPECT_EQ(strip, 6u);
+  EXPECT_EQ(lone, 0u);
 }
 
 // A flat grid whose stars agree but for one long triangle that a single star

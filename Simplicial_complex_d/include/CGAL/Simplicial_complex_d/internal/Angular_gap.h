@@ -24,14 +24,49 @@ namespace Simplicial_complex_d {
 namespace internal {
 
 // `angles`: the directions (radians, as std::atan2 gives them), reordered. 2 pi when empty.
-inline double largest_angular_gap(std::vector<double>& angles)
+// `start`, when given, receives the direction where the gap begins (counterclockwise).
+inline double largest_angular_gap(std::vector<double>& angles, double* start = nullptr)
 {
   const double two_pi = 2 * std::acos(-1.);
   if(angles.empty()) return two_pi;
   std::sort(angles.begin(), angles.end());
-  double gap = angles.front() + two_pi - angles.back();
-  for(std::size_t r = 1; r < angles.size(); ++r) gap = (std::max)(gap, angles[r] - angles[r - 1]);
+  double gap = angles.front() + two_pi - angles.back(), from = angles.back();
+  for(std::size_t r = 1; r < angles.size(); ++r)
+    if(angles[r] - angles[r - 1] > gap) { gap = angles[r] - angles[r - 1]; from = angles[r - 1]; }
+  if(start) *start = from;
   return gap;
+}
+
+// The largest angular gap of the neighbors `nn` about point i on their
+// plane, in radians (0 for a degenerate neighborhood), and the unit vector,
+// in the ambient space, that bisects it: at a boundary point, the direction
+// out of the sample.
+struct Angular_gap
+{
+  double radians = 0;
+  Eigen::VectorXd outward;
+};
+
+inline Angular_gap largest_angular_gap_about(const Point_cloud_d& points, std::size_t i, const std::vector<Neighbor>& nn)
+{
+  Angular_gap result;
+  const Eigen::Index D = Eigen::Index(points.dimension()), m = Eigen::Index(nn.size());
+  if(m < 3 || D < 2) return result;
+  Eigen::MatrixXd X(m, D);
+  const Eigen::Map<const Eigen::RowVectorXd> p(points.point(i), D);
+  for(Eigen::Index r = 0; r < m; ++r)
+    X.row(r) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[std::size_t(r)].index), D) - p;
+  Principal_axes pca;
+  principal_axes_of_rows(X.rowwise() - X.colwise().mean(), pca, 2);
+  if(pca.axes.cols() < 2) return result;
+  const Eigen::MatrixXd plane = X * pca.axes.leftCols(2);  // about the point itself
+  std::vector<double> angles(static_cast<std::size_t>(m));
+  for(Eigen::Index r = 0; r < m; ++r) angles[std::size_t(r)] = std::atan2(plane(r, 1), plane(r, 0));
+  double start = 0;
+  result.radians = largest_angular_gap(angles, &start);
+  const double middle = start + result.radians / 2;
+  result.outward = std::cos(middle) * pca.axes.col(0) + std::sin(middle) * pca.axes.col(1);
+  return result;
 }
 
 // Whether the neighbors `nn` of point i leave a gap of more than `max_gap`
@@ -39,27 +74,20 @@ inline double largest_angular_gap(std::vector<double>& angles)
 inline bool neighbors_leave_angular_gap(const Point_cloud_d& points, std::size_t i, const std::vector<Neighbor>& nn,
                                         double max_gap)
 {
-  const Eigen::Index D = Eigen::Index(points.dimension()), m = Eigen::Index(nn.size());
-  if(m < 3 || D < 2) return false;
-  Eigen::MatrixXd X(m, D);
-  const Eigen::Map<const Eigen::RowVectorXd> p(points.point(i), D);
-  for(Eigen::Index r = 0; r < m; ++r)
-    X.row(r) = Eigen::Map<const Eigen::RowVectorXd>(points.point(nn[std::size_t(r)].index), D) - p;
-  Principal_axes pca;
-  principal_axes_of_rows(X.rowwise() - X.colwise().mean(), pca, 2);
-  if(pca.axes.cols() < 2) return false;
-  const Eigen::MatrixXd plane = X * pca.axes.leftCols(2);  // about the point itself
-  std::vector<double> angles(static_cast<std::size_t>(m));
-  for(Eigen::Index r = 0; r < m; ++r) angles[std::size_t(r)] = std::atan2(plane(r, 1), plane(r, 0));
-  return largest_angular_gap(angles) > max_gap;
+  return largest_angular_gap_about(points, i, nn).radians > max_gap;
 }
 
-// Whether point i looks like a boundary point with boundary_point_chains()'s
-// defaults: its 16 nearest neighbors leave a gap of more than 120 degrees.
+// boundary_point_chains()'s defaults: a point looks like a boundary point
+// when its 16 nearest neighbors leave a gap of more than 120 degrees.
+constexpr std::size_t boundary_gap_neighbors = 16;
+inline double boundary_gap_radians() { return 120 * std::acos(-1.) / 180; }
+
+// Whether point i looks like a boundary point with those defaults.
 inline bool looks_like_boundary_point(const Point_cloud_d& points, const Neighbor_search_d& search, std::size_t i)
 {
-  if(points.size() <= 16) return false;  // as boundary_point_chains(): too few points say nothing
-  return neighbors_leave_angular_gap(points, i, search.nearest_neighbors(i, 16), 120 * std::acos(-1.) / 180);
+  if(points.size() <= boundary_gap_neighbors) return false;  // as boundary_point_chains(): too few points say nothing
+  return neighbors_leave_angular_gap(points, i, search.nearest_neighbors(i, boundary_gap_neighbors),
+                                     boundary_gap_radians());
 }
 
 } // namespace internal
