@@ -235,6 +235,8 @@ int run(const Options& o, const SC::Point_cloud_d& input, const SC::Point_cloud_
   if(part.long_simplices_cut > 0) warnings.push_back(manifold_tools::long_cut_warning(part));
   warnings.insert(warnings.end(), hole_warnings.begin(), hole_warnings.end());
   if(!part.complete) warnings.insert(warnings.begin(), manifold_tools::partial_warning(part));
+  else if(left > 0)  // complete all the same: each one left spans a hole or gap (cut_as_span)
+    warnings.push_back(manifold_tools::spans_only_warning(left));
   report["warnings"] = warnings;
   report["peak_memory_bytes"] = manifold_tools::peak_memory_bytes();
   clock.lap("report");

@@ -33,6 +33,15 @@ inline std::string long_cut_warning(const CGAL::Tangential_complex_reconstructio
          " cut out: the holes or gaps they spanned are boundary (--closed keeps them)";
 }
 
+// Said when inconsistent simplices are left but every one of them spans a
+// hole or gap at the sample's rims: cut out with the long simplices, none is written.
+inline std::string spans_only_warning(std::size_t inconsistent_left)
+{
+  return "the " + std::to_string(inconsistent_left) +
+         " inconsistent simplices left all span holes or gaps at the sample's rims and were cut out with the long "
+         "simplices: the complex written has none";
+}
+
 inline std::string partial_warning(const CGAL::Tangential_complex_reconstruction::Consistent_part& part)
 {
   std::ostringstream out;

@@ -351,6 +351,19 @@ TEST(ManifoldsWithBoundary, ALongInconsistentSimplexDistrustsOnlyTheStarsThatHav
   EXPECT_TRUE(report.is_manifold());
   EXPECT_EQ(report.betti_numbers, (Betti{1, 1, 0}));  // the grid with a hole at the fan's vertex
   EXPECT_EQ(part.complex.number_of_simplices(2), 2 * (side - 1) * (side - 1) - 6);
+
+  // Were it a span of a hole or gap at the sample's rims (the stars of rims
+  // facing each other across a gap may disagree only over its span), no star
+  // is distrusted: the span is cut out, and the answer is complete.
+  std::vector<char> as_span = is_long;
+  for(char& c : as_span)
+    if(c) c = TI::cut_as_span;
+  EXPECT_TRUE(TI::distrusted_vertices(set, all, as_span).empty());
+  const TC::Consistent_part spanned =
+      TI::consistent_part_of<CGAL::Sequential_tag>(all, TI::distrusted_vertices(set, all, as_span), 3, set.original(), as_span);
+  EXPECT_TRUE(spanned.complete);
+  EXPECT_EQ(spanned.long_simplices_cut, 1u);
+  EXPECT_EQ(spanned.complex.number_of_simplices(2), 2 * (side - 1) * (side - 1));
 }
 
 // A grid with a hole whose span (3 x 3 squares) was cut out as long, and a

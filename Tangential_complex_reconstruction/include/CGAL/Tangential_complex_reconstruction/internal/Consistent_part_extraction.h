@@ -36,23 +36,29 @@ namespace Tangential_complex_reconstruction {
 namespace internal {
 
 // The vertices whose stars are not trusted: those of the inconsistent
-// simplices of `set`, but, of one that `is_long` flags in `all` (long, or
-// spanning a hole: cut_simplex_flags(); empty: none), only those whose stars
-// have it. A vertex at the end of another's fan of long triangles across a
-// crease (the femur's, 10^4 points) has a star of its own that agrees with
-// its neighbors': cutting it out made regions of 6 vertices around it.
+// simplices of `set`, but, of one that `cut` flags in `all` (cut_simplex_flags();
+// empty: none), only those whose stars have a long one, and none for a span of
+// a hole or gap at the sample's rims. A vertex at the end of another's fan of
+// long triangles across a crease (the femur's, 10^4 points) has a star of its
+// own that agrees with its neighbors': cutting it out made regions of 6
+// vertices around it. The stars of two rims facing each other across a gap
+// cover it, and may disagree only over the span, cut out anyway: cutting
+// their stars out made a region 10 spacings across at the gap of
+// `blobby_3cc` (seed 2).
 inline std::vector<std::uint32_t> distrusted_vertices(const Star_set& set, const std::vector<std::uint32_t>& all,
-                                                      const std::vector<char>& is_long)
+                                                      const std::vector<char>& cut)
 {
   const std::size_t w = set.width();
-  std::set<std::vector<std::uint32_t>> long_ones;
-  for(std::size_t i = 0; i < is_long.size(); ++i)
-    if(is_long[i]) long_ones.emplace(all.data() + i * w, all.data() + (i + 1) * w);
+  std::map<std::vector<std::uint32_t>, char> cut_ones;
+  for(std::size_t i = 0; i < cut.size(); ++i)
+    if(cut[i]) cut_ones.emplace(std::vector<std::uint32_t>(all.data() + i * w, all.data() + (i + 1) * w), cut[i]);
   std::vector<std::uint32_t> result;
   for(const std::uint32_t* s : Flat_simplices(set.inconsistent, w)) {
-    const bool long_one = !long_ones.empty() && long_ones.count(std::vector<std::uint32_t>(s, s + w)) != 0;
+    const auto found = cut_ones.empty() ? cut_ones.end() : cut_ones.find(std::vector<std::uint32_t>(s, s + w));
+    const char why = found == cut_ones.end() ? 0 : found->second;
+    if(why == cut_as_span) continue;
     for(std::size_t j = 0; j < w; ++j)
-      if(!long_one || flat_contains(set.stars[s[j]], s, w)) result.push_back(s[j]);
+      if(why != cut_as_long || flat_contains(set.stars[s[j]], s, w)) result.push_back(s[j]);
   }
   return result;
 }

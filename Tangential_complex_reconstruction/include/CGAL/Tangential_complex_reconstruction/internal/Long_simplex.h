@@ -131,8 +131,12 @@ inline std::vector<char> reached_from_boundary(const std::vector<std::uint32_t>&
   return reached;
 }
 
+// Why the consistent part cuts a simplex (cut_simplex_flags()): long, or
+// spanning a hole or a gap at the sample's rims.
+constexpr char cut_as_long = 1, cut_as_span = 2;
+
 // For each simplex of `flat` (width k + 1), whether the consistent part
-// cuts it: long, spanning a hole or spanning a gap (see above).
+// cuts it (0: no; otherwise why, above): long, spanning a hole or a gap.
 inline std::vector<char> cut_simplex_flags(const Star_set& set, const std::vector<std::uint32_t>& flat)
 {
   const std::size_t w = set.width();
@@ -143,14 +147,17 @@ inline std::vector<char> cut_simplex_flags(const Star_set& set, const std::vecto
   for(const std::uint32_t* s : Flat_simplices(flat, w)) {
     bool spans = set.k == 2 && is_long_simplex(set.points, set.squared_spacing, s, w, hole_spanning_factor);
     for(std::size_t a = 0; a < w && spans; ++a) spans = rims.looks_like_boundary(s[a]);
-    cut.push_back(spans || is_long_simplex(set.points, set.squared_spacing, s, w, Statistics::long_simplex_factor));
+    cut.push_back(spans ? cut_as_span
+                        : is_long_simplex(set.points, set.squared_spacing, s, w, Statistics::long_simplex_factor) ? cut_as_long
+                                                                                                                 : 0);
     gap.push_back(set.k == 2 && !cut.back() && is_long_simplex(set.points, set.squared_spacing, s, w, gap_spanning_factor) &&
                   spans_gap(set, rims, s));
     any_gap = any_gap || gap.back();
   }
   if(!any_gap) return cut;
   const std::vector<char> reached = reached_from_boundary(flat, cut, gap);
-  for(std::size_t t = 0; t < cut.size(); ++t) cut[t] = cut[t] || reached[t];
+  for(std::size_t t = 0; t < cut.size(); ++t)
+    if(reached[t]) cut[t] = cut_as_span;
   return cut;
 }
 
