@@ -28,7 +28,6 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
-#include <set>
 #include <vector>
 
 namespace CGAL {

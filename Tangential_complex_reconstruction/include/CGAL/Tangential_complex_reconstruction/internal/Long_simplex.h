@@ -18,6 +18,8 @@
 
 #include <CGAL/Simplicial_complex_d/Point_cloud_d.h>
 
+#include <CGAL/assertions.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -72,9 +74,9 @@ inline bool spans_gap(const Star_set& set, Rim_evidence& rims, const std::uint32
   double spacing2 = 0;
   for(std::size_t a = 0; a < w; ++a) spacing2 = (std::max)(spacing2, set.squared_spacing[s[a]]);
   const Simplicial_complex_d::Point_cloud_d& points = set.original();
+  Eigen::VectorXd edge(D);
   for(std::size_t a = 0; a < w; ++a)
     for(std::size_t b = a + 1; b < w; ++b) {
-      Eigen::VectorXd edge(D);
       for(std::size_t c = 0; c < D; ++c) edge[Eigen::Index(c)] = points.coordinate(s[b], c) - points.coordinate(s[a], c);
       const double length2 = edge.squaredNorm();
       if(length2 <= gap_spanning_factor * gap_spanning_factor * spacing2) continue;
@@ -87,7 +89,7 @@ inline bool spans_gap(const Star_set& set, Rim_evidence& rims, const std::uint32
   return false;
 }
 
-// Of the triangles `candidate` flags in `flat`, those reached from the
+// Of the triangles (k = 2) `candidate` flags in `flat`, those reached from the
 // boundary of the complex (an edge in no other triangle) or from a triangle
 // `cut` flags, through edges they share with each other. A void of the
 // sample beside a rim has points that look like the rim around it: its
@@ -96,6 +98,7 @@ inline bool spans_gap(const Star_set& set, Rim_evidence& rims, const std::uint32
 inline std::vector<char> reached_from_boundary(const std::vector<std::uint32_t>& flat, const std::vector<char>& cut,
                                                const std::vector<char>& candidate)
 {
+  CGAL_precondition(flat.size() == 3 * cut.size() && candidate.size() == cut.size());
   struct Edge_of { std::uint32_t a, b; std::size_t triangle; };
   std::vector<Edge_of> edges;
   for(std::size_t t = 0; t < cut.size(); ++t)

@@ -31,9 +31,11 @@ class Rim_evidence
 {
 public:
   // A random sample of a closed surface has small voids whose points look
-  // like boundary points, in chains of at most 15 points (the 21 development
-  // meshes at 10^4 points); the rims of a slit or a hole make chains of 70
-  // to 160.
+  // like boundary points, few together: joined to such points among their 16
+  // nearest neighbors, they make groups of at most 15 on the 21 development
+  // meshes' closed ones at 10^4 points, the rims of `blobby_3cc`'s gaps
+  // groups of 70 to 160 (a prototype's count of the groups, which the walk
+  // from one point reaches at most).
   static constexpr std::size_t long_rim_points = 24;
 
   explicit Rim_evidence(const Simplicial_complex_d::Point_cloud_d& points) : points_(points) {}
